@@ -1,0 +1,104 @@
+cmake_minimum_required(VERSION 3.22)
+project(raekit VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Where the read-only ARIAC trial files live (tests read them in place, never copied).
+set(RAEKIT_ARIAC_DIR "${CMAKE_SOURCE_DIR}/../shared/ariac" CACHE PATH "ARIAC trial YAML directory")
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(mujoco REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fcl REQUIRED)
+find_package(assimp REQUIRED)
+find_package(PNG REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+find_package(ompl REQUIRED)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+
+# OMPL's config has no imported target: wrap it.
+add_library(raekit_ompl INTERFACE)
+target_include_directories(raekit_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(raekit_ompl INTERFACE ${OMPL_LIBRARIES})
+
+add_library(raekit_osmesa INTERFACE)
+target_link_libraries(raekit_osmesa INTERFACE ${OSMESA_LIBRARY})
+
+# One static library per module: src/<m>/*.cpp with headers in include/raekit/<m>/.
+function(raekit_module name)
+  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  if(srcs)
+    set(kind PUBLIC)
+    add_library(raekit_${name} STATIC ${srcs})
+  else()  # a module with headers only (or not written yet)
+    set(kind INTERFACE)
+    add_library(raekit_${name} INTERFACE)
+  endif()
+  target_include_directories(raekit_${name} ${kind} ${CMAKE_SOURCE_DIR}/include)
+  target_link_libraries(raekit_${name} ${kind} ${M_DEPS})
+  target_compile_definitions(raekit_${name} ${kind}
+    RAEKIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RAEKIT_VERSION="${PROJECT_VERSION}")
+endfunction()
+
+# One GoogleTest binary per module: tests/<m>/*.cpp. Suites named *Slow* are labelled "slow".
+include(GoogleTest)
+enable_testing()
+function(raekit_tests name)
+  cmake_parse_arguments(T "" "" "DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${name}/*.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(test_${name} ${srcs})
+  target_link_libraries(test_${name} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main)
+  target_include_directories(test_${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_definitions(test_${name} PRIVATE
+    RAEKIT_ARIAC_DIR="${RAEKIT_ARIAC_DIR}" RAEKIT_BINARY="$<TARGET_FILE:raekit>")
+  gtest_discover_tests(test_${name} TEST_FILTER "-*Slow*" PROPERTIES LABELS unit
+    DISCOVERY_TIMEOUT 60 TEST_PREFIX "${name}.")
+  gtest_discover_tests(test_${name} TEST_FILTER "*Slow*" PROPERTIES LABELS slow
+    DISCOVERY_TIMEOUT 60 TEST_PREFIX "${name}.")
+endfunction()
+
+raekit_module(common DEPS fmt::fmt Eigen3::Eigen nlohmann_json::nlohmann_json)
+raekit_module(orders DEPS raekit_common yaml-cpp)
+raekit_module(sim DEPS raekit_orders mujoco::mujoco spdlog::spdlog)
+raekit_module(render DEPS raekit_sim raekit_osmesa PNG::PNG)
+raekit_module(metrics DEPS raekit_orders)
+raekit_module(motion DEPS raekit_sim raekit_ompl fcl assimp::assimp)
+raekit_module(acting DEPS)
+raekit_module(planning DEPS raekit_acting Threads::Threads)
+raekit_module(domain DEPS raekit_planning raekit_motion raekit_metrics)
+
+file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
+add_executable(raekit ${app_srcs})
+target_link_libraries(raekit PRIVATE raekit_domain raekit_render CLI11::CLI11 spdlog::spdlog)
+
+foreach(m common orders sim render metrics motion acting planning domain)
+  raekit_tests(${m} DEPS raekit_${m})
+endforeach()
+# The CLI tests run the binary itself.
+raekit_tests(cli DEPS raekit_common)
+if(TARGET test_cli)
+  add_dependencies(test_cli raekit)
+endif()
+
+file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+foreach(b ${bench_srcs})
+  get_filename_component(bn ${b} NAME_WE)
+  add_executable(${bn} ${b})
+  target_link_libraries(${bn} PRIVATE raekit_domain raekit_render benchmark::benchmark)
+endforeach()

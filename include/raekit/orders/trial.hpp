@@ -1,0 +1,130 @@
+#pragma once
+/// The data of one trial (an ARIAC trial YAML file, 2017-2020 kitting years, plus our `raekit:` key).
+/// Plain structs: the parser (orders/parse.hpp) fills them, everything else reads them.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "raekit/common/pose.hpp"
+
+namespace raekit::orders {
+
+/// The five ARIAC 2019 part types we model.
+inline const std::vector<std::string>& part_types() {
+  static const std::vector<std::string> t = {"gear_part", "piston_rod_part", "gasket_part",
+                                             "pulley_part", "disk_part"};
+  return t;
+}
+[[nodiscard]] bool is_part_type(const std::string& type);
+
+/// Where a value came from in the YAML (for `file:line:` messages later, e.g. in the scorer).
+struct SourceLoc {
+  int line = 0;  ///< 1-based; 0 unknown
+};
+
+/// One product wanted in a shipment, pose in the tray frame.
+struct Product {
+  std::string name;  ///< key in the file ("part_0")
+  std::string type;  ///< resolved through model_type_aliases (always one of part_types())
+  Pose pose;
+  SourceLoc loc;
+  /// True when the target is upside down (roll or pitch ~ pi): the part must be flipped.
+  [[nodiscard]] bool flipped() const;
+};
+
+enum class AnnouncementCondition { Time, WantedProducts, UnwantedProducts };
+
+/// One order (an `orders.<id>` entry). `<id>_update_<n>` replaces order `<id>` when announced.
+struct Order {
+  std::string id;                    ///< "order_0", "order_0_update_0"
+  std::string replaces;              ///< "" or the id this update replaces ("order_0")
+  AnnouncementCondition condition = AnnouncementCondition::Time;
+  double condition_value = 0.0;      ///< seconds, or a product count
+  int shipment_count = 1;
+  /// One per shipment: "agv1", "agv2" or "any" (missing in the file: all "any").
+  std::vector<std::string> destinations;
+  std::vector<Product> products;     ///< the same products for every shipment of the order
+  SourceLoc loc;
+};
+
+/// One bin's grid of one part type (models_over_bins.<binN>.models.<type>).
+struct BinGrid {
+  int bin = 0;  ///< 1..6
+  std::string type;
+  Eigen::Vector3d xyz_start = Eigen::Vector3d::Zero();  ///< from the bin's corner (bin frame)
+  Eigen::Vector3d xyz_end = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
+  int num_x = 1, num_y = 1;
+  SourceLoc loc;
+  /// Grid poses in the bin frame: step = (end - start) / max(1, n - 1), x index outer.
+  [[nodiscard]] std::vector<Pose> poses() const;
+};
+
+/// A part that appears on the belt at `time` (seconds after trial start) in the belt frame.
+struct BeltArrival {
+  double time = 0.0;
+  std::string type;
+  Pose pose;
+  SourceLoc loc;
+};
+
+/// drops.drop_regions.<name>: a held part of `type` entering the box is released and put at
+/// `destination` (ARIAC's faulty-gripper challenge).
+struct DropRegion {
+  std::string name;
+  std::string frame;  ///< e.g. "agv2::kit_tray_2"; "world" when missing
+  Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();
+  Pose destination;   ///< in `frame`
+  std::string type;   ///< product_type_to_drop, resolved through aliases
+  SourceLoc loc;
+};
+
+/// sensor_blackout: after `product_count` products are placed in trays, sensors stop for `duration`.
+struct SensorBlackout {
+  int product_count = 0;
+  double duration = 0.0;
+  SourceLoc loc;
+};
+
+/// A part spawned explicitly (models_to_spawn.<frame>.models.<name> {type, pose}).
+struct SpawnModel {
+  std::string frame;  ///< e.g. "bin1", "agv1::kit_tray_1", "world"
+  std::string name;
+  std::string type;
+  Pose pose;
+  SourceLoc loc;
+};
+
+/// Our own experiment settings: the `raekit:` top-level key. All optional; defaults = ARIAC's world.
+struct ExperimentSettings {
+  double faulty_fraction = 0.0;   ///< extra faulty parts, each spawned part faulty with this prob.
+  double grip_slip_prob = 0.0;    ///< per transport, probability the vacuum grip lets go
+  double sensor_pos_noise = 0.001;  ///< logical camera position noise (m, std dev)
+  double sensor_rot_noise = 0.01;   ///< logical camera orientation noise (rad, std dev)
+  double belt_speed = 0.2;        ///< m/s
+  double belt_jitter = 0.0;       ///< std dev (s) added to each belt arrival time
+  std::string default_engine;     ///< "" = command line decides
+};
+
+/// A whole trial file.
+struct Trial {
+  std::string file;                    ///< path as given
+  double time_limit = -1.0;            ///< seconds; -1 = none
+  std::optional<long> random_seed;     ///< ARIAC's random_seed, if present
+  std::vector<Order> orders;           ///< in file order
+  std::vector<BinGrid> bins;           ///< in file order
+  std::vector<BeltArrival> belt;       ///< one cycle, sorted by time
+  int belt_cycles = 1;                 ///< options.belt_population_cycles (missing: 1 if belt non-empty)
+  std::vector<std::string> faulty;     ///< instance names as written ("gear_part_3"); see naming.hpp
+  std::vector<DropRegion> drops;
+  std::optional<SensorBlackout> blackout;
+  std::vector<SpawnModel> spawns;
+  std::map<std::string, std::string> aliases;  ///< options.model_type_aliases
+  bool insert_models_over_bins = true;
+  bool spawn_extra_models = false;
+  ExperimentSettings raekit;           ///< our `raekit:` key
+  std::vector<std::string> warnings;   ///< "file:line: key 'shelves' is not modelled; ignored"
+};
+
+}  // namespace raekit::orders
