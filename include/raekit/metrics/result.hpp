@@ -1,0 +1,65 @@
+#pragma once
+/// The record of one run (one trial, one engine, one seed): what the CLI writes as result JSON.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "raekit/metrics/scorer.hpp"
+
+namespace raekit::metrics {
+
+/// Version of the result JSON layout (`schema` key); from_json rejects other versions.
+inline constexpr int kResultSchema = 1;
+
+/// One run's result.
+struct RunResult {
+  std::string order;            ///< path of the trial file
+  std::string engine;           ///< e.g. "rae", "rae-plan"
+  std::uint64_t seed = 0;
+  bool success = false;         ///< every shipment delivered with full score (and no collision)
+  int score = 0;                ///< weighted trial score
+  int max_score = 0;            ///< weighted maximum
+  bool arm_collision = false;
+  double sim_time = 0.0;        ///< s of simulated time
+  double wall_time = 0.0;       ///< s of wall-clock time
+  double cost = 0.0;            ///< the engine's cost of the run (domain-defined, > 0)
+  double efficiency = 0.0;      ///< 1 / cost on success, 0 otherwise (see finalize())
+  int retries = 0;
+  int failed_commands = 0;
+  double planning_time = 0.0;   ///< s of wall time spent planning
+  long rollouts = 0;
+  long decisions = 0;
+  int threads = 1;
+  nlohmann::json shipments = nlohmann::json::array();  ///< to_json(ShipmentScore) of each
+  std::vector<std::string> lost;      ///< what was lost and why, one line each
+  std::vector<std::string> warnings;
+
+  /// efficiency = success && cost > 0 ? 1 / cost : 0.
+  void finalize();
+};
+
+/// Fill score, max_score, success, arm_collision, shipments and `lost` from a trial score (the
+/// `lost` lines: undelivered, wrong AGV, missing/unwanted/faulty parts, misplaced parts,
+/// collision; the scorer's warnings are appended to `warnings`), then finalize().
+void apply_score(RunResult& r, const TrialScore& score);
+
+/// Lines explaining the points `s` lost (empty when complete).
+[[nodiscard]] std::vector<std::string> lost_points(const ShipmentScore& s);
+
+[[nodiscard]] nlohmann::json to_json(const RunResult& r);
+/// Inverse of to_json. Throws std::invalid_argument on a wrong schema or a missing/mistyped key.
+[[nodiscard]] RunResult run_result_from_json(const nlohmann::json& j);
+
+/// nlohmann ADL hooks (so `json j = r; j.get<RunResult>()` work).
+void to_json(nlohmann::json& j, const RunResult& r);
+void from_json(const nlohmann::json& j, RunResult& r);
+
+/// Write `r` as indented JSON to `path` atomically (raekit::write_file_atomic).
+void write_result_atomic(const std::filesystem::path& path, const RunResult& r);
+/// Read a result file. Throws std::runtime_error if unreadable, std::invalid_argument if invalid.
+[[nodiscard]] RunResult read_result(const std::filesystem::path& path);
+
+}  // namespace raekit::metrics

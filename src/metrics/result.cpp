@@ -1,0 +1,165 @@
+#include "raekit/metrics/result.hpp"
+
+#include <fmt/core.h>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "raekit/common/atomic_file.hpp"
+
+namespace raekit::metrics {
+
+namespace {
+
+std::string by_type(const std::map<std::string, int>& m) {
+  std::string s;
+  for (const auto& [type, n] : m) s += fmt::format("{}{} x{}", s.empty() ? "" : ", ", type, n);
+  return s;
+}
+
+}  // namespace
+
+void RunResult::finalize() { efficiency = (success && cost > 0.0) ? 1.0 / cost : 0.0; }
+
+std::vector<std::string> lost_points(const ShipmentScore& s) {
+  std::vector<std::string> out;
+  const std::string who = fmt::format("{} shipment {}", s.order_id, s.shipment_index);
+  if (!s.delivered) {
+    out.push_back(fmt::format("{}: never delivered (-{})", who, s.max()));
+    return out;
+  }
+  if (s.wrong_agv) {
+    out.push_back(fmt::format("{}: delivered on agv{}, wanted {} (-{})", who, s.agv,
+                              s.destination, s.max()));
+    return out;
+  }
+  if (s.faulty_removed > 0)
+    out.push_back(fmt::format("{}: {} faulty part(s) removed ({}); no all-products bonus", who,
+                              s.faulty_removed, by_type(s.faulty_by_type)));
+  if (s.missing > 0)
+    out.push_back(fmt::format("{}: {} part(s) missing ({})", who, s.missing,
+                              by_type(s.missing_by_type)));
+  if (s.unwanted > 0)
+    out.push_back(fmt::format("{}: {} unwanted part(s) ({}); no all-products bonus", who,
+                              s.unwanted, by_type(s.unwanted_by_type)));
+  if (s.misplaced > 0)
+    out.push_back(fmt::format("{}: {} part(s) outside the pose tolerance (-{})", who, s.misplaced,
+                              s.misplaced));
+  return out;
+}
+
+void apply_score(RunResult& r, const TrialScore& score) {
+  r.score = score.total;
+  r.max_score = score.max;
+  r.arm_collision = score.arm_collision;
+  r.success = score.complete();
+  r.shipments = nlohmann::json::array();
+  r.lost.clear();
+  if (score.arm_collision)
+    r.lost.push_back(fmt::format("arm-arm collision: the trial scores 0 (-{})", score.max));
+  for (const auto& o : score.orders)
+    for (const auto& s : o.shipments) {
+      r.shipments.push_back(to_json(s));
+      for (auto& line : lost_points(s)) r.lost.push_back(std::move(line));
+    }
+  r.warnings.insert(r.warnings.end(), score.warnings.begin(), score.warnings.end());
+  r.finalize();
+}
+
+void to_json(nlohmann::json& j, const RunResult& r) {
+  j = nlohmann::json{
+      {"schema", kResultSchema},
+      {"order", r.order},
+      {"engine", r.engine},
+      {"seed", r.seed},
+      {"success", r.success},
+      {"score", r.score},
+      {"max_score", r.max_score},
+      {"arm_collision", r.arm_collision},
+      {"sim_time", r.sim_time},
+      {"wall_time", r.wall_time},
+      {"cost", r.cost},
+      {"efficiency", r.efficiency},
+      {"retries", r.retries},
+      {"failed_commands", r.failed_commands},
+      {"planning_time", r.planning_time},
+      {"rollouts", r.rollouts},
+      {"decisions", r.decisions},
+      {"threads", r.threads},
+      {"shipments", r.shipments},
+      {"lost", r.lost},
+      {"warnings", r.warnings},
+  };
+}
+
+void from_json(const nlohmann::json& j, RunResult& r) {
+  try {
+    if (!j.is_object()) throw std::invalid_argument("result JSON: not an object");
+    const int schema = j.at("schema").get<int>();
+    if (schema != kResultSchema)
+      throw std::invalid_argument(
+          fmt::format("result JSON: schema {} (this build reads {})", schema, kResultSchema));
+    RunResult x;
+    j.at("order").get_to(x.order);
+    j.at("engine").get_to(x.engine);
+    j.at("seed").get_to(x.seed);
+    j.at("success").get_to(x.success);
+    j.at("score").get_to(x.score);
+    j.at("max_score").get_to(x.max_score);
+    j.at("arm_collision").get_to(x.arm_collision);
+    j.at("sim_time").get_to(x.sim_time);
+    j.at("wall_time").get_to(x.wall_time);
+    j.at("cost").get_to(x.cost);
+    j.at("efficiency").get_to(x.efficiency);
+    j.at("retries").get_to(x.retries);
+    j.at("failed_commands").get_to(x.failed_commands);
+    j.at("planning_time").get_to(x.planning_time);
+    j.at("rollouts").get_to(x.rollouts);
+    j.at("decisions").get_to(x.decisions);
+    j.at("threads").get_to(x.threads);
+    x.shipments = j.at("shipments");
+    if (!x.shipments.is_array()) throw std::invalid_argument("result JSON: shipments not an array");
+    j.at("lost").get_to(x.lost);
+    j.at("warnings").get_to(x.warnings);
+    r = std::move(x);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(fmt::format("result JSON: {}", e.what()));
+  }
+}
+
+nlohmann::json to_json(const RunResult& r) {
+  nlohmann::json j;
+  to_json(j, r);
+  return j;
+}
+
+RunResult run_result_from_json(const nlohmann::json& j) {
+  RunResult r;
+  from_json(j, r);
+  return r;
+}
+
+void write_result_atomic(const std::filesystem::path& path, const RunResult& r) {
+  write_file_atomic(path, to_json(r).dump(2) + "\n");
+}
+
+RunResult read_result(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot read", path.string()));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(ss.str());
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(fmt::format("{}: {}", path.string(), e.what()));
+  }
+  try {
+    return run_result_from_json(j);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("{}: {}", path.string(), e.what()));
+  }
+}
+
+}  // namespace raekit::metrics

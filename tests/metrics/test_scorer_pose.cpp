@@ -1,0 +1,128 @@
+// Pose tolerance, flipped targets, exact (non-greedy) assignment.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "helpers.hpp"
+
+using namespace raekit;
+using namespace raekit::metrics;
+using namespace raekit::metrics::testing;
+
+namespace {
+
+orders::Order one_gear(const Pose& target) {
+  orders::Order o;
+  o.id = "order_0";
+  o.destinations = {"any"};
+  o.products = {product("gear_part", target)};
+  return o;
+}
+
+int pose_points(const Pose& target, const Pose& part) {
+  const auto o = one_gear(target);
+  Delivery d;
+  d.parts = {on_tray("gear_part", part)};
+  return score_shipment(o, 0, d).pose;
+}
+
+}  // namespace
+
+TEST(ScorerPose, JustInsideTheTolerance) {
+  const Pose t = pose_xy_yaw(0.1, -0.05, 0.4);
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.1 + 0.029, -0.05, 0.4)), 1);
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.1, -0.05 - 0.029, 0.4)), 1);
+  const double d = 0.029 / std::sqrt(2.0);
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.1 + d, -0.05 + d, 0.4)), 1);
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.1, -0.05, 0.4 + 0.099)), 1);
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.1, -0.05, 0.4 - 0.099)), 1);
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.1 + 0.029, -0.05, 0.4 + 0.099)), 1);
+}
+
+TEST(ScorerPose, JustOutsideTheTolerance) {
+  const Pose t = pose_xy_yaw(0.1, -0.05, 0.4);
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.1 + 0.031, -0.05, 0.4)), 0);
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.1, -0.05 + 0.031, 0.4)), 0);
+  const double d = 0.031 / std::sqrt(2.0);  // each axis within, the distance not
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.1 + d, -0.05 - d, 0.4)), 0);
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.1, -0.05, 0.4 + 0.101)), 0);
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.1, -0.05, 0.4 - 0.101)), 0);
+}
+
+TEST(ScorerPose, HeightDoesNotMatterButOutOfPoseKeepsPresence) {
+  const Pose t = pose_xy_yaw(0.0, 0.0, 0.0);
+  Pose high = t;
+  high.xyz.z() = 0.2;
+  EXPECT_EQ(pose_points(t, high), 1);
+  const auto o = one_gear(t);
+  Delivery d;
+  d.parts = {on_tray("gear_part", pose_xy_yaw(0.2, 0.0, 0.0))};
+  const ShipmentScore s = score_shipment(o, 0, d);
+  EXPECT_EQ(s.presence, 1);
+  EXPECT_EQ(s.bonus, 1);  // nothing missing or extra: the bonus does not need poses
+  EXPECT_EQ(s.pose, 0);
+  EXPECT_EQ(s.misplaced, 1);
+}
+
+TEST(ScorerPose, YawDifferenceIsWrapped) {
+  const Pose t = pose_xy_yaw(0.0, 0.0, M_PI - 0.03);
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.0, 0.0, -M_PI + 0.03)), 1);  // 0.06 apart across pi
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.0, 0.0, M_PI - 0.03 + 2 * M_PI)), 1);
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.0, 0.0, 0.0)), 0);
+}
+
+TEST(ScorerPose, FlippedTargetNeedsAFlippedPart) {
+  const Pose flipped = pose_xy_yaw(0.0, 0.0, 0.3, /*roll=*/M_PI);
+  EXPECT_EQ(pose_points(flipped, pose_xy_yaw(0.0, 0.0, 0.3)), 0);            // upright
+  EXPECT_EQ(pose_points(flipped, pose_xy_yaw(0.0, 0.0, 0.3, M_PI)), 1);      // flipped
+  EXPECT_EQ(pose_points(flipped, pose_xy_yaw(0.0, 0.0, 0.3, -M_PI)), 1);     // roll -pi = pi
+  EXPECT_EQ(pose_points(flipped, pose_xy_yaw(0.0, 0.0, 0.3 + 0.099, M_PI)), 1);
+  EXPECT_EQ(pose_points(flipped, pose_xy_yaw(0.0, 0.0, 0.3 + 0.101, M_PI)), 0);
+  // Pitch pi with yaw y is the same orientation as roll pi with yaw y + pi.
+  EXPECT_EQ(pose_points(flipped, pose_xy_yaw(0.0, 0.0, 0.3 + M_PI, 0.0, M_PI)), 1);
+  // And an upright target refuses a flipped part.
+  EXPECT_EQ(pose_points(pose_xy_yaw(0.0, 0.0, 0.3), pose_xy_yaw(0.0, 0.0, 0.3, M_PI)), 0);
+}
+
+TEST(ScorerPose, SmallTiltIsTolerated) {
+  const Pose t = pose_xy_yaw(0.0, 0.0, 0.5);
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.0, 0.0, 0.5, 0.1, -0.1)), 1);
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.0, 0.0, 0.5, 0.5, 0.0)), 0);  // beyond 0.3 rad tilt
+}
+
+TEST(ScorerPose, BestAssignmentBeatsGreedy) {
+  // Targets A (0, 0) and B (0.04, 0); part p1 at (0.02, 0) fits both, p2 at (-0.01, 0) only A.
+  // Greedy (p1 -> A first) matches one; the optimal assignment p1 -> B, p2 -> A matches two.
+  orders::Order o;
+  o.id = "order_0";
+  o.products = {product("gear_part", pose_xy_yaw(0.0, 0.0, 0.0), "A"),
+                product("gear_part", pose_xy_yaw(0.04, 0.0, 0.0), "B")};
+  const std::vector<TrayPart> parts = {on_tray("gear_part", pose_xy_yaw(0.02, 0.0, 0.0)),
+                                       on_tray("gear_part", pose_xy_yaw(-0.01, 0.0, 0.0))};
+  EXPECT_EQ(max_pose_matches(o.products, parts), 2);
+  Delivery d;
+  d.parts = parts;
+  const ShipmentScore s = score_shipment(o, 0, d);
+  EXPECT_EQ(s.pose, 2);
+  EXPECT_EQ(s.total(), 6);
+  // Reversed orders give the same answer.
+  const std::vector<TrayPart> rev = {parts[1], parts[0]};
+  EXPECT_EQ(max_pose_matches(o.products, rev), 2);
+  const std::vector<orders::Product> trev = {o.products[1], o.products[0]};
+  EXPECT_EQ(max_pose_matches(trev, parts), 2);
+}
+
+TEST(ScorerPose, OnePartCannotServeTwoTargets) {
+  orders::Order o;
+  o.id = "order_0";
+  o.products = {product("gear_part", pose_xy_yaw(0.0, 0.0, 0.0)),
+                product("gear_part", pose_xy_yaw(0.01, 0.0, 0.0))};
+  EXPECT_EQ(max_pose_matches(o.products, {on_tray("gear_part", pose_xy_yaw(0.005, 0, 0))}), 1);
+}
+
+TEST(ScorerPose, TypeMustMatchForPosePoints) {
+  orders::Order o;
+  o.id = "order_0";
+  o.products = {product("gear_part", pose_xy_yaw(0.0, 0.0, 0.0))};
+  EXPECT_EQ(max_pose_matches(o.products, {on_tray("disk_part", pose_xy_yaw(0, 0, 0))}), 0);
+}
