@@ -1,0 +1,145 @@
+#pragma once
+/// Off-screen rendering of a MuJoCo scene with OSMesa (software GL, no display needed).
+///
+/// Threading: an OpenGL context belongs to the thread that created it. A Renderer (and its
+/// GlContext) must be constructed, used and destroyed on one thread; render() throws
+/// std::logic_error when called from any other thread. Several Renderers may live on the same
+/// thread (each render() makes its own context current first). To render from a worker thread,
+/// construct the Renderer on that worker.
+///
+/// Usage from one thread:
+///
+///   auto model = raekit::sim::load_mjcf_file("scenes/cell.xml");
+///   auto data = raekit::sim::make_data(model.get());
+///   raekit::render::RenderOptions opt;          // 640x480 by default
+///   opt.width = 1280; opt.height = 720;         // must fit <visual><global offwidth offheight>
+///   raekit::render::Renderer renderer(model.get(), opt);
+///   raekit::render::Overlay ov;
+///   ov.top_left = {{"time", "12.50 s"}};
+///   raekit::render::Image img = renderer.render(data.get(), "free:overview", &ov);
+///   raekit::render::write_png("frame.png", img);
+///
+/// Rendering never changes results: render() reads mjData only (mjv_updateScene needs a
+/// non-const pointer; the scratch stack and the warning counters it may touch are restored).
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "raekit/render/image.hpp"
+
+namespace raekit::render {
+
+/// An OSMesa RGBA context (24-bit depth, 8-bit stencil) with its own colour buffer of
+/// width x height. Not copyable or movable (MuJoCo keeps pointers into the current context).
+class GlContext {
+ public:
+  /// Create the context and make it current on the calling thread. Throws std::runtime_error
+  /// if OSMesa cannot create or bind it; std::invalid_argument for a non-positive size.
+  GlContext(int width, int height);
+  ~GlContext();
+  GlContext(const GlContext&) = delete;
+  GlContext& operator=(const GlContext&) = delete;
+
+  /// Make this context current on the calling thread (throws std::logic_error on another thread
+  /// than the creator, std::runtime_error if OSMesa refuses).
+  void make_current();
+  /// Throw std::logic_error unless called from the creating thread.
+  void check_thread(const char* what) const;
+  [[nodiscard]] std::thread::id owner() const { return owner_; }
+  [[nodiscard]] int width() const { return width_; }
+  [[nodiscard]] int height() const { return height_; }
+
+ private:
+  int width_;
+  int height_;
+  std::thread::id owner_;
+  std::vector<unsigned char> buffer_;
+  void* ctx_ = nullptr;  ///< OSMesaContext (kept opaque so users need no GL headers)
+};
+
+/// Options of a Renderer. The size must fit the model's off-screen buffer
+/// (`<visual><global offwidth=".." offheight=".."/>`, MuJoCo's default 640x480).
+struct RenderOptions {
+  int width = 640;
+  int height = 480;
+  int font_scale = mjFONTSCALE_100;  ///< mjtFontScale: 50, 100, 150, 200, 250 or 300
+  int max_geom = 10000;              ///< capacity of the abstract scene (mjvScene)
+  bool shadows = true;
+  bool reflections = true;
+  bool skybox = true;
+  /// Throws std::invalid_argument for a bad value (naming the option).
+  void validate() const;
+};
+
+/// Text drawn over the frame with mjr_overlay: each entry is (left column, right column), one
+/// line per entry; e.g. {"time", "12.5 s"}. Empty corners draw nothing.
+struct Overlay {
+  std::vector<std::pair<std::string, std::string>> top_left;
+  std::vector<std::pair<std::string, std::string>> top_right;
+  std::vector<std::pair<std::string, std::string>> bottom_left;
+  std::vector<std::pair<std::string, std::string>> bottom_right;
+  [[nodiscard]] bool empty() const;
+};
+
+/// A free-camera preset: a view of the whole scene computed from the model's statistics
+/// (lookat = m->stat.center, distance = scale * m->stat.extent).
+struct FreeCameraPreset {
+  const char* name;  ///< e.g. "free:overview"
+  double azimuth;    ///< degrees
+  double elevation;  ///< degrees (negative looks down)
+  double distance_scale;
+};
+/// The presets: "free:overview" (azimuth 135, elevation -35), "free:top" (straight down),
+/// "free:front" (camera on -y looking along +y), "free:side" (camera on -x looking along +x).
+[[nodiscard]] const std::vector<FreeCameraPreset>& free_camera_presets();
+
+/// Every camera name render() accepts: the model's named cameras (in id order), then the
+/// free-camera presets.
+[[nodiscard]] std::vector<std::string> camera_names(const mjModel* m);
+
+/// Renders frames of one model off-screen. Owns a GlContext, an mjvScene and an mjrContext.
+/// One thread only (see the file comment). The model must outlive the Renderer.
+class Renderer {
+ public:
+  /// Throws std::invalid_argument for bad options, including a size larger than the model's
+  /// `<visual><global offwidth/offheight>` (the message names the attribute to raise);
+  /// std::runtime_error if the GL context cannot be created.
+  Renderer(const mjModel* m, RenderOptions options = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Render the state `d` from `camera` (a model camera name or a free-camera preset, see
+  /// camera_names()), with an optional text overlay. Returns options().width x height RGB,
+  /// rows top-down. Throws std::invalid_argument for an unknown camera (listing the available
+  /// names), std::logic_error when called from another thread than the constructor's.
+  [[nodiscard]] Image render(const mjData* d, const std::string& camera,
+                             const Overlay* overlay = nullptr);
+
+  [[nodiscard]] const RenderOptions& options() const { return options_; }
+  [[nodiscard]] const mjModel* model() const { return m_; }
+  /// True if the last render() ran out of scene capacity (some geoms were not drawn):
+  /// raise RenderOptions::max_geom.
+  [[nodiscard]] bool last_scene_full() const { return last_scene_full_; }
+
+ private:
+  void set_camera(const std::string& camera);
+
+  const mjModel* m_;
+  RenderOptions options_;
+  std::unique_ptr<GlContext> gl_;
+  mjvScene scn_{};
+  mjrContext con_{};
+  mjvOption opt_{};
+  mjvCamera cam_{};
+  bool scene_made_ = false;
+  bool context_made_ = false;
+  bool last_scene_full_ = false;
+  std::vector<unsigned char> flipped_;  ///< GL's bottom-up read buffer, reused between frames
+};
+
+}  // namespace raekit::render

@@ -1,0 +1,238 @@
+#include "raekit/render/renderer.hpp"
+
+#include <GL/osmesa.h>
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "raekit/sim/mujoco.hpp"
+
+namespace raekit::render {
+
+// ---------------------------------------------------------------------------------- GlContext
+
+GlContext::GlContext(int width, int height)
+    : width_(width), height_(height), owner_(std::this_thread::get_id()) {
+  if (width <= 0 || height <= 0)
+    throw std::invalid_argument(fmt::format("GlContext: invalid size {}x{}", width, height));
+  ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  if (!ctx_) throw std::runtime_error("OSMesaCreateContextExt failed (is libosmesa6 installed?)");
+  buffer_.resize(static_cast<size_t>(width) * static_cast<size_t>(height) * 4);
+  try {
+    make_current();
+  } catch (...) {
+    OSMesaDestroyContext(static_cast<OSMesaContext>(ctx_));
+    throw;
+  }
+}
+
+GlContext::~GlContext() {
+  if (ctx_) {
+    if (OSMesaGetCurrentContext() == static_cast<OSMesaContext>(ctx_))
+      OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    OSMesaDestroyContext(static_cast<OSMesaContext>(ctx_));
+  }
+}
+
+void GlContext::check_thread(const char* what) const {
+  if (std::this_thread::get_id() != owner_)
+    throw std::logic_error(fmt::format(
+        "{}: called from another thread than the one that created the GL context (a GL "
+        "context belongs to its creating thread; create one Renderer per thread)",
+        what));
+}
+
+void GlContext::make_current() {
+  check_thread("GlContext::make_current");
+  auto* ctx = static_cast<OSMesaContext>(ctx_);
+  if (OSMesaGetCurrentContext() == ctx) return;
+  if (!OSMesaMakeCurrent(ctx, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
+    throw std::runtime_error("OSMesaMakeCurrent failed");
+}
+
+// ------------------------------------------------------------------------------ options, names
+
+void RenderOptions::validate() const {
+  if (width <= 0 || height <= 0)
+    throw std::invalid_argument(
+        fmt::format("render options: width and height must be positive, got {}x{}", width,
+                    height));
+  static constexpr std::array<int, 6> kScales{50, 100, 150, 200, 250, 300};
+  if (std::find(kScales.begin(), kScales.end(), font_scale) == kScales.end())
+    throw std::invalid_argument(fmt::format(
+        "render options: font_scale must be one of 50, 100, 150, 200, 250, 300, got {}",
+        font_scale));
+  if (max_geom <= 0)
+    throw std::invalid_argument(
+        fmt::format("render options: max_geom must be positive, got {}", max_geom));
+}
+
+bool Overlay::empty() const {
+  return top_left.empty() && top_right.empty() && bottom_left.empty() && bottom_right.empty();
+}
+
+const std::vector<FreeCameraPreset>& free_camera_presets() {
+  static const std::vector<FreeCameraPreset> presets{
+      {"free:overview", 135.0, -35.0, 1.3},
+      {"free:top", 90.0, -89.0, 1.5},
+      {"free:front", 90.0, -20.0, 1.3},
+      {"free:side", 0.0, -20.0, 1.3},
+  };
+  return presets;
+}
+
+std::vector<std::string> camera_names(const mjModel* m) {
+  std::vector<std::string> names;
+  for (int i = 0; i < m->ncam; ++i) {
+    const char* n = mj_id2name(m, mjOBJ_CAMERA, i);
+    if (n && *n) names.emplace_back(n);
+  }
+  for (const auto& p : free_camera_presets()) names.emplace_back(p.name);
+  return names;
+}
+
+// ----------------------------------------------------------------------------------- Renderer
+
+Renderer::Renderer(const mjModel* m, RenderOptions options) : m_(m), options_(options) {
+  if (!m) throw std::invalid_argument("Renderer: null model");
+  options_.validate();
+  const int offw = m->vis.global.offwidth;
+  const int offh = m->vis.global.offheight;
+  if (options_.width > offw || options_.height > offh)
+    throw std::invalid_argument(fmt::format(
+        "render size {}x{} exceeds the model's off-screen buffer {}x{}: raise "
+        "<visual><global offwidth=\"{}\" offheight=\"{}\"/> in the MJCF (or render smaller)",
+        options_.width, options_.height, offw, offh, std::max(offw, options_.width),
+        std::max(offh, options_.height)));
+  sim::install_mujoco_handlers();  // MuJoCo errors throw instead of exiting
+  gl_ = std::make_unique<GlContext>(offw, offh);
+  try {
+    mjv_defaultOption(&opt_);
+    mjv_defaultCamera(&cam_);
+    mjv_defaultScene(&scn_);
+    mjv_makeScene(m, &scn_, options_.max_geom);
+    scene_made_ = true;
+    scn_.flags[mjRND_SHADOW] = options_.shadows ? 1 : 0;
+    scn_.flags[mjRND_REFLECTION] = options_.reflections ? 1 : 0;
+    scn_.flags[mjRND_SKYBOX] = options_.skybox ? 1 : 0;
+    mjr_defaultContext(&con_);
+    mjr_makeContext(m, &con_, options_.font_scale);
+    context_made_ = true;
+    mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+    if (con_.currentBuffer != mjFB_OFFSCREEN)
+      throw std::runtime_error("Renderer: the GL context has no off-screen framebuffer");
+  } catch (...) {
+    if (context_made_) mjr_freeContext(&con_);
+    if (scene_made_) mjv_freeScene(&scn_);
+    throw;
+  }
+  flipped_.resize(static_cast<size_t>(options_.width) * static_cast<size_t>(options_.height) * 3);
+}
+
+Renderer::~Renderer() {
+  // mjr_freeContext deletes GL objects: the context must be current (same thread, see header).
+  try {
+    gl_->make_current();
+  } catch (...) {
+  }
+  if (context_made_) mjr_freeContext(&con_);
+  if (scene_made_) mjv_freeScene(&scn_);
+}
+
+void Renderer::set_camera(const std::string& camera) {
+  mjv_defaultCamera(&cam_);
+  if (camera.rfind("free:", 0) == 0) {
+    for (const auto& p : free_camera_presets()) {
+      if (camera == p.name) {
+        cam_.type = mjCAMERA_FREE;
+        for (int i = 0; i < 3; ++i) cam_.lookat[i] = m_->stat.center[i];
+        cam_.distance = p.distance_scale * m_->stat.extent;
+        cam_.azimuth = p.azimuth;
+        cam_.elevation = p.elevation;
+        return;
+      }
+    }
+  } else {
+    const int id = mj_name2id(m_, mjOBJ_CAMERA, camera.c_str());
+    if (id >= 0) {
+      cam_.type = mjCAMERA_FIXED;
+      cam_.fixedcamid = id;
+      return;
+    }
+  }
+  throw std::invalid_argument(fmt::format("unknown camera '{}'; available: {}", camera,
+                                          fmt::join(camera_names(m_), ", ")));
+}
+
+namespace {
+
+std::pair<std::string, std::string> join_columns(
+    const std::vector<std::pair<std::string, std::string>>& lines) {
+  std::string left, right;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    if (i) {
+      left += '\n';
+      right += '\n';
+    }
+    left += lines[i].first;
+    right += lines[i].second;
+  }
+  return {left, right};
+}
+
+}  // namespace
+
+Image Renderer::render(const mjData* d, const std::string& camera, const Overlay* overlay) {
+  gl_->check_thread("Renderer::render");
+  if (!d) throw std::invalid_argument("Renderer::render: null mjData");
+  set_camera(camera);
+  gl_->make_current();
+  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+
+  // mjv_updateScene takes mjData* but only reads the state; it may use the scratch stack and
+  // raise the VGEOMFULL warning. Restore those so rendering leaves mjData exactly as it was.
+  auto* dd = const_cast<mjData*>(d);
+  const int pstack = dd->pstack;
+  const int maxuse_stack = dd->maxuse_stack;
+  std::array<mjWarningStat, mjNWARNING> warnings;
+  std::memcpy(warnings.data(), dd->warning, sizeof(dd->warning));
+  mjv_updateScene(m_, dd, &opt_, nullptr, &cam_, mjCAT_ALL, &scn_);
+  last_scene_full_ = scn_.ngeom >= scn_.maxgeom ||
+                     dd->warning[mjWARN_VGEOMFULL].number != warnings[mjWARN_VGEOMFULL].number;
+  dd->pstack = pstack;
+  dd->maxuse_stack = maxuse_stack;
+  std::memcpy(dd->warning, warnings.data(), sizeof(dd->warning));
+
+  const mjrRect viewport{0, 0, options_.width, options_.height};
+  mjr_render(viewport, &scn_, &con_);
+  if (overlay) {
+    const std::array<std::pair<int, const std::vector<std::pair<std::string, std::string>>*>, 4>
+        corners{{{mjGRID_TOPLEFT, &overlay->top_left},
+                 {mjGRID_TOPRIGHT, &overlay->top_right},
+                 {mjGRID_BOTTOMLEFT, &overlay->bottom_left},
+                 {mjGRID_BOTTOMRIGHT, &overlay->bottom_right}}};
+    for (const auto& [grid, lines] : corners) {
+      if (lines->empty()) continue;
+      const auto [left, right] = join_columns(*lines);
+      mjr_overlay(mjFONT_NORMAL, grid, viewport, left.c_str(), right.c_str(), &con_);
+    }
+  }
+  mjr_readPixels(flipped_.data(), nullptr, viewport, &con_);
+
+  Image img;
+  img.width = options_.width;
+  img.height = options_.height;
+  img.rgb.resize(flipped_.size());
+  const size_t row = static_cast<size_t>(options_.width) * 3;
+  for (int y = 0; y < options_.height; ++y)
+    std::memcpy(img.rgb.data() + static_cast<size_t>(y) * row,
+                flipped_.data() + static_cast<size_t>(options_.height - 1 - y) * row, row);
+  return img;
+}
+
+}  // namespace raekit::render
