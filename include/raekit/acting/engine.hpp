@@ -1,0 +1,138 @@
+#pragma once
+/// The Refinement Acting Engine (RAE; Ghallab, Nau, Traverso, "Automated Planning and Acting",
+/// ch. 3): an agenda of refinement stacks, one per external task or event, each progressed one
+/// step per loop iteration; Progress and Retry as in the book (see docs/rae.md).
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "raekit/acting/listener.hpp"
+#include "raekit/acting/method.hpp"
+#include "raekit/acting/platform.hpp"
+#include "raekit/acting/selector.hpp"
+#include "raekit/acting/state.hpp"
+#include "raekit/acting/step.hpp"
+#include "raekit/acting/value.hpp"
+
+namespace raekit::acting {
+
+/// Engine options.
+struct EngineOptions {
+  /// Deepest refinement stack allowed (a push beyond it fails the method that asked for it).
+  std::size_t max_depth = 64;
+  /// Retries allowed per stack before it fails as a whole (0 = no limit beyond `tried`).
+  std::size_t max_retries_per_stack = 0;
+
+  /// Throws std::invalid_argument when max_depth is 0.
+  void validate() const;
+};
+
+/// Counters over the engine's life.
+struct EngineStats {
+  std::uint64_t steps = 0;             ///< loop iterations (step() calls)
+  std::uint64_t decisions = 0;         ///< method choices (at push and in Retry)
+  std::uint64_t retries = 0;           ///< Retry calls (each failed method instance)
+  std::uint64_t commands_started = 0;
+  std::uint64_t commands_failed = 0;
+  std::uint64_t assignments = 0;
+  std::uint64_t stacks_succeeded = 0;
+  std::uint64_t stacks_failed = 0;     ///< including tasks failed at admission
+};
+
+/// One element of a refinement stack: (τ, m, i, tried) in the book.
+struct StackElement {
+  Task task;                         ///< τ
+  MethodInstance method;             ///< m, with its body's program counter (i)
+  std::vector<MethodInstance> tried; ///< instances of τ already tried and failed
+  std::optional<Command> command;    ///< the current step when it is a running command
+  CommandId command_id = 0;
+  std::optional<CommandStatus> last; ///< status of m's previous command
+  std::function<bool(const State&)> goal;  ///< set when τ is a goal (achieve g)
+};
+
+/// A refinement stack σ: the external task or event at the bottom, the current refinement on top.
+struct RefinementStack {
+  StackId id = 0;
+  Task task;                          ///< the external task or event
+  bool is_event = false;
+  std::vector<StackElement> elements; ///< bottom first
+  std::size_t retries = 0;
+};
+
+/// How a stack ended.
+struct Outcome {
+  StackId id = 0;
+  Task task;
+  bool is_event = false;
+  bool success = false;
+  std::string reason;           ///< "failed to accomplish τ: ..." or "failed to address τ: ..."
+  std::uint64_t finished_step = 0;
+};
+
+/// RAE. The engine does not own the library, platform, selector, state or listeners; they must
+/// outlive it. All calls are on one thread.
+class Engine {
+ public:
+  /// Throws std::invalid_argument when `options` is invalid.
+  Engine(const MethodLibrary& library, Platform& platform, MethodSelector& selector, State& state,
+         EngineOptions options = {});
+
+  /// Queues an external task; its stack is added at the next step(). Returns its future stack id.
+  StackId post_task(Task task);
+  /// Queues an event; handled like a task by the methods registered for its name.
+  StackId post_event(Task event);
+  /// Adds a listener (not owned).
+  void add_listener(Listener& listener) { listeners_.push_back(&listener); }
+
+  /// One iteration of RAE's loop: a stack for each queued task or event, then Progress on every
+  /// stack in the agenda (in creation order), removing finished ones. Returns !idle().
+  bool step();
+  /// step() until idle or `max_steps` iterations; returns the iterations run.
+  std::size_t run(std::size_t max_steps);
+  /// No queued input and an empty agenda.
+  [[nodiscard]] bool idle() const { return input_.empty() && agenda_.empty(); }
+
+  /// The agenda: the current refinement stacks.
+  [[nodiscard]] const std::vector<RefinementStack>& agenda() const { return agenda_; }
+  /// Finished stacks, in finishing order.
+  [[nodiscard]] const std::vector<Outcome>& outcomes() const { return outcomes_; }
+  /// The outcome of stack `id`, if finished.
+  [[nodiscard]] std::optional<Outcome> outcome(StackId id) const;
+  [[nodiscard]] const EngineStats& stats() const { return stats_; }
+  [[nodiscard]] const State& state() const { return state_; }
+
+ private:
+  struct Input {
+    StackId id;
+    Task task;
+    bool is_event;
+  };
+  /// How a Progress left its stack.
+  enum class Result { running, finished_success, finished_failure };
+
+  void admit(Input input);
+  Result progress(RefinementStack& stack);
+  Result retry(RefinementStack& stack, const std::string& reason);
+  Result pop(RefinementStack& stack);
+  std::size_t choose(RefinementStack& stack, const Task& task,
+                     const std::vector<MethodInstance>& candidates, std::size_t depth,
+                     std::size_t tried, bool in_retry);
+  void finish(RefinementStack& stack, bool success, std::string reason);
+
+  const MethodLibrary& library_;
+  Platform& platform_;
+  MethodSelector& selector_;
+  State& state_;
+  EngineOptions options_;
+  std::vector<Listener*> listeners_;
+  std::deque<Input> input_;
+  std::vector<RefinementStack> agenda_;
+  std::vector<Outcome> outcomes_;
+  EngineStats stats_;
+  StackId next_id_ = 1;
+};
+
+}  // namespace raekit::acting

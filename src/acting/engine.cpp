@@ -1,0 +1,258 @@
+// RAE, Progress and Retry as in Ghallab, Nau, Traverso, "Automated Planning and Acting" (2016),
+// Algorithms 3.1-3.3. The comments quote the pseudo-code; docs/rae.md maps it line by line.
+#include "raekit/acting/engine.hpp"
+
+#include <stdexcept>
+#include <type_traits>
+#include <utility>
+
+namespace raekit::acting {
+
+void EngineOptions::validate() const {
+  if (max_depth == 0) throw std::invalid_argument("EngineOptions: max_depth must be at least 1");
+}
+
+Engine::Engine(const MethodLibrary& library, Platform& platform, MethodSelector& selector,
+               State& state, EngineOptions options)
+    : library_(library),
+      platform_(platform),
+      selector_(selector),
+      state_(state),
+      options_(options) {
+  options_.validate();
+}
+
+StackId Engine::post_task(Task task) {
+  const StackId id = next_id_++;
+  input_.push_back({id, std::move(task), false});
+  return id;
+}
+
+StackId Engine::post_event(Task event) {
+  const StackId id = next_id_++;
+  input_.push_back({id, std::move(event), true});
+  return id;
+}
+
+// Rae(M): loop
+bool Engine::step() {
+  ++stats_.steps;
+  //   until the input stream of external tasks and events is empty do
+  //     read τ in the input stream ...
+  while (!input_.empty()) {
+    Input in = std::move(input_.front());
+    input_.pop_front();
+    admit(std::move(in));
+  }
+  //   for each stack σ ∈ Agenda do
+  //     Progress(σ)
+  //     if σ = ⟨⟩ then Agenda ← Agenda \ {σ}
+  for (std::size_t i = 0; i < agenda_.size();) {
+    if (progress(agenda_[i]) == Result::running) {
+      ++i;
+    } else {
+      agenda_.erase(agenda_.begin() + static_cast<std::ptrdiff_t>(i));
+    }
+  }
+  return !idle();
+}
+
+std::size_t Engine::run(std::size_t max_steps) {
+  std::size_t n = 0;
+  while (!idle() && n < max_steps) {
+    step();
+    ++n;
+  }
+  return n;
+}
+
+void Engine::admit(Input in) {
+  for (Listener* l : listeners_) l->on_stack_start(in.id, in.task, in.is_event);
+  RefinementStack stack;
+  stack.id = in.id;
+  stack.task = in.task;
+  stack.is_event = in.is_event;
+  //     Candidates ← Instances(M, τ, ξ)
+  std::vector<MethodInstance> candidates = library_.instances(in.task, state_);
+  //     if Candidates = ∅ then output("failed to address" τ)
+  if (candidates.empty()) {
+    finish(stack, false, "failed to address " + in.task.to_string() + ": no applicable method");
+    return;
+  }
+  //     else arbitrarily choose m ∈ Candidates; Agenda ← Agenda ∪ {⟨(τ, m, nil, ∅)⟩}
+  const std::size_t k = choose(stack, in.task, candidates, 0, 0, false);
+  StackElement e;
+  e.task = in.task;
+  e.method = std::move(candidates[k]);
+  stack.elements.push_back(std::move(e));
+  agenda_.push_back(std::move(stack));
+}
+
+// Progress(σ)
+Engine::Result Engine::progress(RefinementStack& stack) {
+  //   (τ, m, i, tried) ← top(σ)
+  StackElement& top = stack.elements.back();
+  //   if i ≠ nil and m[i] is a command then
+  if (top.command) {
+    //   case status(m[i])
+    CommandStatus status = platform_.status(top.command_id);
+    if (status.state == CommandState::running) return Result::running;  // running: return σ
+    const Command command = std::move(*top.command);
+    const CommandId id = top.command_id;
+    top.command.reset();
+    top.last = status;
+    for (Listener* l : listeners_) l->on_command_end(stack.id, command, id, status);
+    if (status.state == CommandState::failed) {  // failure: return Retry(σ)
+      ++stats_.commands_failed;
+      return retry(stack, "command " + command.to_string() + " failed" +
+                              (status.reason.empty() ? "" : ": " + status.reason));
+    }
+    // done: continue
+  }
+  //   if i is the last step of m then return pop(σ)
+  //   else i ← nextstep(m, i)   (the body yields Done after its last step)
+  const Context ctx{state_, top.task, top.method.params, top.last ? &*top.last : nullptr};
+  Step next = top.method.body(ctx);
+
+  if (std::holds_alternative<Done>(next)) return pop(stack);
+  if (auto* f = std::get_if<Fail>(&next)) return retry(stack, f->reason);
+  //   case type(m[i])
+  //     assignment: update ξ according to m[i]; return σ
+  if (auto* a = std::get_if<Assign>(&next)) {
+    if (a->apply) a->apply(state_);
+    ++stats_.assignments;
+    for (Listener* l : listeners_) l->on_assign(stack.id, a->label);
+    return Result::running;
+  }
+  //     command: trigger command m[i]; return σ
+  if (auto* c = std::get_if<Command>(&next)) {
+    top.command_id = platform_.start(*c);
+    top.command = *c;
+    ++stats_.commands_started;
+    for (Listener* l : listeners_) l->on_command_start(stack.id, *c, top.command_id);
+    return Result::running;
+  }
+  //     task or goal: Candidates ← Instances(M, m[i], ξ)
+  auto& sub = std::get<Subtask>(next);
+  if (sub.goal && sub.goal(state_)) {  // achieve(g) with g already true: nothing to do
+    for (Listener* l : listeners_) l->on_goal_skipped(stack.id, sub.task);
+    return Result::running;
+  }
+  if (stack.elements.size() >= options_.max_depth)
+    return retry(stack, "subtask " + sub.task.to_string() + " deeper than max_depth " +
+                            std::to_string(options_.max_depth));
+  std::vector<MethodInstance> candidates = library_.instances(sub.task, state_);
+  //       if Candidates = ∅ then return Retry(σ)
+  if (candidates.empty())
+    return retry(stack, "no applicable method for " + sub.task.to_string());
+  //       arbitrarily choose m' ∈ Candidates; return push((m[i], m', nil, ∅), σ)
+  const std::size_t k = choose(stack, sub.task, candidates, stack.elements.size(), 0, false);
+  StackElement e;  // `top` is invalid after the push
+  e.task = std::move(sub.task);
+  e.method = std::move(candidates[k]);
+  e.goal = std::move(sub.goal);
+  stack.elements.push_back(std::move(e));
+  return Result::running;
+}
+
+// The end of m: pop(σ). The parent resumes after its subtask on the next Progress.
+Engine::Result Engine::pop(RefinementStack& stack) {
+  StackElement& top = stack.elements.back();
+  // A goal's method ended without achieving it: that method failed.
+  if (top.goal && !top.goal(state_))
+    return retry(stack, "goal " + top.task.to_string() + " not achieved");
+  stack.elements.pop_back();
+  if (stack.elements.empty()) {
+    finish(stack, true, "");
+    return Result::finished_success;
+  }
+  return Result::running;
+}
+
+// Retry(σ)
+Engine::Result Engine::retry(RefinementStack& stack, const std::string& reason) {
+  //   (τ, m, i, tried) ← pop(σ)
+  StackElement failed = std::move(stack.elements.back());
+  stack.elements.pop_back();
+  ++stats_.retries;
+  ++stack.retries;
+  for (Listener* l : listeners_) l->on_retry(stack.id, failed.task, failed.method, reason);
+  if (options_.max_retries_per_stack > 0 && stack.retries > options_.max_retries_per_stack) {
+    finish(stack, false, "failed to accomplish " + stack.task.to_string() + ": more than " +
+                             std::to_string(options_.max_retries_per_stack) +
+                             " retries (last: " + reason + ")");
+    return Result::finished_failure;
+  }
+  //   tried ← tried ∪ {m}
+  failed.tried.push_back(failed.method);
+  //   Candidates ← Instances(M, τ, ξ) \ tried
+  std::vector<MethodInstance> candidates;
+  for (MethodInstance& c : library_.instances(failed.task, state_)) {
+    bool was_tried = false;
+    for (const MethodInstance& t : failed.tried) was_tried = was_tried || c.same_as(t);
+    if (!was_tried) candidates.push_back(std::move(c));
+  }
+  //   if Candidates ≠ ∅ then
+  //     arbitrarily choose m' ∈ Candidates; return push((τ, m', nil, tried), σ)
+  if (!candidates.empty()) {
+    const std::size_t k = choose(stack, failed.task, candidates, stack.elements.size(),
+                                 failed.tried.size(), true);
+    StackElement e;
+    e.task = std::move(failed.task);
+    e.method = std::move(candidates[k]);
+    e.tried = std::move(failed.tried);
+    e.goal = std::move(failed.goal);
+    stack.elements.push_back(std::move(e));
+    return Result::running;
+  }
+  //   else if σ ≠ ∅ then return Retry(σ)
+  const std::string why = failed.task.to_string() + " failed: " + reason;
+  if (!stack.elements.empty()) return retry(stack, "subtask " + why);
+  //   else output("failed to accomplish" τ); Agenda ← Agenda \ σ
+  finish(stack, false, "failed to accomplish " + why);
+  return Result::finished_failure;
+}
+
+std::size_t Engine::choose(RefinementStack& stack, const Task& task,
+                           const std::vector<MethodInstance>& candidates, std::size_t depth,
+                           std::size_t tried, bool in_retry) {
+  ChoiceContext context;
+  context.stack = stack.id;
+  context.decision = stats_.decisions;
+  context.depth = depth;
+  context.tried = tried;
+  context.retry = in_retry;
+  const std::size_t k = selector_.choose(task, candidates, state_, context);
+  if (k >= candidates.size())
+    throw std::logic_error("method selector chose " + std::to_string(k) + " among " +
+                           std::to_string(candidates.size()) + " candidates for " +
+                           task.to_string());
+  ++stats_.decisions;
+  for (Listener* l : listeners_) l->on_decision(stack.id, task, candidates, k, context);
+  return k;
+}
+
+void Engine::finish(RefinementStack& stack, bool success, std::string reason) {
+  if (success) {
+    ++stats_.stacks_succeeded;
+  } else {
+    ++stats_.stacks_failed;
+  }
+  for (Listener* l : listeners_) l->on_stack_done(stack.id, stack.task, success, reason);
+  Outcome o;
+  o.id = stack.id;
+  o.task = stack.task;
+  o.is_event = stack.is_event;
+  o.success = success;
+  o.reason = std::move(reason);
+  o.finished_step = stats_.steps;
+  outcomes_.push_back(std::move(o));
+}
+
+std::optional<Outcome> Engine::outcome(StackId id) const {
+  for (const Outcome& o : outcomes_)
+    if (o.id == id) return o;
+  return std::nullopt;
+}
+
+}  // namespace raekit::acting
