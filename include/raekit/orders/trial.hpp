@@ -105,7 +105,16 @@ struct ExperimentSettings {
   double belt_speed = 0.2;        ///< m/s
   double belt_jitter = 0.0;       ///< std dev (s) added to each belt arrival time
   std::string default_engine;     ///< "" = command line decides
+
+  /// Throws InputError(file, line, ...) naming the first bad field: probabilities outside [0,1],
+  /// negative noise or jitter, belt_speed <= 0 or absurd (> 10 m/s), a malformed engine name.
+  void validate(const std::string& file = "raekit", int line = 0) const;
 };
+
+/// The message for one bad ExperimentSettings field value, or "" when `value` is fine for `key`
+/// (one of faulty_fraction, grip_slip_prob, sensor_pos_noise, sensor_rot_noise, belt_speed,
+/// belt_jitter). Shared by validate() and the parser, which adds the field's own line.
+[[nodiscard]] std::string check_setting(const std::string& key, double value);
 
 /// A whole trial file.
 struct Trial {
@@ -116,7 +125,8 @@ struct Trial {
   std::vector<BinGrid> bins;           ///< in file order
   std::vector<BeltArrival> belt;       ///< one cycle, sorted by time
   int belt_cycles = 1;                 ///< options.belt_population_cycles (missing: 1 if belt non-empty)
-  std::vector<std::string> faulty;     ///< instance names as written ("gear_part_3"); see naming.hpp
+  std::vector<std::string> faulty;     ///< instance names as written ("gear_part_3"); see instances.hpp
+  std::vector<SourceLoc> faulty_locs;  ///< one per `faulty` entry
   std::vector<DropRegion> drops;
   std::optional<SensorBlackout> blackout;
   std::vector<SpawnModel> spawns;
@@ -125,6 +135,15 @@ struct Trial {
   bool spawn_extra_models = false;
   ExperimentSettings raekit;           ///< our `raekit:` key
   std::vector<std::string> warnings;   ///< "file:line: key 'shelves' is not modelled; ignored"
+  SourceLoc belt_loc;                  ///< the belt_models key (0: none)
 };
+
+/// Seconds between the starts of two belt population cycles: the last arrival time of one cycle,
+/// but at least kMinBeltPeriod (so a cycle whose parts all arrive at 0 does not stack them).
+inline constexpr double kMinBeltPeriod = 1.0;
+[[nodiscard]] double belt_cycle_period(const Trial& t);
+
+/// The order `id`, or nullptr.
+[[nodiscard]] const Order* find_order(const Trial& t, const std::string& id);
 
 }  // namespace raekit::orders

@@ -1,0 +1,668 @@
+// ARIAC trial YAML -> Trial. yaml-cpp builds the tree; this file checks every key and value and
+// reports `file:line:` with 1-based lines (yaml-cpp's Mark::line is 0-based).
+#include "raekit/orders/parse.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "raekit/common/error.hpp"
+#include "raekit/orders/expr.hpp"
+#include "raekit/orders/instances.hpp"
+
+namespace raekit::orders {
+namespace {
+
+// Limits beyond which a value is certainly a mistake (an "absurd" count or size).
+constexpr long kMaxShipments = 20;
+constexpr long kMaxGridSide = 10;  // a 0.6 m bin holds at most a few parts per side
+constexpr long kMaxBeltCycles = 100;
+constexpr std::size_t kMaxProducts = 50;
+constexpr std::size_t kMaxBeltArrivals = 200;
+constexpr long kMaxCount = 1000;
+constexpr double kMaxCoordinate = 100.0;  // metres / radians
+constexpr double kMaxSeconds = 1e6;
+constexpr std::size_t kMaxFileBytes = 16u << 20;
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+int line_of(const YAML::Node& n, int fallback) {
+  if (!n.IsDefined()) return fallback;
+  const int l = n.Mark().line;
+  return l >= 0 ? l + 1 : fallback;
+}
+
+struct Entry {
+  std::string key;
+  int line = 0;  // of the key
+  YAML::Node value;
+  /// Line of the value itself (falls back to the key's line, e.g. for an empty value).
+  [[nodiscard]] int vline() const { return line_of(value, line); }
+};
+
+class Ctx;
+
+/// A YAML mapping as a list of entries in file order (duplicates rejected), with the line of
+/// the key that named it (for "missing key" messages).
+class Map {
+ public:
+  Map(const Ctx& ctx, const YAML::Node& node, int line, std::string what);
+  [[nodiscard]] const Entry* find(const std::string& key) const {
+    for (const auto& e : entries_)
+      if (e.key == key) return &e;
+    return nullptr;
+  }
+  [[nodiscard]] const Entry& need(const std::string& key) const;
+  [[nodiscard]] const std::vector<Entry>& entries() const { return entries_; }
+  [[nodiscard]] int line() const { return line_; }
+  [[nodiscard]] const std::string& what() const { return what_; }
+  /// Unknown keys are errors; keys in `unmodelled` become warnings.
+  void check_keys(const std::vector<std::string>& known,
+                  const std::vector<std::string>& unmodelled = {},
+                  const std::vector<std::string>& ignored = {}) const;
+
+ private:
+  const Ctx& ctx_;
+  std::vector<Entry> entries_;
+  int line_;
+  std::string what_;
+};
+
+class Ctx {
+ public:
+  Ctx(std::string file, Trial& t) : file_(std::move(file)), t_(t) {}
+  [[noreturn]] void fail(int line, const std::string& msg) const {
+    throw InputError(file_, line, msg);
+  }
+  void warn(int line, const std::string& msg) const {
+    t_.warnings.push_back(line > 0 ? fmt::format("{}:{}: {}", file_, line, msg)
+                                   : fmt::format("{}: {}", file_, msg));
+  }
+  [[nodiscard]] const std::string& file() const { return file_; }
+
+  // ---- scalar values ----
+  [[nodiscard]] std::string scalar(const Entry& e, const std::string& what) const {
+    if (!e.value.IsScalar())
+      fail(e.vline(), fmt::format("{} must be a single value, not {}", what, kind(e.value)));
+    return e.value.Scalar();
+  }
+  [[nodiscard]] double number(const Entry& e, const std::string& what) const {
+    const std::string s = scalar(e, what);
+    double v = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v))
+      fail(e.vline(), fmt::format("{} must be a number, got '{}'", what, s));
+    return v;
+  }
+  [[nodiscard]] long integer(const Entry& e, const std::string& what, long lo, long hi) const {
+    const std::string s = scalar(e, what);
+    long v = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || ec != std::errc() || end != s.data() + s.size())
+      fail(e.vline(), fmt::format("{} must be an integer, got '{}'", what, s));
+    if (v < lo) fail(e.vline(), fmt::format("{} = {} must be >= {}", what, v, lo));
+    if (v > hi) fail(e.vline(), fmt::format("{} = {} is absurd (at most {})", what, v, hi));
+    return v;
+  }
+  [[nodiscard]] bool boolean(const Entry& e, const std::string& what) const {
+    const std::string s = scalar(e, what);
+    if (s == "true" || s == "True" || s == "yes") return true;
+    if (s == "false" || s == "False" || s == "no") return false;
+    fail(e.vline(), fmt::format("{} must be true or false, got '{}'", what, s));
+  }
+  /// A pose coordinate: a number or an arithmetic expression over pi.
+  [[nodiscard]] double coordinate(const YAML::Node& n, int line, const std::string& what) const {
+    const int l = line_of(n, line);
+    if (!n.IsScalar()) fail(l, fmt::format("{} must be a number, not {}", what, kind(n)));
+    const std::string& s = n.Scalar();
+    double v = 0;
+    try {
+      v = eval_expression(s);
+    } catch (const ExpressionError& ex) {
+      fail(l, fmt::format("{}: bad number or expression '{}': {} (column {})", what, s, ex.what(),
+                          ex.column()));
+    }
+    if (std::abs(v) > kMaxCoordinate)
+      fail(l, fmt::format("{} = {} is absurd (|value| at most {})", what, v, kMaxCoordinate));
+    return v;
+  }
+  [[nodiscard]] Eigen::Vector3d vec3(const Entry& e, const std::string& what) const {
+    if (!e.value.IsSequence())
+      fail(e.vline(), fmt::format("{} must be a list of 3 numbers [x, y, z], not {}", what,
+                                  kind(e.value)));
+    if (e.value.size() != 3)
+      fail(e.vline(), fmt::format("{} must be a list of 3 numbers, got {}", what, e.value.size()));
+    Eigen::Vector3d v;
+    for (int i = 0; i < 3; ++i)
+      v[i] = coordinate(e.value[static_cast<std::size_t>(i)], e.vline(),
+                        fmt::format("{}[{}]", what, i));
+    return v;
+  }
+  /// {xyz, rpy}; each defaults to zeros as in ARIAC's gear.py.
+  [[nodiscard]] Pose pose(const Entry& e, const std::string& what) const {
+    const Map m(*this, e.value, e.line, what);
+    m.check_keys({"xyz", "rpy"});
+    Pose p;
+    if (auto* x = m.find("xyz")) p.xyz = vec3(*x, what + ".xyz");
+    if (auto* r = m.find("rpy")) p.rpy = vec3(*r, what + ".rpy");
+    return p;
+  }
+  /// A part type, resolved through options.model_type_aliases.
+  [[nodiscard]] std::string part_type(const Entry& e, const std::string& what) const {
+    return resolve_type(scalar(e, what), e.vline(), what);
+  }
+  [[nodiscard]] std::string resolve_type(const std::string& name, int line,
+                                         const std::string& what) const {
+    std::string type = name;
+    if (auto it = t_.aliases.find(name); it != t_.aliases.end()) type = it->second;
+    if (!is_part_type(type))
+      fail(line, fmt::format("{}: unknown part type '{}' (known: {}{})", what, name,
+                             join(part_types()), t_.aliases.empty() ? "" : ", or an alias"));
+    return type;
+  }
+
+  static std::string kind(const YAML::Node& n) {
+    if (n.IsMap()) return "a mapping";
+    if (n.IsSequence()) return "a list";
+    if (n.IsNull()) return "nothing";
+    return "'" + n.Scalar() + "'";
+  }
+
+ private:
+  std::string file_;
+  Trial& t_;
+};
+
+Map::Map(const Ctx& ctx, const YAML::Node& node, int line, std::string what)
+    : ctx_(ctx), line_(line), what_(std::move(what)) {
+  if (!node.IsMap())
+    ctx.fail(line_of(node, line), fmt::format("{} must be a mapping, not {}", what_, Ctx::kind(node)));
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    Entry e;
+    e.line = line_of(it->first, line);
+    if (!it->first.IsScalar()) ctx.fail(e.line, fmt::format("{}: keys must be plain names", what_));
+    e.key = it->first.Scalar();
+    e.value = it->second;
+    if (const Entry* prev = find(e.key))
+      ctx.fail(e.line, fmt::format("duplicate key '{}' in {} (first at line {})", e.key, what_,
+                                   prev->line));
+    entries_.push_back(std::move(e));
+  }
+}
+
+const Entry& Map::need(const std::string& key) const {
+  if (const Entry* e = find(key)) return *e;
+  ctx_.fail(line_, fmt::format("{}: missing key '{}'", what_, key));
+}
+
+void Map::check_keys(const std::vector<std::string>& known,
+                     const std::vector<std::string>& unmodelled,
+                     const std::vector<std::string>& ignored) const {
+  auto has = [](const std::vector<std::string>& v, const std::string& k) {
+    return std::find(v.begin(), v.end(), k) != v.end();
+  };
+  for (const auto& e : entries_) {
+    if (has(known, e.key) || has(ignored, e.key)) continue;
+    if (has(unmodelled, e.key)) {
+      ctx_.warn(e.line, fmt::format("key '{}' in {} is not modelled by raekit (2019 kitting cell); "
+                                    "ignored",
+                                    e.key, what_));
+      continue;
+    }
+    ctx_.fail(e.line, fmt::format("unknown key '{}' in {} (expected one of: {})", e.key, what_,
+                                  join(known)));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+
+class TrialParser {
+ public:
+  TrialParser(const std::string& file, Trial& t) : c_(file, t), t_(t) {}
+
+  void parse(const YAML::Node& root) {
+    if (root.IsNull() || !root.IsDefined()) c_.fail(1, "empty order file (no orders)");
+    const Map top(c_, root, 1, "the top level");
+    top.check_keys({"time_limit", "options", "orders", "models_over_bins", "belt_models",
+                    "belt_parts", "faulty_products", "faulty_parts", "drops", "sensor_blackout",
+                    "random_seed", "models_to_spawn", "raekit"},
+                   {"shelf_layout", "aisle_layout", "models_over_shelves", "models_over_stations",
+                    "models_over_briefcases", "agv_infos", "stations", "shelves", "aisles",
+                    "gantry", "challenges", "kitting_trays", "robots_to_disable"});
+    // Aliases first: every part type in the file is resolved through them.
+    if (auto* o = top.find("options")) options(*o);
+    one_of(top, "belt_models", "belt_parts");
+    one_of(top, "faulty_products", "faulty_parts");
+    for (const auto& e : top.entries()) {
+      if (e.key == "time_limit") time_limit(e);
+      else if (e.key == "orders") orders(e);
+      else if (e.key == "models_over_bins") bins(e);
+      else if (e.key == "belt_models" || e.key == "belt_parts") belt(e);
+      else if (e.key == "faulty_products" || e.key == "faulty_parts") faulty(e);
+      else if (e.key == "drops") drops(e);
+      else if (e.key == "sensor_blackout") blackout(e);
+      else if (e.key == "random_seed")
+        t_.random_seed = c_.integer(e, "random_seed", std::numeric_limits<long>::min(),
+                                    std::numeric_limits<long>::max());
+      else if (e.key == "models_to_spawn") spawns(e);
+      else if (e.key == "raekit") settings(e);
+    }
+    if (!top.find("orders")) c_.fail(1, "no 'orders' key: an order file needs at least one order");
+    if (!t_.belt.empty() && !cycles_given_) t_.belt_cycles = 1;
+    if (!t_.belt.empty() && t_.belt_cycles == 0)
+      c_.warn(cycles_line_, "belt_population_cycles is 0: the belt parts never arrive");
+    // Resolve faulty names now so that a faulty type missing from the trial is a parse error.
+    FaultyResolution fr = resolve_faulty(t_);
+    t_.warnings.insert(t_.warnings.end(), fr.warnings.begin(), fr.warnings.end());
+  }
+
+ private:
+  void one_of(const Map& m, const char* a, const char* b) {
+    if (m.find(a) && m.find(b))
+      c_.fail(m.find(b)->line, fmt::format("both '{}' and '{}' given (same thing, different "
+                                           "ARIAC years): keep one",
+                                           a, b));
+  }
+
+  void time_limit(const Entry& e) {
+    const double v = c_.number(e, "time_limit");
+    if (v == -1.0) {
+      t_.time_limit = -1.0;
+      return;
+    }
+    if (v <= 0) c_.fail(e.vline(), fmt::format("time_limit = {} must be > 0 (or -1: none)", v));
+    if (v > kMaxSeconds)
+      c_.fail(e.vline(), fmt::format("time_limit = {} s is absurd (at most {})", v, kMaxSeconds));
+    t_.time_limit = v;
+  }
+
+  void options(const Entry& e) {
+    const Map m(c_, e.value, e.line, "options");
+    m.check_keys({"insert_models_over_bins", "spawn_extra_models", "belt_population_cycles",
+                  "model_type_aliases"},
+                 {"insert_models_over_shelves", "insert_models_over_stations", "fill_demo_shipment",
+                  "fill_demo_tray", "fill_demo_kit"},
+                 // Simulator display/logging switches: they do not change the task.
+                 {"gazebo_state_logging", "visualize_sensor_views", "visualize_drop_regions",
+                  "disable_shadows", "unthrottled_physics_update"});
+    for (const auto& o : m.entries()) {
+      if (o.key == "insert_models_over_bins") {
+        t_.insert_models_over_bins = c_.boolean(o, "options.insert_models_over_bins");
+      } else if (o.key == "spawn_extra_models") {
+        t_.spawn_extra_models = c_.boolean(o, "options.spawn_extra_models");
+      } else if (o.key == "belt_population_cycles") {
+        t_.belt_cycles = static_cast<int>(
+            c_.integer(o, "options.belt_population_cycles", 0, kMaxBeltCycles));
+        cycles_given_ = true;
+        cycles_line_ = o.line;
+      } else if (o.key == "model_type_aliases") {
+        const Map a(c_, o.value, o.line, "options.model_type_aliases");
+        for (const auto& al : a.entries()) {
+          const std::string target = c_.scalar(al, "alias " + al.key);
+          if (!is_part_type(target))
+            c_.fail(al.vline(), fmt::format("alias '{}' names unknown part type '{}' (known: {})",
+                                            al.key, target, join(part_types())));
+          if (is_part_type(al.key) && al.key != target)
+            c_.fail(al.line, fmt::format("alias '{}' would rename a real part type", al.key));
+          t_.aliases[al.key] = target;
+        }
+      }
+    }
+  }
+
+  void orders(const Entry& e) {
+    const Map m(c_, e.value, e.line, "orders");
+    if (m.entries().empty()) c_.fail(e.line, "orders is empty: at least one order is needed");
+    static const std::regex id_re("[A-Za-z0-9_]+");
+    static const std::regex update_re("(.+)_update_[0-9]+");
+    std::vector<std::pair<std::size_t, int>> updates;  // order index, line
+    for (const auto& oe : m.entries()) {
+      if (!std::regex_match(oe.key, id_re))
+        c_.fail(oe.line, fmt::format("order id '{}' must be letters, digits and '_'", oe.key));
+      Order o = order(oe);
+      std::smatch sm;
+      if (std::regex_match(oe.key, sm, update_re)) {
+        o.replaces = sm[1];
+        updates.emplace_back(t_.orders.size(), oe.line);
+      }
+      t_.orders.push_back(std::move(o));
+    }
+    for (const auto& [i, line] : updates)
+      if (!find_order(t_, t_.orders[i].replaces))
+        c_.fail(line, fmt::format("order '{}' updates order '{}', which is not in the file",
+                                  t_.orders[i].id, t_.orders[i].replaces));
+  }
+
+  Order order(const Entry& oe) {
+    const std::string w = "orders." + oe.key;
+    const Map m(c_, oe.value, oe.line, w);
+    m.check_keys({"announcement_condition", "announcement_condition_value", "shipment_count",
+                  "kit_count", "destinations", "products", "parts"},
+                 {"kitting_shipments", "assembly_shipments", "kitting_robot_health",
+                  "assembly_robot_health", "priority"});
+    one_of(m, "shipment_count", "kit_count");
+    one_of(m, "products", "parts");
+    Order o;
+    o.id = oe.key;
+    o.loc.line = oe.line;
+    const Entry& ce = m.need("announcement_condition");
+    const std::string cond = c_.scalar(ce, w + ".announcement_condition");
+    if (cond == "time") o.condition = AnnouncementCondition::Time;
+    else if (cond == "wanted_products" || cond == "wanted_parts")
+      o.condition = AnnouncementCondition::WantedProducts;
+    else if (cond == "unwanted_products" || cond == "unwanted_parts")
+      o.condition = AnnouncementCondition::UnwantedProducts;
+    else
+      c_.fail(ce.vline(), fmt::format("{}.announcement_condition: unknown condition '{}' (expected "
+                                      "time, wanted_products or unwanted_products)",
+                                      w, cond));
+    const Entry& ve = m.need("announcement_condition_value");
+    if (o.condition == AnnouncementCondition::Time) {
+      o.condition_value = c_.number(ve, w + ".announcement_condition_value");
+      if (o.condition_value < 0 || o.condition_value > kMaxSeconds)
+        c_.fail(ve.vline(), fmt::format("{}.announcement_condition_value = {} s must be in [0, {}]",
+                                        w, o.condition_value, kMaxSeconds));
+    } else {
+      o.condition_value = static_cast<double>(
+          c_.integer(ve, w + ".announcement_condition_value", 0, kMaxCount));
+    }
+    const Entry* se = m.find("shipment_count");
+    if (!se) se = m.find("kit_count");
+    if (se) o.shipment_count = static_cast<int>(c_.integer(*se, w + "." + se->key, 1, kMaxShipments));
+    if (const Entry* de = m.find("destinations")) {
+      if (!de->value.IsSequence())
+        c_.fail(de->vline(), fmt::format("{}.destinations must be a list like [agv1, any]", w));
+      for (std::size_t i = 0; i < de->value.size(); ++i) {
+        const YAML::Node d = de->value[i];
+        const int l = line_of(d, de->line);
+        const std::string s = d.IsScalar() ? d.Scalar() : "";
+        if (s != "agv1" && s != "agv2" && s != "any")
+          c_.fail(l, fmt::format("{}.destinations[{}]: unknown destination {} (expected agv1, "
+                                 "agv2 or any)",
+                                 w, i, Ctx::kind(d)));
+        o.destinations.push_back(s);
+      }
+      if (static_cast<int>(o.destinations.size()) != o.shipment_count)
+        c_.fail(de->line, fmt::format("{}.destinations has {} entr{} but shipment_count is {}", w,
+                                      o.destinations.size(), o.destinations.size() == 1 ? "y" : "ies", o.shipment_count));
+    } else {
+      o.destinations.assign(static_cast<std::size_t>(o.shipment_count), "any");
+    }
+    const Entry* pe = m.find("products");
+    if (!pe) pe = m.find("parts");
+    if (!pe) c_.fail(oe.line, fmt::format("{}: missing key 'products'", w));
+    const Map pm(c_, pe->value, pe->line, w + "." + pe->key);
+    if (pm.entries().empty()) c_.fail(pe->line, fmt::format("{}.{} is empty", w, pe->key));
+    if (pm.entries().size() > kMaxProducts)
+      c_.fail(pe->line, fmt::format("{}.{}: {} products is absurd (at most {})", w, pe->key,
+                                    pm.entries().size(), kMaxProducts));
+    for (const auto& p : pm.entries()) {
+      const std::string pw = w + "." + pe->key + "." + p.key;
+      const Map pmap(c_, p.value, p.line, pw);
+      pmap.check_keys({"type", "pose"});
+      Product prod;
+      prod.name = p.key;
+      prod.loc.line = p.line;
+      prod.type = c_.part_type(pmap.need("type"), pw + ".type");
+      prod.pose = c_.pose(pmap.need("pose"), pw + ".pose");
+      o.products.push_back(std::move(prod));
+    }
+    return o;
+  }
+
+  void bins(const Entry& e) {
+    const Map m(c_, e.value, e.line, "models_over_bins");
+    static const std::regex bin_re("bin([0-9]+)");
+    for (const auto& be : m.entries()) {
+      std::smatch sm;
+      if (!std::regex_match(be.key, sm, bin_re))
+        c_.fail(be.line, fmt::format("models_over_bins: '{}' is not a bin name (bin1..bin6)",
+                                     be.key));
+      const int n = std::stoi(sm[1].str().substr(0, 3));
+      if (n >= 7 && n <= 16) {  // ARIAC 2020 had 16 bins
+        c_.warn(be.line, fmt::format("models_over_bins.{} is not modelled by raekit (the 2019 "
+                                     "cell has bin1..bin6); ignored",
+                                     be.key));
+        continue;
+      }
+      if (n < 1 || n > 16)
+        c_.fail(be.line, fmt::format("models_over_bins: no bin '{}' (bin1..bin6)", be.key));
+      const std::string bw = "models_over_bins." + be.key;
+      const Map bm(c_, be.value, be.line, bw);
+      bm.check_keys({"models"});
+      const Entry& me = bm.need("models");
+      const Map mm(c_, me.value, me.line, bw + ".models");
+      for (const auto& ge : mm.entries()) {
+        const std::string gw = bw + ".models." + ge.key;
+        BinGrid g;
+        g.bin = n;
+        g.loc.line = ge.line;
+        g.type = c_.resolve_type(ge.key, ge.line, gw);
+        const Map gm(c_, ge.value, ge.line, gw);
+        gm.check_keys({"xyz_start", "xyz_end", "rpy", "num_models_x", "num_models_y"});
+        g.xyz_start = c_.vec3(gm.need("xyz_start"), gw + ".xyz_start");
+        g.xyz_end = c_.vec3(gm.need("xyz_end"), gw + ".xyz_end");
+        if (auto* r = gm.find("rpy")) g.rpy = c_.vec3(*r, gw + ".rpy");
+        g.num_x = static_cast<int>(c_.integer(gm.need("num_models_x"), gw + ".num_models_x", 0,
+                                              kMaxGridSide));
+        g.num_y = static_cast<int>(c_.integer(gm.need("num_models_y"), gw + ".num_models_y", 0,
+                                              kMaxGridSide));
+        t_.bins.push_back(std::move(g));
+      }
+    }
+  }
+
+  void belt(const Entry& e) {
+    const Map m(c_, e.value, e.line, e.key);
+    t_.belt_loc.line = e.line;
+    for (const auto& te : m.entries()) {
+      const std::string type = c_.resolve_type(te.key, te.line, e.key + "." + te.key);
+      const Map times(c_, te.value, te.line, e.key + "." + te.key);
+      for (const auto& at : times.entries()) {
+        const std::string aw = fmt::format("{}.{}.{}", e.key, te.key, at.key);
+        double time = 0;
+        const auto [end, ec] = std::from_chars(at.key.data(), at.key.data() + at.key.size(), time);
+        if (at.key.empty() || ec != std::errc() || end != at.key.data() + at.key.size() ||
+            !std::isfinite(time))
+          c_.fail(at.line, fmt::format("{}.{}: '{}' is not a spawn time in seconds", e.key,
+                                       te.key, at.key));
+        if (time < 0 || time > kMaxSeconds)
+          c_.fail(at.line, fmt::format("{}: spawn time must be in [0, {}]", aw, kMaxSeconds));
+        const Map am(c_, at.value, at.line, aw);
+        am.check_keys({"pose"});
+        BeltArrival a;
+        a.time = time;
+        a.type = type;
+        a.loc.line = at.line;
+        a.pose = c_.pose(am.need("pose"), aw + ".pose");
+        t_.belt.push_back(std::move(a));
+        if (t_.belt.size() > kMaxBeltArrivals)
+          c_.fail(at.line, fmt::format("{}: more than {} belt parts per cycle is absurd", e.key,
+                                       kMaxBeltArrivals));
+      }
+    }
+    std::stable_sort(t_.belt.begin(), t_.belt.end(),
+                     [](const BeltArrival& a, const BeltArrival& b) { return a.time < b.time; });
+  }
+
+  void faulty(const Entry& e) {
+    if (!e.value.IsSequence())
+      c_.fail(e.vline(), fmt::format("{} must be a list of part names like gear_part_3", e.key));
+    static const std::regex name_re("(.+)_([0-9]{1,9})");
+    for (std::size_t i = 0; i < e.value.size(); ++i) {
+      const YAML::Node n = e.value[i];
+      const int l = line_of(n, e.line);
+      std::smatch sm;
+      const std::string s = n.IsScalar() ? n.Scalar() : "";
+      if (!std::regex_match(s, sm, name_re))
+        c_.fail(l, fmt::format("{}[{}]: {} is not a part name like gear_part_3", e.key, i,
+                               Ctx::kind(n)));
+      (void)c_.resolve_type(sm[1], l, fmt::format("{}[{}]", e.key, i));
+      t_.faulty.push_back(s);
+      t_.faulty_locs.push_back(SourceLoc{l});
+    }
+  }
+
+  void drops(const Entry& e) {
+    const Map m(c_, e.value, e.line, "drops");
+    m.check_keys({"drop_regions"});
+    const Entry& re = m.need("drop_regions");
+    const Map rm(c_, re.value, re.line, "drops.drop_regions");
+    for (const auto& de : rm.entries()) {
+      const std::string w = "drops.drop_regions." + de.key;
+      const Map dm(c_, de.value, de.line, w);
+      // 2017 wrote part_type_to_drop.
+      dm.check_keys({"frame", "min", "max", "destination", "product_type_to_drop",
+                     "part_type_to_drop"});
+      one_of(dm, "product_type_to_drop", "part_type_to_drop");
+      DropRegion d;
+      d.name = de.key;
+      d.loc.line = de.line;
+      d.frame = "world";
+      if (auto* f = dm.find("frame")) {
+        d.frame = c_.scalar(*f, w + ".frame");
+        if (d.frame.empty()) c_.fail(f->vline(), w + ".frame is empty");
+      }
+      auto box = [&](const char* key) {
+        const Entry& be = dm.need(key);
+        const Map bm(c_, be.value, be.line, w + "." + key);
+        bm.check_keys({"xyz"});
+        return c_.vec3(bm.need("xyz"), w + "." + key + ".xyz");
+      };
+      d.min = box("min");
+      d.max = box("max");
+      for (int i = 0; i < 3; ++i)
+        if (d.min[i] >= d.max[i])
+          c_.fail(dm.need("max").line, fmt::format("{}: max.xyz[{}] = {} must exceed min.xyz[{}] "
+                                                   "= {}",
+                                                   w, i, d.max[i], i, d.min[i]));
+      d.destination = c_.pose(dm.need("destination"), w + ".destination");
+      const Entry* te = dm.find("product_type_to_drop");
+      if (!te) te = dm.find("part_type_to_drop");
+      if (!te) c_.fail(de.line, fmt::format("{}: missing key 'product_type_to_drop'", w));
+      d.type = c_.part_type(*te, w + "." + te->key);
+      t_.drops.push_back(std::move(d));
+    }
+  }
+
+  void blackout(const Entry& e) {
+    const Map m(c_, e.value, e.line, "sensor_blackout");
+    m.check_keys({"product_count", "duration"});
+    SensorBlackout b;
+    b.loc.line = e.line;
+    b.product_count = static_cast<int>(
+        c_.integer(m.need("product_count"), "sensor_blackout.product_count", 0, kMaxCount));
+    const Entry& de = m.need("duration");
+    b.duration = c_.number(de, "sensor_blackout.duration");
+    if (b.duration <= 0 || b.duration > kMaxSeconds)
+      c_.fail(de.vline(), fmt::format("sensor_blackout.duration = {} s must be in (0, {}]",
+                                      b.duration, kMaxSeconds));
+    t_.blackout = b;
+  }
+
+  void spawns(const Entry& e) {
+    const Map m(c_, e.value, e.line, "models_to_spawn");
+    for (const auto& fe : m.entries()) {
+      const std::string fw = "models_to_spawn." + fe.key;
+      const Map fm(c_, fe.value, fe.line, fw);
+      fm.check_keys({"models"});
+      const Entry& me = fm.need("models");
+      const Map mm(c_, me.value, me.line, fw + ".models");
+      for (const auto& se : mm.entries()) {
+        const std::string sw = fw + ".models." + se.key;
+        const Map sm(c_, se.value, se.line, sw);
+        sm.check_keys({"type", "pose"});
+        SpawnModel s;
+        s.frame = fe.key;
+        s.name = se.key;
+        s.loc.line = se.line;
+        s.type = c_.part_type(sm.need("type"), sw + ".type");
+        s.pose = c_.pose(sm.need("pose"), sw + ".pose");
+        t_.spawns.push_back(std::move(s));
+      }
+    }
+  }
+
+  void settings(const Entry& e) {
+    const Map m(c_, e.value, e.line, "raekit");
+    m.check_keys({"faulty_fraction", "grip_slip_prob", "sensor_pos_noise", "sensor_rot_noise",
+                  "belt_speed", "belt_jitter", "default_engine"});
+    ExperimentSettings& s = t_.raekit;
+    for (const auto& se : m.entries()) {
+      if (se.key == "default_engine") {
+        s.default_engine = c_.scalar(se, "raekit.default_engine");
+        ExperimentSettings probe;
+        probe.default_engine = s.default_engine;
+        probe.validate(c_.file(), se.vline());
+        continue;
+      }
+      const double v = c_.number(se, "raekit." + se.key);
+      if (auto msg = check_setting(se.key, v); !msg.empty()) c_.fail(se.vline(), msg);
+      if (se.key == "faulty_fraction") s.faulty_fraction = v;
+      else if (se.key == "grip_slip_prob") s.grip_slip_prob = v;
+      else if (se.key == "sensor_pos_noise") s.sensor_pos_noise = v;
+      else if (se.key == "sensor_rot_noise") s.sensor_rot_noise = v;
+      else if (se.key == "belt_speed") s.belt_speed = v;
+      else if (se.key == "belt_jitter") s.belt_jitter = v;
+    }
+    s.validate(c_.file(), e.line);
+  }
+
+  Ctx c_;
+  Trial& t_;
+  bool cycles_given_ = false;
+  int cycles_line_ = 0;
+};
+
+}  // namespace
+
+Trial parse_trial(const std::string& yaml_text, const std::string& file_name) {
+  Trial t;
+  t.file = file_name;
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {  // ParserException and friends carry the mark
+    throw InputError(file_name, e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                     "YAML syntax error: " + e.msg);
+  }
+  try {
+    TrialParser(file_name, t).parse(root);
+  } catch (const YAML::Exception& e) {  // should not happen: every access is checked first
+    throw InputError(file_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.msg);
+  }
+  return t;
+}
+
+Trial load_trial(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, 0, "cannot open: is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, fmt::format("cannot open: {}", std::strerror(errno)));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw InputError(path, 0, "cannot read");
+  const std::string text = ss.str();
+  if (text.size() > kMaxFileBytes)
+    throw InputError(path, 0, fmt::format("file larger than {} bytes: not an order file",
+                                          kMaxFileBytes));
+  return parse_trial(text, path);
+}
+
+}  // namespace raekit::orders
