@@ -67,7 +67,8 @@ class MemoryPlatform : public Platform {
       s.reason = *run.failure;
     } else {
       s.state = CommandState::done;
-      if (auto e = effects_.find(run.command.name); e != effects_.end()) e->second(state_, run.command);
+      auto e = effects_.find(run.command.name);
+      if (e != effects_.end()) e->second(state_, run.command);
     }
     run.final = s;
     return s;

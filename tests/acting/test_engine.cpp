@@ -414,12 +414,14 @@ TEST_F(Rae, GoalNotAchievedByAMethodRetriesTheGoal) {
                   cmd("after")}));
   method("m_wrong", "hold", program({cmd("grab_wrong")}));
   method("m_right", "hold", program({cmd("grab", {arg(0)})}));
-  platform.on_done("grab",
-                   [](State& s, const Command& c) { state_as<World>(s).holding = c.args[0].as_string(); });
+  platform.on_done("grab", [](State& s, const Command& c) {
+    state_as<World>(s).holding = c.args[0].as_string();
+  });
   make();
   engine_->post_task({"t", {"gear"}});
   run_steps();
-  EXPECT_EQ(trace.grep("retry"), (Lines{"1 retry hold(gear) m_wrong(): goal hold(gear) not achieved"}));
+  EXPECT_EQ(trace.grep("retry"),
+            (Lines{"1 retry hold(gear) m_wrong(): goal hold(gear) not achieved"}));
   EXPECT_EQ(platform.started(), (Lines{"grab_wrong()", "grab(gear)", "after()"}));
   EXPECT_EQ(world.holding, "gear");
   EXPECT_TRUE(engine_->outcomes().at(0).success);

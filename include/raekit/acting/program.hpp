@@ -82,7 +82,9 @@ class Stmt {
 template <class S>
 [[nodiscard]] Stmt assign(std::string label, std::function<void(S&, const Context&)> fn) {
   return assign(std::move(label),
-                AssignFn([f = std::move(fn)](State& s, const Context& c) { f(state_as<S>(s), c); }));
+                AssignFn([f = std::move(fn)](State& s, const Context& c) {
+                  f(state_as<S>(s), c);
+                }));
 }
 /// if cond then ... else ...
 [[nodiscard]] Stmt if_(Cond cond, std::vector<Stmt> then_body, std::vector<Stmt> else_body = {});

@@ -1,5 +1,6 @@
 #pragma once
-/// The engine's view of the world, ξ in the book: an abstract, copyable state the domain implements.
+/// The engine's view of the world, ξ in the book: an abstract, copyable state that the domain
+/// implements.
 #include <memory>
 #include <string>
 
