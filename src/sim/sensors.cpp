@@ -117,6 +117,10 @@ bool BreakBeamSpec::broken_by(const Eigen::Vector3d& p) const {
          p.z() >= z_min && p.z() <= z_max;
 }
 
+Pose to_world(const SensorReport& report, const Detection& detection) {
+  return Pose::from_isometry(report.sensor_pose.isometry() * detection.pose.isometry());
+}
+
 // ---- FrustumSensor ----
 
 FrustumSensor::FrustumSensor(SensorKind kind, FrustumSensorSpec spec, NoiseOptions noise,

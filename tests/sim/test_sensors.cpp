@@ -171,6 +171,22 @@ TEST(LogicalCamera, ReportsTypeAndPoseInCameraFrameNotNames) {
   EXPECT_TRUE(w.isApprox(parts[0].pose.xyz, 1e-12));
   const Eigen::Matrix3d Rw = r->sensor_pose.rotation() * d.pose.rotation();
   EXPECT_TRUE(Rw.isApprox(Eigen::Matrix3d::Identity(), 1e-9));
+  const Pose pw = to_world(*r, d);
+  EXPECT_TRUE(pw.xyz.isApprox(parts[0].pose.xyz, 1e-12));
+  EXPECT_TRUE(pw.rotation().isApprox(Eigen::Matrix3d::Identity(), 1e-9));
+}
+
+TEST(LogicalCamera, ToWorldRecoversARotatedPartWithoutNoise) {
+  auto spec = down_camera({0.2, -0.1, 1.9});
+  spec.pose.rpy = {0.1, M_PI / 2 - 0.1, 0.3};  // not exactly straight down
+  LogicalCamera cam(spec, NoiseOptions{0.0, 0.0}, 1);
+  const PartState p = part("a", "gasket_part", {0.25, -0.05, 0.9}, false, {0.2, -0.3, 1.2});
+  auto r = cam.tick(0.0, {p});
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->detections.size(), 1u);
+  const Pose w = to_world(*r, r->detections[0]);
+  EXPECT_TRUE(w.xyz.isApprox(p.pose.xyz, 1e-9));
+  EXPECT_TRUE(w.rotation().isApprox(p.pose.rotation(), 1e-9));
 }
 
 TEST(LogicalCamera, ReportsAtTenHzFromSimTime) {

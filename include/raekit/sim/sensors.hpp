@@ -125,6 +125,10 @@ struct SensorReport {
   bool object_detected = false;  ///< BreakBeam only: the new beam state (true = broken)
 };
 
+/// A detection's pose in the world: report.sensor_pose * detection.pose (what an agent does with
+/// a report; it needs nothing else).
+[[nodiscard]] Pose to_world(const SensorReport& report, const Detection& detection);
+
 /// A frustum sensor: every part whose origin is in the frustum, with its noisy pose, once per
 /// period (a report when sim time enters a new period, i.e. floor(t / period) changes; the first
 /// tick always reports). LogicalCamera reports types; QualityControlSensor only faulty parts,
