@@ -247,8 +247,9 @@ TrialScore score_trial(const std::vector<orders::Order>& active_orders,
       std::stable_sort(idx.begin(), idx.end(),
                        [&](size_t a, size_t b) { return dels[a].time < dels[b].time; });
       auto ignore = [&](size_t d, const std::string& why) {
-        trial.warnings.push_back(fmt::format("order '{}': delivery {} (agv{}, t={:.2f}) ignored: {}",
-                                             order.id, d, dels[d].agv, dels[d].time, why));
+        trial.warnings.push_back(
+            fmt::format("order '{}': delivery {} (agv{}, t={:.2f}) ignored: {}", order.id, d,
+                        dels[d].agv, dels[d].time, why));
       };
       // Explicit claims first (in time order), then the rest take the lowest free shipment.
       for (size_t d : idx) {

@@ -1,5 +1,6 @@
 #pragma once
-/// The ARIAC 2019 kitting scorer: what was delivered on a tray -> points per shipment, order, trial.
+/// The ARIAC 2019 kitting scorer: what was delivered on a tray -> points per shipment, order, and
+/// trial.
 ///
 /// Semantics (ARIAC 2019 rules, with the choices documented where the rules leave room):
 /// - Per shipment, faulty parts are removed from the tray first (they never earn points) and the
