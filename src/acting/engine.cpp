@@ -57,6 +57,30 @@ bool Engine::step() {
   return !idle();
 }
 
+bool Engine::abort(StackId id, const std::string& reason) {
+  for (auto it = input_.begin(); it != input_.end(); ++it) {
+    if (it->id != id) continue;
+    RefinementStack stack;
+    stack.id = id;
+    stack.task = it->task;
+    stack.is_event = it->is_event;
+    input_.erase(it);
+    for (Listener* l : listeners_) l->on_stack_start(stack.id, stack.task, stack.is_event);
+    finish(stack, false, "aborted: " + reason);
+    return true;
+  }
+  for (auto it = agenda_.begin(); it != agenda_.end(); ++it) {
+    if (it->id != id) continue;
+    for (const StackElement& e : it->elements)
+      if (e.command) platform_.cancel(e.command_id);
+    RefinementStack stack = std::move(*it);
+    agenda_.erase(it);
+    finish(stack, false, "aborted: " + reason);
+    return true;
+  }
+  return false;
+}
+
 std::size_t Engine::run(std::size_t max_steps) {
   std::size_t n = 0;
   while (!idle() && n < max_steps) {
@@ -101,6 +125,7 @@ Engine::Result Engine::progress(RefinementStack& stack) {
     const CommandId id = top.command_id;
     top.command.reset();
     top.last = status;
+    stack.cost += status.cost;
     for (Listener* l : listeners_) l->on_command_end(stack.id, command, id, status);
     if (status.state == CommandState::failed) {  // failure: return Retry(σ)
       ++stats_.commands_failed;
@@ -129,6 +154,7 @@ Engine::Result Engine::progress(RefinementStack& stack) {
     top.command_id = platform_.start(*c);
     top.command = *c;
     ++stats_.commands_started;
+    ++stack.commands;
     for (Listener* l : listeners_) l->on_command_start(stack.id, *c, top.command_id);
     return Result::running;
   }
@@ -246,6 +272,9 @@ void Engine::finish(RefinementStack& stack, bool success, std::string reason) {
   o.success = success;
   o.reason = std::move(reason);
   o.finished_step = stats_.steps;
+  o.retries = stack.retries;
+  o.commands = stack.commands;
+  o.cost = stack.cost;
   outcomes_.push_back(std::move(o));
 }
 

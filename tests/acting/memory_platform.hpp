@@ -74,6 +74,13 @@ class MemoryPlatform : public Platform {
     return s;
   }
 
+  void cancel(CommandId id) override {
+    runs_.at(id - 1).final = CommandStatus{CommandState::failed, "cancelled", 0.0};
+    cancelled_.push_back(id);
+  }
+
+  /// Ids of cancelled commands, in order.
+  [[nodiscard]] const std::vector<CommandId>& cancelled() const { return cancelled_; }
   /// "name(args)" of every started command, in order.
   [[nodiscard]] const std::vector<std::string>& started() const { return started_; }
   /// Status polls of command `id` so far.
@@ -95,6 +102,7 @@ class MemoryPlatform : public Platform {
   std::map<std::string, Effect> effects_;
   std::vector<Run> runs_;
   std::vector<std::string> started_;
+  std::vector<CommandId> cancelled_;
 };
 
 }  // namespace raekit::acting::testing

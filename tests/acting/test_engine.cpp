@@ -247,6 +247,9 @@ TEST_F(Rae, FailureAtTheBottomIsFailedToAccomplishAndRemovesTheStack) {
   EXPECT_EQ(engine_->stats().commands_failed, 3u);
   EXPECT_EQ(engine_->stats().stacks_failed, 1u);
   EXPECT_EQ(engine_->stats().stacks_succeeded, 0u);
+  EXPECT_EQ(o->retries, 4u);
+  EXPECT_EQ(o->commands, 3u);
+  EXPECT_DOUBLE_EQ(o->cost, 3.0);
 }
 
 TEST_F(Rae, SubtaskWithoutApplicableMethodFailsItsMethod) {
@@ -517,4 +520,34 @@ TEST_F(Rae, EmptyMethodSucceedsAndRunStopsWhenIdle) {
   EXPECT_EQ(engine_->run(100), 1u);
   EXPECT_TRUE(engine_->outcomes().at(0).success);
   EXPECT_EQ(engine_->run(100), 0u);
+}
+
+TEST_F(Rae, AbortRemovesAStackAndCancelsItsCommand) {
+  method("m_slow", "slow", program({cmd("long"), cmd("after")}));
+  method("m_fast", "fast", program({cmd("f1"), cmd("f2")}));
+  platform.set_duration("long", 50);
+  platform.set_cost("long", 2.0);
+  make();
+  const StackId slow = engine_->post_task({"slow", {}});
+  const StackId fast = engine_->post_task({"fast", {}});
+  const StackId queued = engine_->post_task({"fast", {}});
+  EXPECT_TRUE(engine_->abort(queued, "not needed"));  // still in the input queue
+  engine_->step();
+  EXPECT_TRUE(engine_->abort(slow, "order cancelled"));
+  EXPECT_FALSE(engine_->abort(slow, "again"));
+  EXPECT_FALSE(engine_->abort(999, "unknown"));
+  EXPECT_EQ(platform.cancelled(), (std::vector<CommandId>{1}));
+  ASSERT_EQ(engine_->agenda().size(), 1u);
+  EXPECT_EQ(engine_->agenda()[0].id, fast);
+  run_steps();
+  EXPECT_EQ(engine_->outcome(queued)->reason, "aborted: not needed");
+  EXPECT_EQ(engine_->outcome(slow)->reason, "aborted: order cancelled");
+  EXPECT_FALSE(engine_->outcome(slow)->success);
+  EXPECT_EQ(engine_->outcome(slow)->commands, 1u);
+  EXPECT_TRUE(engine_->outcome(fast)->success);
+  EXPECT_DOUBLE_EQ(engine_->outcome(fast)->cost, 2.0);
+  EXPECT_EQ(platform.started(), (Lines{"long()", "f1()", "f2()"}));
+  EXPECT_EQ(trace.lines().at(0), "3 start fast()");  // start/done are always paired
+  EXPECT_EQ(trace.grep("failure"), (Lines{"3 failure fast(): aborted: not needed",
+                                          "1 failure slow(): aborted: order cancelled"}));
 }

@@ -59,7 +59,9 @@ struct RefinementStack {
   Task task;                          ///< the external task or event
   bool is_event = false;
   std::vector<StackElement> elements; ///< bottom first
-  std::size_t retries = 0;
+  std::size_t retries = 0;            ///< Retry calls on this stack
+  std::size_t commands = 0;           ///< commands triggered for this stack
+  double cost = 0.0;                  ///< sum of the finished commands' costs
 };
 
 /// How a stack ended.
@@ -68,8 +70,12 @@ struct Outcome {
   Task task;
   bool is_event = false;
   bool success = false;
-  std::string reason;           ///< "failed to accomplish τ: ..." or "failed to address τ: ..."
-  std::uint64_t finished_step = 0;
+  std::string reason;           ///< "failed to accomplish τ ...", "failed to address τ: ...",
+                                ///< "aborted: ..."
+  std::uint64_t finished_step = 0;  ///< the step() in which it finished (1 = the first)
+  std::size_t retries = 0;          ///< Retry calls on the stack
+  std::size_t commands = 0;         ///< commands triggered for it
+  double cost = 0.0;                ///< sum of its finished commands' costs
 };
 
 /// RAE. The engine does not own the library, platform, selector, state or listeners; they must
@@ -90,6 +96,10 @@ class Engine {
   /// One iteration of RAE's loop: a stack for each queued task or event, then Progress on every
   /// stack in the agenda (in creation order), removing finished ones. Returns !idle().
   bool step();
+  /// Removes stack `id` from the agenda (or its task from the input queue), cancelling its running
+  /// command on the platform and reporting it failed with "aborted: <reason>". Returns false when
+  /// `id` is neither queued nor in the agenda. Not to be called from a listener during step().
+  bool abort(StackId id, const std::string& reason);
   /// step() until idle or `max_steps` iterations; returns the iterations run.
   std::size_t run(std::size_t max_steps);
   /// No queued input and an empty agenda.

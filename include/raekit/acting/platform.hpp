@@ -19,6 +19,8 @@ class Platform {
   [[nodiscard]] virtual CommandId start(const Command& command) = 0;
   /// Where command `id` is.
   [[nodiscard]] virtual CommandStatus status(CommandId id) = 0;
+  /// Asks the platform to stop command `id` (the engine no longer waits for it). Default: nothing.
+  virtual void cancel(CommandId id) {}
 };
 
 }  // namespace raekit::acting
