@@ -86,6 +86,9 @@ std::string stand_in_cell_mjcf(const StandInCellOptions& o) {
   return fmt::format(R"(<mujoco model="motion_stand_in_cell">
 <compiler autolimits="true" angle="radian"/>
 <option timestep="0.002"/>
+<asset>
+{}
+</asset>
 <worldbody>
 {}
 </worldbody>
@@ -94,7 +97,7 @@ std::string stand_in_cell_mjcf(const StandInCellOptions& o) {
 </actuator>
 </mujoco>
 )",
-                     w, act);
+                     o.extra_assets, w, act);
 }
 
 }  // namespace raekit::motion

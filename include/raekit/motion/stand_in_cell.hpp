@@ -19,6 +19,7 @@ struct StandInCellOptions {
   bool with_cell = true;        ///< include bins, belt, AGVs, rail and floor
   double bin_wall_height = 0.1;  ///< bin walls above the bin floor (m)
   std::string extra_worldbody;  ///< extra MJCF appended inside <worldbody> (test obstacles)
+  std::string extra_assets;     ///< extra MJCF inside <asset> (meshes for extra_worldbody)
 };
 
 /// A complete MJCF document (compile with sim::compile_mjcf). Static bodies: "rail", "bin1".."bin6",
