@@ -67,6 +67,12 @@ void RenderOptions::validate() const {
     throw std::invalid_argument(fmt::format(
         "render options: font_scale must be one of 50, 100, 150, 200, 250, 300, got {}",
         font_scale));
+  if (shadow_size < 0 || shadow_size > 16384)
+    throw std::invalid_argument(fmt::format(
+        "render options: shadow_size must be 0 (model's) or 1..16384, got {}", shadow_size));
+  if (samples < -1 || samples > 16)
+    throw std::invalid_argument(fmt::format(
+        "render options: samples must be -1 (model's) or 0..16, got {}", samples));
   if (max_geom <= 0)
     throw std::invalid_argument(
         fmt::format("render options: max_geom must be positive, got {}", max_geom));
@@ -121,7 +127,13 @@ Renderer::Renderer(const mjModel* m, RenderOptions options) : m_(m), options_(op
     scn_.flags[mjRND_REFLECTION] = options_.reflections ? 1 : 0;
     scn_.flags[mjRND_SKYBOX] = options_.skybox ? 1 : 0;
     mjr_defaultContext(&con_);
-    mjr_makeContext(m, &con_, options_.font_scale);
+    // mjr_makeContext only reads the model: a shallow copy (sharing every array) carries the
+    // quality overrides without touching the shared model.
+    mjModel tuned;
+    std::memcpy(&tuned, m, sizeof(mjModel));
+    if (options_.shadow_size > 0) tuned.vis.quality.shadowsize = options_.shadow_size;
+    if (options_.samples >= 0) tuned.vis.quality.offsamples = options_.samples;
+    mjr_makeContext(&tuned, &con_, options_.font_scale);
     context_made_ = true;
     mjr_setBuffer(mjFB_OFFSCREEN, &con_);
     if (con_.currentBuffer != mjFB_OFFSCREEN)

@@ -257,3 +257,22 @@ TEST_F(Render, RendererOnAWorkerThreadWorks) {
   EXPECT_TRUE(img.valid());
   EXPECT_GT(img.pixel(32, 24)[0], 100);
 }
+
+TEST_F(Render, QualityOverridesStillRenderTheScene) {
+  RenderOptions opt;
+  opt.width = 160;
+  opt.height = 120;
+  opt.shadow_size = 512;
+  opt.samples = 0;
+  Renderer r(model_.get(), opt);
+  auto d = make_data(model_.get());
+  const Image img = r.render(d.get(), "top");
+  EXPECT_GT(img.pixel(80, 60)[0], 100);
+  EXPECT_EQ(model_->vis.quality.shadowsize, 4096);  // the shared model is untouched
+  RenderOptions bad;
+  bad.samples = 99;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+  bad = {};
+  bad.shadow_size = -1;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+}

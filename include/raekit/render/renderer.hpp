@@ -71,6 +71,11 @@ struct RenderOptions {
   bool shadows = true;
   bool reflections = true;
   bool skybox = true;
+  /// Shadow map size in texels; 0 = the model's <visual><quality shadowsize> (MuJoCo: 4096).
+  /// With software GL the shadow pass dominates large scenes: 1024 is ~4x cheaper.
+  int shadow_size = 0;
+  /// Multisamples of the off-screen buffer; -1 = the model's <visual><quality offsamples>.
+  int samples = -1;
   /// Throws std::invalid_argument for a bad value (naming the option).
   void validate() const;
 };
