@@ -62,4 +62,31 @@ inline const std::array<const char*, 7> kJointSuffix = {"rail",    "shoulder_pan
                                                        "elbow",   "wrist_1",      "wrist_2",
                                                        "wrist_3"};
 
+
+// ---- Added by the scene builder (sim/scene.hpp) ----
+/// Parking (staging) area for parts not in the cell (belt parts before their arrival, parts
+/// removed past the belt end, delivered parts): a grid on the floor far from the cell.
+inline constexpr double kStagingX = -15.0, kStagingY = -6.0, kStagingSpacing = 0.5;
+inline constexpr int kStagingColumns = 24;
+/// How far an AGV drives away from its station along y (away from the cell) when delivering.
+inline constexpr double kAgvDriveDistance = 4.0;
+/// Belt carrier surface wrap period (m): the belt body's slide joint is kept in [-wrap, 0].
+inline constexpr double kBeltWrap = 1.0;
+/// Part sizes (collision geometry, metres). The part frame is at the bottom centre of the part,
+/// z up: a part lying on a surface has its origin on it; its top face is at z = part height.
+inline constexpr double kGearRadius = 0.039, kGearHeight = 0.012;
+inline constexpr double kPistonRodX = 0.059, kPistonRodY = 0.161, kPistonRodHeight = 0.0075;
+inline constexpr double kGasketX = 0.189, kGasketY = 0.094, kGasketHeight = 0.020;
+inline constexpr double kPulleyRadius = 0.1125, kPulleyHubRadius = 0.07, kPulleyHeight = 0.07;
+inline constexpr double kDiskRadius = 0.063, kDiskHeight = 0.023;
+/// Height of a part type's top face above its origin (0 for an unknown type).
+[[nodiscard]] inline double part_height(const std::string& type) {
+  if (type == "gear_part") return kGearHeight;
+  if (type == "piston_rod_part") return kPistonRodHeight;
+  if (type == "gasket_part") return kGasketHeight;
+  if (type == "pulley_part") return kPulleyHeight;
+  if (type == "disk_part") return kDiskHeight;
+  return 0.0;
+}
+
 }  // namespace raekit::sim::layout

@@ -1,0 +1,196 @@
+#pragma once
+/// The kitting cell's dynamics: MuJoCo physics plus the belt, AGVs, vacuum grippers, computed-
+/// torque arm tracking, order announcements, drop regions, sensor blackout, sensors and the time
+/// limit. One World = one mjData over a shared, never-mutated mjModel (many Worlds may share a
+/// model across threads).
+///
+/// What the agent may read: time, arm_state, gripping (the vacuum sensor), agv_phase,
+/// announcements, take_sensor_reports, sensors_blacked_out, time_up. The hidden state (part
+/// identities, poses, faulty flags, deliveries) is only in ground_truth(), for the scorer and tests.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "raekit/common/pose.hpp"
+#include "raekit/orders/trial.hpp"
+#include "raekit/sim/events.hpp"
+#include "raekit/sim/mujoco.hpp"
+#include "raekit/sim/scene.hpp"
+#include "raekit/sim/sensors.hpp"
+
+namespace raekit::sim {
+
+/// Joint-space vector of one arm: rail, shoulder_pan, shoulder_lift, elbow, wrist_1..3.
+using ArmVector = std::array<double, 7>;
+
+/// Options of a World.
+struct WorldOptions {
+  std::uint64_t seed = 1;        ///< the world's PRNG (grip slip) and the sensors' noise
+  double control_period = 0.01;  ///< s per step(); a multiple of the model timestep
+  double kp = 1600.0;            ///< computed-torque position gain (1/s^2)
+  double kd = 80.0;              ///< computed-torque velocity gain (1/s)
+  /// Initial (and default reference) configuration of both arms.
+  ArmVector home = {0.0, 0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0};
+  bool sensors = true;           ///< run the SensorSuite each step
+  /// Throws std::invalid_argument on a non-positive period or gains.
+  void validate() const;
+};
+
+/// Result of one step().
+enum class StepStatus {
+  Ok,         ///< advanced normally
+  TimeLimit,  ///< advanced; the trial's time limit has expired
+  Unstable,   ///< MuJoCo reported NaN/inf (bad qpos/qvel/qacc): the simulation is invalid
+};
+
+/// Measured joint state of one arm.
+struct ArmState {
+  ArmVector q{}, qd{};
+};
+
+enum class AgvPhase { AtStation, Departing, Returning };
+
+/// One part in a delivered tray, as the scorer sees it.
+struct DeliveredPart {
+  std::string name, type;
+  Pose pose;  ///< in the kit tray frame (agvN::kit_tray_N) at delivery
+  bool faulty = false;
+};
+
+/// One AGV delivery: the tray contents when it arrived off-stage.
+struct Delivery {
+  int agv = 0;  ///< 1..2
+  double time = 0.0;
+  std::vector<DeliveredPart> parts;
+};
+
+/// Hidden state: for the scorer and tests only, never for the agent.
+struct GroundTruth {
+  std::vector<PartState> parts;       ///< every part in the cell (parked ones excluded)
+  std::vector<Delivery> deliveries;
+  std::array<std::string, 2> held{};  ///< name of the part each arm's vacuum holds, or ""
+};
+
+class World {
+ public:
+  /// Throws std::invalid_argument when the options are invalid or the model lacks an element of
+  /// the cell (std::out_of_range from id_of names it).
+  World(ModelPtr model, PartRegistry parts, const orders::Trial& trial, WorldOptions opts = {});
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Advance one control period.
+  StepStatus step();
+  /// Step until `seconds` more have passed (or instability). Returns the last status.
+  StepStatus run_for(double seconds);
+  [[nodiscard]] double time() const { return d_->time; }
+
+  // ---- arms (0 = arm1, 1 = arm2) ----
+  /// Reference of the computed-torque tracker, valid from now: within the period it is
+  /// extrapolated with constant qdd.
+  void set_arm_reference(int arm, const ArmVector& q, const ArmVector& qd, const ArmVector& qdd);
+  [[nodiscard]] ArmState arm_state(int arm) const;
+  /// Suction on/off. On: the cup grips a part it touches within 18 deg of the part's surface
+  /// normal. Off releases.
+  void set_suction(int arm, bool on);
+  [[nodiscard]] bool suction_commanded(int arm) const { return arms_.at(arm).suction; }
+  /// The vacuum sensor: whether the cup holds a part now.
+  [[nodiscard]] bool gripping(int arm) const { return arms_.at(arm).held >= 0; }
+  /// The cup face (site armN_tcp) in the world.
+  [[nodiscard]] Pose tcp_pose(int arm) const;
+
+  // ---- AGVs (1..2) ----
+  /// Send the AGV off with its tray; false (nothing happens) when it is not at its station.
+  bool deliver(int agv);
+  [[nodiscard]] AgvPhase agv_phase(int agv) const { return agvs_.at(agv - 1).phase; }
+  /// The kit tray frame's current world pose.
+  [[nodiscard]] Pose tray_pose(int agv) const;
+
+  // ---- trial events ----
+  [[nodiscard]] const std::vector<Announcement>& announcements() const {
+    return announcer_.announced();
+  }
+  /// Mark an order completed (it stops being in progress for the announcer).
+  bool mark_order_completed(const std::string& id) { return announcer_.mark_completed(id); }
+  /// Sensor reports since the last call (empty during blackout).
+  [[nodiscard]] std::vector<SensorReport> take_sensor_reports();
+  [[nodiscard]] bool sensors_blacked_out() const { return blackout_.active(); }
+  [[nodiscard]] bool time_up() const { return time_limit_.expired(time()); }
+  /// MuJoCo warnings seen so far ("t=1.23: contact buffer full ..."), each also logged.
+  [[nodiscard]] const std::vector<std::string>& warnings() const { return warnings_; }
+
+  // ---- hidden state ----
+  [[nodiscard]] GroundTruth ground_truth() const;
+  [[nodiscard]] Pose part_pose(const std::string& name) const;  ///< ground truth, world
+  /// Test/debug only: put a part at a world pose at rest (not used by the simulation itself).
+  void debug_place_part(const std::string& name, const Pose& world);
+
+  // ---- for renderers and tools (read-only) ----
+  [[nodiscard]] const mjModel* model() const { return model_.get(); }
+  [[nodiscard]] const mjData* data() const { return d_.get(); }
+  [[nodiscard]] const PartRegistry& registry() const { return parts_; }
+
+ private:
+  struct Arm {
+    std::array<int, 7> qadr{}, dadr{}, act{};
+    int suction_act = -1, cup_body = -1, cup_geom = -1, tcp_site = -1;
+    ArmVector q_ref{}, qd_ref{}, qdd_ref{};
+    double ref_time = 0.0;
+    bool suction = false;
+    bool blocked = false;  ///< slipped or dropped: no grip until suction is commanded again
+    int held = -1;         ///< part index
+    std::optional<double> slip_at;
+    std::optional<double> lost_since;  ///< held part out of contact since
+  };
+  struct Agv {
+    int qadr = -1, dadr = -1, act = -1, site = -1;
+    AgvPhase phase = AgvPhase::AtStation;
+    double phase_start = 0.0;
+    double dir = 1.0;  ///< +1 drives toward +y
+  };
+  struct Part {
+    int body = -1, qadr = -1, dadr = -1;
+    std::vector<int> geoms;
+    bool parked = false, spawned = false;
+  };
+
+  void substep_control();
+  void update_suction(int arm);
+  void after_period();
+  void park(int part);
+  void set_part_state(int part, const Pose& world, const Eigen::Vector3d& v);
+  [[nodiscard]] bool on_tray(int part, int agv, Pose* in_tray) const;
+  [[nodiscard]] std::vector<TrayContents> tray_contents(int* placed) const;
+  [[nodiscard]] std::vector<PartState> visible_parts() const;
+  [[nodiscard]] Pose body_pose(int body) const;
+
+  ModelPtr model_;
+  DataPtr d_;
+  PartRegistry parts_;
+  WorldOptions opts_;
+  double belt_speed_ = 0.2;
+  double grip_slip_prob_ = 0.0;
+  int nsub_ = 5;
+  std::array<Arm, 2> arms_{};
+  std::array<Agv, 2> agvs_{};
+  std::vector<Part> part_;
+  std::vector<int> geom_part_;  ///< geom id -> part index or -1
+  int belt_qadr_ = -1, belt_act_ = -1;
+  std::vector<double> vec_, res_;
+  std::mt19937_64 rng_;
+  OrderAnnouncer announcer_;
+  BlackoutTimer blackout_;
+  TimeLimit time_limit_;
+  std::vector<orders::DropRegion> drops_;
+  std::vector<bool> drop_done_;
+  std::optional<SensorSuite> sensors_;
+  std::vector<SensorReport> reports_;
+  std::vector<Delivery> deliveries_;
+  std::vector<std::string> warnings_;
+  bool unstable_ = false;
+};
+
+}  // namespace raekit::sim

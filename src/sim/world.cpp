@@ -1,0 +1,488 @@
+#include "raekit/sim/world.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "raekit/sim/layout.hpp"
+
+namespace raekit::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kAgvPosGain = 5.0;  ///< 1/s: AGV position error -> velocity correction
+constexpr double kGripGrace = 0.05;  ///< s without contact before a held part counts as lost
+
+/// Smooth (cosine) move from 0 to `dist` over `duration`: position and velocity at `t`.
+std::pair<double, double> cosine_profile(double t, double duration, double dist) {
+  if (t <= 0) return {0.0, 0.0};
+  if (t >= duration) return {dist, 0.0};
+  const double w = kPi / duration;
+  return {dist * (1 - std::cos(w * t)) / 2, dist * w * std::sin(w * t) / 2};
+}
+
+/// The AGV number (1..2) of a tray frame name ("agv2::kit_tray_2", "kit_tray_2"), or 0.
+int tray_of_frame(const std::string& frame) {
+  const auto pos = frame.find("kit_tray_");
+  if (pos == std::string::npos || pos + 9 >= frame.size()) return 0;
+  const char c = frame[pos + 9];
+  return (c == '1' || c == '2') ? c - '0' : 0;
+}
+
+}  // namespace
+
+void WorldOptions::validate() const {
+  if (!(control_period > 0) || control_period > 0.1)
+    throw std::invalid_argument(fmt::format("control_period {} outside (0, 0.1]", control_period));
+  if (!(kp > 0) || !(kd > 0)) throw std::invalid_argument("kp and kd must be positive");
+}
+
+World::World(ModelPtr model, PartRegistry parts, const orders::Trial& trial, WorldOptions opts)
+    : model_(std::move(model)),
+      parts_(std::move(parts)),
+      opts_(std::move(opts)),
+      rng_(opts_.seed),
+      announcer_(trial.orders),
+      blackout_(trial.blackout),
+      time_limit_(trial.time_limit),
+      drops_(trial.drops) {
+  opts_.validate();
+  if (!model_) throw std::invalid_argument("World: null model");
+  const mjModel* m = model_.get();
+  d_ = make_data(m);
+  belt_speed_ = trial.raekit.belt_speed;
+  grip_slip_prob_ = trial.raekit.grip_slip_prob;
+  if (!(belt_speed_ >= 0)) throw std::invalid_argument("belt_speed must be >= 0");
+  nsub_ = static_cast<int>(std::lround(opts_.control_period / m->opt.timestep));
+  if (nsub_ < 1 || std::abs(nsub_ * m->opt.timestep - opts_.control_period) > 1e-9)
+    throw std::invalid_argument(fmt::format("control_period {} is not a multiple of timestep {}",
+                                            opts_.control_period, m->opt.timestep));
+  drop_done_.assign(drops_.size(), false);
+  vec_.assign(m->nv, 0.0);
+  res_.assign(m->nv, 0.0);
+
+  for (int a = 0; a < 2; ++a) {
+    Arm& A = arms_[a];
+    const std::string n = layout::arm_name(a);
+    for (int j = 0; j < 7; ++j) {
+      const int jid = id_of(m, mjOBJ_JOINT, n + "_" + layout::kJointSuffix[j]);
+      A.qadr[j] = m->jnt_qposadr[jid];
+      A.dadr[j] = m->jnt_dofadr[jid];
+      A.act[j] = id_of(m, mjOBJ_ACTUATOR, n + "_" + layout::kJointSuffix[j] + "_motor");
+      d_->qpos[A.qadr[j]] = opts_.home[j];
+    }
+    A.suction_act = id_of(m, mjOBJ_ACTUATOR, n + "_suction");
+    A.cup_body = id_of(m, mjOBJ_BODY, n + "_cup");
+    A.cup_geom = id_of(m, mjOBJ_GEOM, n + "_cup");
+    A.tcp_site = id_of(m, mjOBJ_SITE, n + "_tcp");
+    A.q_ref = opts_.home;
+  }
+  for (int g = 0; g < 2; ++g) {
+    Agv& G = agvs_[g];
+    const int jid = id_of(m, mjOBJ_JOINT, fmt::format("agv{}_drive", g + 1));
+    G.qadr = m->jnt_qposadr[jid];
+    G.dadr = m->jnt_dofadr[jid];
+    G.act = id_of(m, mjOBJ_ACTUATOR, fmt::format("agv{}_motor", g + 1));
+    G.site = id_of(m, mjOBJ_SITE, fmt::format("kit_tray_{}", g + 1));
+    G.dir = layout::kAgvY[g] > 0 ? 1.0 : -1.0;
+  }
+  belt_qadr_ = m->jnt_qposadr[id_of(m, mjOBJ_JOINT, "belt_drive")];
+  belt_act_ = id_of(m, mjOBJ_ACTUATOR, "belt_motor");
+  d_->qvel[m->jnt_dofadr[id_of(m, mjOBJ_JOINT, "belt_drive")]] = -belt_speed_;
+
+  geom_part_.assign(m->ngeom, -1);
+  part_.resize(parts_.parts.size());
+  for (std::size_t i = 0; i < parts_.parts.size(); ++i) {
+    const PartEntry& e = parts_.parts[i];
+    Part& p = part_[i];
+    p.body = id_of(m, mjOBJ_BODY, e.name);
+    const int jid = m->body_jntadr[p.body];
+    if (jid < 0 || m->jnt_type[jid] != mjJNT_FREE)
+      throw std::invalid_argument(fmt::format("part body '{}' has no free joint", e.name));
+    p.qadr = m->jnt_qposadr[jid];
+    p.dadr = m->jnt_dofadr[jid];
+    for (int g = 0; g < m->ngeom; ++g)
+      if (m->geom_bodyid[g] == p.body) {
+        p.geoms.push_back(g);
+        geom_part_[g] = static_cast<int>(i);
+      }
+    p.parked = e.starts_parked;
+    p.spawned = !e.starts_parked;
+  }
+  if (opts_.sensors)
+    sensors_.emplace(SensorSuiteOptions::from_settings(trial.raekit, opts_.seed));
+  mj_forward(m, d_.get());
+}
+
+void World::set_arm_reference(int arm, const ArmVector& q, const ArmVector& qd,
+                              const ArmVector& qdd) {
+  Arm& A = arms_.at(arm);
+  A.q_ref = q;
+  A.qd_ref = qd;
+  A.qdd_ref = qdd;
+  A.ref_time = time();
+}
+
+ArmState World::arm_state(int arm) const {
+  const Arm& A = arms_.at(arm);
+  ArmState s;
+  for (int j = 0; j < 7; ++j) {
+    s.q[j] = d_->qpos[A.qadr[j]];
+    s.qd[j] = d_->qvel[A.dadr[j]];
+  }
+  return s;
+}
+
+void World::set_suction(int arm, bool on) {
+  Arm& A = arms_.at(arm);
+  if (on && !A.suction) A.slip_at.reset();
+  if (!on) A.blocked = false;
+  A.suction = on;
+}
+
+Pose World::body_pose(int body) const {
+  const mjtNum* p = d_->xpos + 3 * body;
+  const mjtNum* q = d_->xquat + 4 * body;
+  return Pose::from_quaternion({p[0], p[1], p[2]}, Eigen::Quaterniond(q[0], q[1], q[2], q[3]));
+}
+
+Pose World::tcp_pose(int arm) const {
+  const Arm& A = arms_.at(arm);
+  const mjtNum* p = d_->site_xpos + 3 * A.tcp_site;
+  const mjtNum* R = d_->site_xmat + 9 * A.tcp_site;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  T.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R);
+  return Pose::from_isometry(T);
+}
+
+Pose World::tray_pose(int agv) const {
+  const mjtNum* p = d_->site_xpos + 3 * agvs_.at(agv - 1).site;
+  Pose t;
+  t.xyz = {p[0], p[1], p[2]};
+  return t;  // trays stay world-aligned (slide joints only)
+}
+
+bool World::deliver(int agv) {
+  Agv& G = agvs_.at(agv - 1);
+  if (G.phase != AgvPhase::AtStation) return false;
+  G.phase = AgvPhase::Departing;
+  G.phase_start = time();
+  return true;
+}
+
+void World::update_suction(int arm) {
+  mjData* d = d_.get();
+  Arm& A = arms_[arm];
+  if (A.slip_at && A.held >= 0 && d->time >= *A.slip_at) {
+    A.blocked = true;  // the vacuum lets go mid-transport
+    A.slip_at.reset();
+  }
+  if (!A.suction || A.blocked) {
+    d->ctrl[A.suction_act] = 0;
+    A.held = -1;
+    A.lost_since.reset();
+    return;
+  }
+  // Holding: keep the grip while the cup still touches the held part (a short loss of contact,
+  // e.g. while the part settles against the cup, is bridged for kGripGrace).
+  if (A.held >= 0) {
+    bool touching = false;
+    for (int c = 0; c < d->ncon && !touching; ++c) {
+      const mjContact& con = d->contact[c];
+      const int other = con.geom1 == A.cup_geom ? con.geom2
+                        : con.geom2 == A.cup_geom ? con.geom1
+                                                  : -1;
+      touching = other >= 0 && geom_part_[other] == A.held && con.dist < 0.002;
+    }
+    if (touching) A.lost_since.reset();
+    else if (!A.lost_since) A.lost_since = d->time;
+    if (!A.lost_since || d->time - *A.lost_since < kGripGrace) {
+      d->ctrl[A.suction_act] = 1;
+      return;
+    }
+    A.held = -1;  // the part is gone
+    A.lost_since.reset();
+  }
+  // Engaging: the cup touches a part with the cup axis within 18 deg of the contact normal.
+  const mjtNum* R = d->xmat + 9 * A.cup_body;
+  const Eigen::Vector3d axis(R[2], R[5], R[8]);
+  const double cos_max = std::cos(layout::kGripMaxAngleDeg * kPi / 180.0);
+  int found = -1;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    int other = -1;
+    if (con.geom1 == A.cup_geom) other = con.geom2;
+    else if (con.geom2 == A.cup_geom) other = con.geom1;
+    if (other < 0 || geom_part_[other] < 0 || con.dist > 0.001) continue;
+    const Eigen::Vector3d n(con.frame[0], con.frame[1], con.frame[2]);
+    if (std::abs(n.dot(axis)) >= cos_max) {
+      found = geom_part_[other];
+      break;
+    }
+  }
+  if (found < 0) {
+    d->ctrl[A.suction_act] = 0;
+    return;
+  }
+  d->ctrl[A.suction_act] = 1;
+  if (A.held != found && !A.slip_at && grip_slip_prob_ > 0) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    if (u(rng_) < grip_slip_prob_) A.slip_at = d->time + 0.5 + 2.0 * u(rng_);
+  }
+  A.held = found;
+}
+
+void World::substep_control() {
+  const mjModel* m = model_.get();
+  mjData* d = d_.get();
+  // Arms: computed torque tau = M(q)(qdd_ref + Kp e + Kd ed) + bias - passive.
+  for (int a = 0; a < 2; ++a) {
+    Arm& A = arms_[a];
+    const double tau_t = d->time - A.ref_time;
+    std::fill(vec_.begin(), vec_.end(), 0.0);
+    for (int j = 0; j < 7; ++j) {
+      const double qr = A.q_ref[j] + A.qd_ref[j] * tau_t + 0.5 * A.qdd_ref[j] * tau_t * tau_t;
+      const double vr = A.qd_ref[j] + A.qdd_ref[j] * tau_t;
+      const double e = qr - d->qpos[A.qadr[j]], ed = vr - d->qvel[A.dadr[j]];
+      vec_[A.dadr[j]] = A.qdd_ref[j] + opts_.kp * e + opts_.kd * ed;
+    }
+    mj_mulM(m, d, res_.data(), vec_.data());
+    for (int j = 0; j < 7; ++j) {
+      const int i = A.dadr[j];
+      d->ctrl[A.act[j]] = res_[i] + d->qfrc_bias[i] - d->qfrc_passive[i];
+    }
+    update_suction(a);
+  }
+  // Belt and AGVs: velocity actuators.
+  d->ctrl[belt_act_] = -belt_speed_;
+  for (int g = 0; g < 2; ++g) {
+    Agv& G = agvs_[g];
+    const double t = d->time - G.phase_start;
+    double s = 0, v = 0;
+    if (G.phase == AgvPhase::Departing) {
+      std::tie(s, v) = cosine_profile(t, layout::kAgvDriveOff, layout::kAgvDriveDistance);
+    } else if (G.phase == AgvPhase::Returning) {
+      std::tie(s, v) = cosine_profile(t, layout::kAgvReturn, layout::kAgvDriveDistance);
+      s = layout::kAgvDriveDistance - s;
+      v = -v;
+    }
+    d->ctrl[G.act] = G.dir * v + kAgvPosGain * (G.dir * s - d->qpos[G.qadr]);
+  }
+}
+
+StepStatus World::step() {
+  const mjModel* m = model_.get();
+  mjData* d = d_.get();
+  if (unstable_) return StepStatus::Unstable;
+  for (int k = 0; k < nsub_; ++k) {
+    mj_step1(m, d);
+    substep_control();
+    mj_step2(m, d);
+    const bool bad = d->warning[mjWARN_BADQPOS].number > 0 ||
+                     d->warning[mjWARN_BADQVEL].number > 0 ||
+                     d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADCTRL].number;
+    const std::string w = take_warnings(d);
+    if (!w.empty()) {
+      warnings_.push_back(fmt::format("t={:.3f}: {}", d->time, w));
+      spdlog::warn("sim: {}", warnings_.back());
+    }
+    if (bad) {
+      unstable_ = true;
+      spdlog::error("sim: simulation unstable at t={:.3f}", d->time);
+      return StepStatus::Unstable;
+    }
+  }
+  after_period();
+  return time_up() ? StepStatus::TimeLimit : StepStatus::Ok;
+}
+
+StepStatus World::run_for(double seconds) {
+  StepStatus s = StepStatus::Ok;
+  const long n = std::lround(seconds / opts_.control_period);
+  for (long i = 0; i < n; ++i) {
+    s = step();
+    if (s == StepStatus::Unstable) break;
+  }
+  return s;
+}
+
+void World::set_part_state(int part, const Pose& world, const Eigen::Vector3d& v) {
+  const Part& p = part_[part];
+  const Eigen::Quaterniond q = world.quaternion().normalized();
+  mjtNum* qp = d_->qpos + p.qadr;
+  qp[0] = world.xyz.x(), qp[1] = world.xyz.y(), qp[2] = world.xyz.z();
+  qp[3] = q.w(), qp[4] = q.x(), qp[5] = q.y(), qp[6] = q.z();
+  mjtNum* qv = d_->qvel + p.dadr;
+  qv[0] = v.x(), qv[1] = v.y(), qv[2] = v.z(), qv[3] = qv[4] = qv[5] = 0;
+}
+
+void World::park(int part) {
+  set_part_state(part, parts_.parts[part].park_pose, Eigen::Vector3d::Zero());
+  part_[part].parked = true;
+  for (auto& A : arms_)
+    if (A.held == part) A.held = -1, A.blocked = true;
+}
+
+void World::debug_place_part(const std::string& name, const Pose& world) {
+  const int i = parts_.find(name);
+  if (i < 0) throw std::out_of_range("no part named " + name);
+  set_part_state(i, world, Eigen::Vector3d::Zero());
+  part_[i].parked = false;
+  part_[i].spawned = true;
+  mj_forward(model_.get(), d_.get());
+}
+
+bool World::on_tray(int part, int agv, Pose* in_tray) const {
+  const Eigen::Vector3d p =
+      Eigen::Map<const Eigen::Vector3d>(d_->xpos + 3 * part_[part].body) - tray_pose(agv).xyz;
+  if (std::abs(p.x()) > layout::kTraySizeX / 2 + 0.01 ||
+      std::abs(p.y()) > layout::kTraySizeY / 2 + 0.01 || p.z() < -0.02 || p.z() > 0.1)
+    return false;
+  if (in_tray) {
+    Pose w = body_pose(part_[part].body);
+    w.xyz = p;
+    *in_tray = w;  // trays are world-aligned: only the origin moves
+  }
+  return true;
+}
+
+std::vector<TrayContents> World::tray_contents(int* placed) const {
+  std::vector<TrayContents> trays(2);
+  int n = 0;
+  for (std::size_t i = 0; i < part_.size(); ++i) {
+    if (part_[i].parked) continue;
+    for (int g = 1; g <= 2; ++g) {
+      if (agvs_[g - 1].phase != AgvPhase::AtStation) continue;
+      if (on_tray(static_cast<int>(i), g, nullptr)) {
+        trays[g - 1].push_back({parts_.parts[i].type, parts_.parts[i].faulty});
+        ++n;
+      }
+    }
+  }
+  if (placed) *placed = n;
+  return trays;
+}
+
+std::vector<PartState> World::visible_parts() const {
+  std::vector<PartState> out;
+  out.reserve(part_.size());
+  for (std::size_t i = 0; i < part_.size(); ++i) {
+    if (part_[i].parked) continue;
+    out.push_back({parts_.parts[i].name, parts_.parts[i].type, body_pose(part_[i].body),
+                   parts_.parts[i].faulty});
+  }
+  return out;
+}
+
+void World::after_period() {
+  const double t = time();
+  bool moved = false;
+  // Belt arrivals (the only teleport besides parking and drop regions).
+  for (std::size_t i = 0; i < part_.size(); ++i) {
+    Part& p = part_[i];
+    const PartEntry& e = parts_.parts[i];
+    if (!p.spawned && t >= e.spawn_time) {
+      set_part_state(static_cast<int>(i), e.spawn_pose,
+                     e.from_belt ? Eigen::Vector3d(0, -belt_speed_, 0) : Eigen::Vector3d::Zero());
+      p.spawned = true;
+      p.parked = false;
+      moved = true;
+    }
+  }
+  // Parts past the belt end are removed (parked).
+  for (std::size_t i = 0; i < part_.size(); ++i) {
+    if (part_[i].parked) continue;
+    const mjtNum* x = d_->xpos + 3 * part_[i].body;
+    if (x[1] < layout::kBeltYEnd && std::abs(x[0] - layout::kBeltX) < layout::kBeltWidth / 2 + 0.1 &&
+        x[2] > layout::kBeltTopZ - 0.1) {
+      park(static_cast<int>(i));
+      moved = true;
+    }
+  }
+  // Belt carrier wrap (uniform surface: no contact changes).
+  if (d_->qpos[belt_qadr_] < -layout::kBeltWrap) {
+    d_->qpos[belt_qadr_] += layout::kBeltWrap;
+    moved = true;
+  }
+  // AGVs.
+  for (int g = 1; g <= 2; ++g) {
+    Agv& G = agvs_[g - 1];
+    if (G.phase == AgvPhase::Departing && t - G.phase_start >= layout::kAgvDriveOff) {
+      Delivery del;
+      del.agv = g;
+      del.time = t;
+      for (std::size_t i = 0; i < part_.size(); ++i) {
+        Pose in_tray;
+        if (part_[i].parked || !on_tray(static_cast<int>(i), g, &in_tray)) continue;
+        del.parts.push_back(
+            {parts_.parts[i].name, parts_.parts[i].type, in_tray, parts_.parts[i].faulty});
+        park(static_cast<int>(i));
+      }
+      spdlog::info("sim: t={:.2f} agv{} delivered {} parts", t, g, del.parts.size());
+      deliveries_.push_back(std::move(del));
+      G.phase = AgvPhase::Returning;
+      G.phase_start = t;
+      moved = true;
+    } else if (G.phase == AgvPhase::Returning && t - G.phase_start >= layout::kAgvReturn) {
+      G.phase = AgvPhase::AtStation;
+      G.phase_start = t;
+    }
+  }
+  // Drop regions: a held part of the region's type inside the box is released at the destination.
+  for (std::size_t r = 0; r < drops_.size(); ++r) {
+    if (drop_done_[r]) continue;
+    const orders::DropRegion& reg = drops_[r];
+    const int tray = tray_of_frame(reg.frame);
+    const Pose frame = tray ? tray_pose(tray) : resolve_frame(reg.frame.empty() ? "world" : reg.frame);
+    for (auto& A : arms_) {
+      if (A.held < 0 || parts_.parts[A.held].type != reg.type) continue;
+      const Eigen::Vector3d p = Eigen::Map<const Eigen::Vector3d>(d_->xpos + 3 * part_[A.held].body);
+      if (!in_drop_region(reg, frame, p)) continue;
+      const int part = A.held;
+      A.held = -1;
+      A.blocked = true;
+      d_->ctrl[A.suction_act] = 0;
+      set_part_state(part, drop_destination_world(reg, frame), Eigen::Vector3d::Zero());
+      drop_done_[r] = true;
+      moved = true;
+      spdlog::info("sim: t={:.2f} drop region {} moved {}", t, reg.name, parts_.parts[part].name);
+      break;
+    }
+  }
+  if (moved) mj_forward(model_.get(), d_.get());
+  // Announcements, blackout, sensors.
+  int placed = 0;
+  const auto trays = tray_contents(&placed);
+  (void)announcer_.tick(t, trays);
+  blackout_.update(t, placed);
+  if (sensors_) {
+    auto reps = sensors_->tick(t, visible_parts(), blackout_.active());
+    for (auto& r : reps) reports_.push_back(std::move(r));
+  }
+}
+
+std::vector<SensorReport> World::take_sensor_reports() {
+  std::vector<SensorReport> out;
+  out.swap(reports_);
+  return out;
+}
+
+GroundTruth World::ground_truth() const {
+  GroundTruth g;
+  g.parts = visible_parts();
+  g.deliveries = deliveries_;
+  for (int a = 0; a < 2; ++a)
+    if (arms_[a].held >= 0) g.held[a] = parts_.parts[arms_[a].held].name;
+  return g;
+}
+
+Pose World::part_pose(const std::string& name) const {
+  const int i = parts_.find(name);
+  if (i < 0) throw std::out_of_range("no part named " + name);
+  return body_pose(part_[i].body);
+}
+
+}  // namespace raekit::sim
