@@ -278,6 +278,16 @@ void Engine::finish(RefinementStack& stack, bool success, std::string reason) {
   outcomes_.push_back(std::move(o));
 }
 
+std::string describe(const RefinementStack& stack) {
+  std::string out;
+  for (const StackElement& e : stack.elements) {
+    if (!out.empty()) out += " > ";
+    out += e.task.to_string() + " / " + e.method.to_string();
+    if (e.command) out += " [" + e.command->to_string() + "]";
+  }
+  return out;
+}
+
 std::optional<Outcome> Engine::outcome(StackId id) const {
   for (const Outcome& o : outcomes_)
     if (o.id == id) return o;

@@ -64,8 +64,7 @@ class Rae : public ::testing::Test {
 };
 
 // The toy fetch domain: fetch(part) picks it with the hand from a bin holding it, or with a tool.
-void add_fetch(Rae& t, MethodLibrary& lib) {
-  (void)t;
+void add_fetch(MethodLibrary& lib) {
   lib.add(MethodTemplate{
       .name = "m_hand",
       .task = "fetch",
@@ -141,10 +140,11 @@ TEST_F(Rae, AgendaShowsTheRefinementStack) {
   engine_->step();
   ASSERT_TRUE(engine_->agenda()[0].elements.back().command.has_value());
   EXPECT_EQ(engine_->agenda()[0].elements.back().command->name, "c");
+  EXPECT_EQ(describe(engine_->agenda()[0]), "top() / m_top() > sub() / m_sub() [c()]");
 }
 
 TEST_F(Rae, RetryExcludesTriedInstancesAndGroundsParameters) {
-  add_fetch(*this, lib);
+  add_fetch(lib);
   world.bin_of = {{"bin1", "gear"}, {"bin2", "gear"}, {"bin3", "piston"}};
   platform.fail_next("grasp", "slipped");
   make();
@@ -190,7 +190,7 @@ TEST_F(Rae, RetryReevaluatesPreconditionsInTheCurrentState) {
 }
 
 TEST_F(Rae, TriedMethodsStayExcludedEvenWhenStillApplicable) {
-  add_fetch(*this, lib);
+  add_fetch(lib);
   world.bin_of = {{"bin1", "gear"}};
   platform.fail_always("grasp", "no suction");
   make();
@@ -203,7 +203,7 @@ TEST_F(Rae, TriedMethodsStayExcludedEvenWhenStillApplicable) {
 }
 
 TEST_F(Rae, FailurePropagatesToTheParentWhichTriesAnotherMethod) {
-  add_fetch(*this, lib);
+  add_fetch(lib);
   world.bin_of = {{"bin1", "gear"}};
   method("m_via_fetch", "deliver", program({subtask("fetch", {arg(0)}), cmd("put", {arg(0)})}));
   method("m_direct", "deliver", program({cmd("teleport", {arg(0)})}));
@@ -225,7 +225,7 @@ TEST_F(Rae, FailurePropagatesToTheParentWhichTriesAnotherMethod) {
 }
 
 TEST_F(Rae, FailureAtTheBottomIsFailedToAccomplishAndRemovesTheStack) {
-  add_fetch(*this, lib);
+  add_fetch(lib);
   world.bin_of = {{"bin1", "gear"}};
   method("m_via_fetch", "deliver", program({subtask("fetch", {arg(0)}), cmd("put", {arg(0)})}));
   method("m_direct", "deliver", program({cmd("teleport", {arg(0)})}));
@@ -377,6 +377,26 @@ TEST_F(Rae, IfAndWhileControlStructures) {
   EXPECT_TRUE(engine_->outcomes().at(0).success);
 }
 
+TEST_F(Rae, SensingCommandResultIsVisibleToTheNextStep) {
+  struct Sensing : Platform {
+    CommandId start(const Command&) override { return 1; }
+    CommandStatus status(CommandId) override {
+      return {CommandState::done, "", 0.5, Values{"bin4", 7}};
+    }
+  } sensing;
+  method("m", "look",
+         program({cmd("camera"),
+                  cmd("goto", {expr([](const Context& c) { return c.last->result.at(0); }),
+                               std::size_t{2}})}));
+  Engine engine(lib, sensing, first, world);
+  TraceRecorder rec;
+  engine.add_listener(rec);
+  engine.post_task({"look", {}});
+  engine.run(10);
+  EXPECT_EQ(rec.grep("command"), (Lines{"1 command camera()", "1 command goto(bin4, 2)"}));
+  EXPECT_TRUE(engine.outcomes().at(0).success);
+}
+
 TEST_F(Rae, FailStepAndLastCommandStatus) {
   // The body reads its previous command's status (here its cost) and fails on an expensive one.
   method("m_costly", "t",
@@ -477,7 +497,7 @@ class BadSelector : public MethodSelector {
 }  // namespace
 
 TEST_F(Rae, SelectorChoosesAndSeesTheChoiceContext) {
-  add_fetch(*this, lib);
+  add_fetch(lib);
   world.bin_of = {{"bin1", "gear"}, {"bin2", "gear"}};
   method("m_deliver", "deliver", program({subtask("fetch", {arg(0)})}));
   platform.fail_always("tool_grasp", "broken");

@@ -64,6 +64,10 @@ struct RefinementStack {
   double cost = 0.0;                  ///< sum of the finished commands' costs
 };
 
+/// "deliver(gear) / m_via_fetch() > fetch(gear) / m_hand(bin1) [grasp(bin1)]": the stack's
+/// elements bottom first, with the running command of the top, if any.
+[[nodiscard]] std::string describe(const RefinementStack& stack);
+
 /// How a stack ended.
 struct Outcome {
   StackId id = 0;
@@ -79,7 +83,8 @@ struct Outcome {
 };
 
 /// RAE. The engine does not own the library, platform, selector, state or listeners; they must
-/// outlive it. All calls are on one thread.
+/// outlive it. All calls are on one thread; listeners may post tasks and events (admitted at the
+/// next step) but must not call step(), run() or abort().
 class Engine {
  public:
   /// Throws std::invalid_argument when `options` is invalid.

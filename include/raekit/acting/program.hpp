@@ -9,6 +9,7 @@
 ///
 /// Statements form an immutable tree shared between copies; a Program is that tree plus an
 /// explicit program counter (a stack of frames), so copying a Program copies its position.
+#include <concepts>
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -30,12 +31,10 @@ using AssignFn = std::function<void(State&, const Context&)>;
 /// An argument of cmd/subtask: a constant or an expression.
 class Arg {
  public:
-  Arg(Value v) : value_(std::move(v)) {}              // NOLINT(google-explicit-constructor)
-  Arg(int v) : value_(v) {}                           // NOLINT(google-explicit-constructor)
-  Arg(long v) : value_(v) {}                          // NOLINT(google-explicit-constructor)
-  Arg(double v) : value_(v) {}                        // NOLINT(google-explicit-constructor)
-  Arg(const char* v) : value_(v) {}                   // NOLINT(google-explicit-constructor)
-  Arg(std::string v) : value_(std::move(v)) {}        // NOLINT(google-explicit-constructor)
+  /// A constant: anything a Value is made from (3, 2.5, "bin1", std::string, Value, a list).
+  template <class T>
+    requires std::constructible_from<Value, T>
+  Arg(T&& v) : value_(std::forward<T>(v)) {}  // NOLINT(google-explicit-constructor)
   /// An expression argument.
   explicit Arg(Expr e) : expr_(std::move(e)) {}
   /// The value in `ctx`.

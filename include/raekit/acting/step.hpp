@@ -33,8 +33,9 @@ enum class CommandState { running, done, failed };
 /// The platform's answer about a command: state, a failure reason and the cost spent so far.
 struct CommandStatus {
   CommandState state = CommandState::running;
-  std::string reason;  ///< why it failed (empty otherwise)
-  double cost = 0.0;   ///< cost (e.g. seconds) spent by the command, final once not running
+  std::string reason = {};  ///< why it failed (empty otherwise)
+  double cost = 0.0;        ///< cost (e.g. seconds) spent by the command, final once not running
+  Values result = {};       ///< what a sensing command returns (bodies see it as Context::last)
 };
 
 /// Step: update the state ξ. The engine applies `apply` at once, during the Progress that got it.
