@@ -571,3 +571,18 @@ TEST_F(Rae, AbortRemovesAStackAndCancelsItsCommand) {
   EXPECT_EQ(trace.grep("failure"), (Lines{"3 failure fast(): aborted: not needed",
                                           "1 failure slow(): aborted: order cancelled"}));
 }
+
+TEST_F(Rae, SimulatingOnAClonedStateLeavesTheRealStateAlone) {
+  add_fetch(lib);
+  world.bin_of = {{"bin1", "gear"}};
+  std::unique_ptr<State> copy = world.clone();
+  MemoryPlatform simulated(*copy);
+  Engine sim(lib, simulated, first, *copy);
+  sim.post_task({"fetch", {"gear"}});
+  sim.run(50);
+  EXPECT_TRUE(sim.outcomes().at(0).success);
+  EXPECT_EQ(simulated.started(), (Lines{"grasp(bin1)"}));
+  EXPECT_EQ(state_as<World>(*copy).holding, "gear");
+  EXPECT_EQ(world.holding, "");  // the real state is untouched
+  EXPECT_TRUE(platform.started().empty());
+}
