@@ -114,7 +114,9 @@ FaultyResolution resolve_faulty(const Trial& t) {
   if (t.faulty.empty()) return r;
   std::map<std::string, long> count;
   for (const auto& p : nominal_parts(t)) ++count[p.type];
-  auto line_at = [&](std::size_t i) { return i < t.faulty_locs.size() ? t.faulty_locs[i].line : 0; };
+  auto line_at = [&](std::size_t i) {
+    return i < t.faulty_locs.size() ? t.faulty_locs[i].line : 0;
+  };
   auto warn = [&](std::size_t i, const std::string& msg) {
     const int l = line_at(i);
     r.warnings.push_back(l > 0 ? fmt::format("{}:{}: {}", t.file, l, msg)

@@ -191,7 +191,8 @@ class Ctx {
 Map::Map(const Ctx& ctx, const YAML::Node& node, int line, std::string what)
     : ctx_(ctx), line_(line), what_(std::move(what)) {
   if (!node.IsMap())
-    ctx.fail(line_of(node, line), fmt::format("{} must be a mapping, not {}", what_, Ctx::kind(node)));
+    ctx.fail(line_of(node, line),
+             fmt::format("{} must be a mapping, not {}", what_, Ctx::kind(node)));
   for (auto it = node.begin(); it != node.end(); ++it) {
     Entry e;
     e.line = line_of(it->first, line);
@@ -383,7 +384,8 @@ class TrialParser {
     }
     const Entry* se = m.find("shipment_count");
     if (!se) se = m.find("kit_count");
-    if (se) o.shipment_count = static_cast<int>(c_.integer(*se, w + "." + se->key, 1, kMaxShipments));
+    if (se)
+      o.shipment_count = static_cast<int>(c_.integer(*se, w + "." + se->key, 1, kMaxShipments));
     if (const Entry* de = m.find("destinations")) {
       if (!de->value.IsSequence())
         c_.fail(de->vline(), fmt::format("{}.destinations must be a list like [agv1, any]", w));
@@ -397,9 +399,10 @@ class TrialParser {
                                  w, i, Ctx::kind(d)));
         o.destinations.push_back(s);
       }
-      if (static_cast<int>(o.destinations.size()) != o.shipment_count)
+      const std::size_t nd = o.destinations.size();
+      if (static_cast<int>(nd) != o.shipment_count)
         c_.fail(de->line, fmt::format("{}.destinations has {} entr{} but shipment_count is {}", w,
-                                      o.destinations.size(), o.destinations.size() == 1 ? "y" : "ies", o.shipment_count));
+                                      nd, nd == 1 ? "y" : "ies", o.shipment_count));
     } else {
       o.destinations.assign(static_cast<std::size_t>(o.shipment_count), "any");
     }

@@ -16,7 +16,9 @@ bool is_part_type(const std::string& type) {
 }
 
 bool Product::flipped() const {
-  auto near_pi = [](double a) { return std::abs(std::abs(wrap_angle(a)) - std::numbers::pi) < 0.1; };
+  auto near_pi = [](double a) {
+    return std::abs(std::abs(wrap_angle(a)) - std::numbers::pi) < 0.1;
+  };
   return near_pi(pose.rpy.x()) || near_pi(pose.rpy.y());
 }
 
@@ -63,8 +65,7 @@ void ExperimentSettings::validate(const std::string& file, int line) const {
   for (const auto& [k, v] : fields)
     if (auto msg = check_setting(k, v); !msg.empty()) throw InputError(file, line, msg);
   for (char c : default_engine)
-    if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) ||
-          c == '-' || c == '_'))
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_'))
       throw InputError(file, line,
                        fmt::format("raekit.default_engine '{}' is not a plain name ([a-z0-9_-])",
                                    default_engine));

@@ -16,7 +16,6 @@ std::string plural(std::size_t n, const char* word) {
 
 int validate_files(const std::vector<std::string>& paths, std::ostream& out, std::ostream& err,
                    const ValidateOptions& opts) {
-  opts.validate();
   int rc = 0;
   for (const auto& path : paths) {
     try {

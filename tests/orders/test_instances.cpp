@@ -102,7 +102,8 @@ TEST(Instances, GoldenDrawsForSeed42) {
 }
 
 TEST(Instances, ListedFaultyPartsStayFaultyWithExtraDraws) {
-  Trial t = load_trial(std::string(RAEKIT_ARIAC_DIR) + "/ariac2019_sample_not_enough_products.yaml");
+  Trial t =
+      load_trial(std::string(RAEKIT_ARIAC_DIR) + "/ariac2019_sample_not_enough_products.yaml");
   t.raekit.faulty_fraction = 0.2;
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     const auto parts = plan_parts(t, seed);

@@ -17,10 +17,9 @@ namespace raekit::orders {
 /// Parse `yaml_text`; `file_name` is used in messages and stored in Trial::file.
 [[nodiscard]] Trial parse_trial(const std::string& yaml_text, const std::string& file_name);
 
-/// Options of validate_files.
+/// Options of validate_files (a single flag: nothing to validate).
 struct ValidateOptions {
   bool quiet = false;  ///< print errors only (no `ok` lines, no warnings)
-  void validate() const {}
 };
 
 /// Validate each file: prints `path: ok (N orders, M parts, ...)` to `out` and its warnings to

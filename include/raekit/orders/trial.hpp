@@ -124,8 +124,10 @@ struct Trial {
   std::vector<Order> orders;           ///< in file order
   std::vector<BinGrid> bins;           ///< in file order
   std::vector<BeltArrival> belt;       ///< one cycle, sorted by time
-  int belt_cycles = 1;                 ///< options.belt_population_cycles (missing: 1 if belt non-empty)
-  std::vector<std::string> faulty;     ///< instance names as written ("gear_part_3"); see instances.hpp
+  /// options.belt_population_cycles (missing: 1); 0 with belt parts: they never arrive (warned).
+  int belt_cycles = 1;
+  /// faulty_products as written ("gear_part_3"); resolve_faulty() in instances.hpp maps them.
+  std::vector<std::string> faulty;
   std::vector<SourceLoc> faulty_locs;  ///< one per `faulty` entry
   std::vector<DropRegion> drops;
   std::optional<SensorBlackout> blackout;

@@ -1,0 +1,84 @@
+// `raekit validate` through the binary itself (RAEKIT_BINARY): exit codes and messages.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+#include "orders/bad_cases.hpp"
+
+namespace {
+
+struct Outcome {
+  int rc = -1;
+  std::string output;
+};
+
+/// Run a shell command, capturing what it prints (the command chooses which streams).
+Outcome run(const std::string& cmd) {
+  Outcome r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(p);
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string q(const std::string& s) { return "'" + s + "'"; }
+const std::string kBin = RAEKIT_BINARY;
+std::string ariac(const char* n) {
+  return std::string(RAEKIT_ARIAC_DIR) + "/ariac2019_" + n + ".yaml";
+}
+
+}  // namespace
+
+TEST(CliValidate, ValidFilesExitZero) {
+  const std::string files = q(ariac("final_01")) + " " + q(ariac("qual_b_1")) + " " +
+                            q(ariac("qual_b_2")) + " " + q(ariac("sample_not_enough_products")) +
+                            " " + q(std::string(RAEKIT_SOURCE_DIR) + "/orders/default.yaml");
+  const Outcome out = run(q(kBin) + " validate " + files + " 2>/dev/null");
+  EXPECT_EQ(out.rc, 0) << out.output;
+  EXPECT_NE(out.output.find(ariac("final_01") + ": ok (1 order, 24 parts"), std::string::npos)
+      << out.output;
+  EXPECT_NE(out.output.find("default.yaml: ok (1 order, 8 parts"), std::string::npos)
+      << out.output;
+  // Warnings (the remapped faulty ids) go to stderr, not stdout.
+  EXPECT_EQ(out.output.find("warning: "), std::string::npos);
+  const Outcome err = run(q(kBin) + " validate " + files + " 2>&1 >/dev/null");
+  EXPECT_NE(err.output.find("warning: " + ariac("sample_not_enough_products") + ":78: "),
+            std::string::npos)
+      << err.output;
+  const Outcome quiet = run(q(kBin) + " validate --quiet " + files + " 2>&1");
+  EXPECT_EQ(quiet.rc, 0);
+  EXPECT_EQ(quiet.output, "");
+}
+
+TEST(CliValidate, EachBadFixtureExitsTwoWithItsLine) {
+  for (const auto& c : raekit::testdata::kBadCases) {
+    const std::string path = raekit::testdata::bad_path(c.file);
+    const Outcome r = run(q(kBin) + " validate " + q(path) + " 2>&1 >/dev/null");
+    EXPECT_EQ(r.rc, 2) << c.file << ": " << r.output;
+    const std::string prefix = path + ":" + std::to_string(c.line) + ": ";
+    EXPECT_EQ(r.output.rfind(prefix, 0), 0u) << c.file << ": " << r.output;
+    EXPECT_NE(r.output.find(c.says), std::string::npos) << c.file << ": " << r.output;
+    const Outcome out = run(q(kBin) + " validate " + q(path) + " 2>/dev/null");
+    EXPECT_EQ(out.output, "") << c.file;  // nothing on stdout for a bad file
+  }
+}
+
+TEST(CliValidate, MissingFileAndUsage) {
+  const std::string path = std::string(RAEKIT_SOURCE_DIR) + "/tests/data/orders/nope.yaml";
+  const Outcome r = run(q(kBin) + " validate " + q(path) + " 2>&1");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.output.rfind(path + ": cannot open: ", 0), 0u) << r.output;
+  // No ORDER at all is a usage error: bad input too.
+  EXPECT_EQ(run(q(kBin) + " validate 2>&1").rc, 2);
+  // A good and a bad file: exit 2, the good one still reported ok.
+  const Outcome mixed = run(q(kBin) + " validate " + q(ariac("final_01")) + " " + q(path) + " 2>&1");
+  EXPECT_EQ(mixed.rc, 2);
+  EXPECT_NE(mixed.output.find(": ok ("), std::string::npos) << mixed.output;
+}
