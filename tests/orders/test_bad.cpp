@@ -1,6 +1,8 @@
 // Malformed order files: each fails validation with exit 2 and `path:LINE: message`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
 #include <sstream>
 
 #include "orders/bad_cases.hpp"
@@ -109,4 +111,29 @@ TEST(BadOrderInline, Lines) {
   EXPECT_EQ(error_line("orders: {}\n"), 1);
   EXPECT_EQ(error_line("orders:\n  o:\n    announcement_condition: time\n"), 2);  // no value
   EXPECT_EQ(error_line("a: [1, 2\n"), 2);  // unterminated flow list: reported at the end
+}
+
+// Every truncation of a real file either parses or fails with a located InputError: no crash,
+// no other exception type, and the line is inside the text.
+TEST(BadOrderInline, TruncationsFailCleanly) {
+  std::ifstream in(std::string(RAEKIT_ARIAC_DIR) + "/ariac2019_qual_b_2.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  ASSERT_GT(text.size(), 1000u);
+  const long total_lines = std::count(text.begin(), text.end(), '\n') + 1;
+  int ok = 0, failed = 0;
+  for (std::size_t n = 0; n < text.size(); n += 5) {
+    try {
+      (void)parse_trial(text.substr(0, n), "cut.yaml");
+      ++ok;
+    } catch (const raekit::InputError& e) {
+      ++failed;
+      EXPECT_EQ(e.file(), "cut.yaml");
+      EXPECT_GE(e.line(), 1) << n << ": " << e.what();
+      EXPECT_LE(e.line(), total_lines) << n << ": " << e.what();
+    }
+  }
+  EXPECT_GT(failed, 0);
+  EXPECT_GT(ok, 0);  // e.g. cut right after a complete drop region
 }
