@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -84,10 +85,10 @@ bool Overlay::empty() const {
 
 const std::vector<FreeCameraPreset>& free_camera_presets() {
   static const std::vector<FreeCameraPreset> presets{
-      {"free:overview", 135.0, -35.0, 1.3},
-      {"free:top", 90.0, -89.0, 1.5},
-      {"free:front", 90.0, -20.0, 1.3},
-      {"free:side", 0.0, -20.0, 1.3},
+      {"free:overview", 135.0, -35.0, 1.0},
+      {"free:top", 90.0, -89.0, 1.0},
+      {"free:front", 90.0, -20.0, 1.0},
+      {"free:side", 0.0, -20.0, 1.0},
   };
   return presets;
 }
@@ -100,6 +101,59 @@ std::vector<std::string> camera_names(const mjModel* m) {
   }
   for (const auto& p : free_camera_presets()) names.emplace_back(p.name);
   return names;
+}
+
+SceneBounds scene_bounds(const mjModel* m) {
+  SceneBounds b;
+  for (int i = 0; i < 3; ++i) b.center[i] = m->stat.center[i];
+  b.radius = 0.5 * m->stat.extent;
+  // Geom positions at qpos0 (forward kinematics on a scratch mjData).
+  raekit::sim::DataPtr d(mj_makeData(m));
+  if (!d) return b;
+  mj_kinematics(m, d.get());
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  bool any = false;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_type[g] == mjGEOM_PLANE || m->geom_type[g] == mjGEOM_HFIELD) continue;
+    if (m->geom_group[g] < 0 || m->geom_group[g] > 2) continue;  // hidden by default
+    if (m->geom_rgba[4 * g + 3] <= 0.0f) continue;
+    const double r = m->geom_rbound[g];
+    if (!(r > 0.0) || r > 1e6) continue;
+    // Half extents of the world-aligned box around the geom (tight for boxes: a long belt
+    // must not count as a sphere of its length).
+    const mjtNum* R = d->geom_xmat + 9 * g;  // row-major, columns are the geom's axes
+    const mjtNum* sz = m->geom_size + 3 * g;
+    double e[3];
+    for (int k = 0; k < 3; ++k) {
+      const double ax = std::abs(R[3 * k + 2]);  // |component k of the geom's z axis|
+      switch (m->geom_type[g]) {
+        case mjGEOM_BOX:
+        case mjGEOM_ELLIPSOID:
+          e[k] = std::abs(R[3 * k]) * sz[0] + std::abs(R[3 * k + 1]) * sz[1] + ax * sz[2];
+          break;
+        case mjGEOM_SPHERE: e[k] = sz[0]; break;
+        case mjGEOM_CAPSULE: e[k] = ax * sz[1] + sz[0]; break;
+        case mjGEOM_CYLINDER:
+          e[k] = ax * sz[1] + sz[0] * std::sqrt(std::max(0.0, 1.0 - ax * ax));
+          break;
+        default: e[k] = r;  // meshes etc.: the bounding sphere
+      }
+      e[k] = std::min(e[k], r);
+    }
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], d->geom_xpos[3 * g + k] - e[k]);
+      hi[k] = std::max(hi[k], d->geom_xpos[3 * g + k] + e[k]);
+    }
+    any = true;
+  }
+  if (!any) return b;
+  double r2 = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    b.center[k] = 0.5 * (lo[k] + hi[k]);
+    r2 += 0.25 * (hi[k] - lo[k]) * (hi[k] - lo[k]);
+  }
+  b.radius = std::max(std::sqrt(r2), 1e-3);
+  return b;
 }
 
 // ----------------------------------------------------------------------------------- Renderer
@@ -116,6 +170,7 @@ Renderer::Renderer(const mjModel* m, RenderOptions options) : m_(m), options_(op
         options_.width, options_.height, offw, offh, std::max(offw, options_.width),
         std::max(offh, options_.height)));
   sim::install_mujoco_handlers();  // MuJoCo errors throw instead of exiting
+  bounds_ = scene_bounds(m);
   gl_ = std::make_unique<GlContext>(offw, offh);
   try {
     mjv_defaultOption(&opt_);
@@ -147,12 +202,15 @@ Renderer::Renderer(const mjModel* m, RenderOptions options) : m_(m), options_(op
 }
 
 Renderer::~Renderer() {
-  // mjr_freeContext deletes GL objects: the context must be current (same thread, see header).
+  // mjr_freeContext deletes GL objects: the context must be current, i.e. this must run on the
+  // creating thread. Elsewhere the GL objects are left to OSMesaDestroyContext.
+  bool current = false;
   try {
     gl_->make_current();
+    current = true;
   } catch (...) {
   }
-  if (context_made_) mjr_freeContext(&con_);
+  if (context_made_ && current) mjr_freeContext(&con_);
   if (scene_made_) mjv_freeScene(&scn_);
 }
 
@@ -162,8 +220,10 @@ void Renderer::set_camera(const std::string& camera) {
     for (const auto& p : free_camera_presets()) {
       if (camera == p.name) {
         cam_.type = mjCAMERA_FREE;
-        for (int i = 0; i < 3; ++i) cam_.lookat[i] = m_->stat.center[i];
-        cam_.distance = p.distance_scale * m_->stat.extent;
+        // Fit the bounding sphere in the vertical field of view.
+        const double half_fovy = 0.5 * m_->vis.global.fovy * mjPI / 180.0;
+        for (int i = 0; i < 3; ++i) cam_.lookat[i] = bounds_.center[i];
+        cam_.distance = p.distance_scale * bounds_.radius / std::sin(half_fovy);
         cam_.azimuth = p.azimuth;
         cam_.elevation = p.elevation;
         return;

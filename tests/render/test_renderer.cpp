@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstddef>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <thread>
@@ -275,4 +276,18 @@ TEST_F(Render, QualityOverridesStillRenderTheScene) {
   bad = {};
   bad.shadow_size = -1;
   EXPECT_THROW(bad.validate(), std::invalid_argument);
+}
+
+TEST_F(Render, SceneBoundsCoverTheVisibleGeomsAndIgnoreThePlane) {
+  // Boxes span x [-1.2, 1.2], y [-0.3, 0.9], z [0, 1.1]; the 6x6 floor must not count.
+  const SceneBounds b = scene_bounds(model_.get());
+  EXPECT_NEAR(b.center[0], 0.0, 1e-9);
+  EXPECT_NEAR(b.center[1], 0.3, 1e-9);
+  EXPECT_NEAR(b.center[2], 0.55, 1e-9);
+  EXPECT_NEAR(b.radius, 0.5 * std::sqrt(2.4 * 2.4 + 1.2 * 1.2 + 1.1 * 1.1), 1e-9);
+  // A model with only a plane falls back to MuJoCo's statistics.
+  auto plane = compile_mjcf("<mujoco><worldbody><geom type='plane' size='1 1 .1'/></worldbody>"
+                            "</mujoco>");
+  const SceneBounds p = scene_bounds(plane.get());
+  EXPECT_NEAR(p.radius, 0.5 * plane->stat.extent, 1e-12);
 }

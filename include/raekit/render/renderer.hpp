@@ -90,8 +90,17 @@ struct Overlay {
   [[nodiscard]] bool empty() const;
 };
 
-/// A free-camera preset: a view of the whole scene computed from the model's statistics
-/// (lookat = m->stat.center, distance = scale * m->stat.extent).
+/// The extent of a model's visible geometry at qpos0 (planes, height fields and geoms hidden by
+/// default excluded): a bounding sphere. Falls back to m->stat when there is no such geom.
+struct SceneBounds {
+  double center[3] = {0, 0, 0};
+  double radius = 1.0;
+};
+[[nodiscard]] SceneBounds scene_bounds(const mjModel* m);
+
+/// A free-camera preset: a view of the whole scene computed from scene_bounds(): lookat = the
+/// centre, distance = distance_scale * the distance at which the bounding sphere just fills the
+/// model's vertical field of view (<visual><global fovy>).
 struct FreeCameraPreset {
   const char* name;  ///< e.g. "free:overview"
   double azimuth;    ///< degrees
@@ -141,6 +150,7 @@ class Renderer {
   mjrContext con_{};
   mjvOption opt_{};
   mjvCamera cam_{};
+  SceneBounds bounds_;
   bool scene_made_ = false;
   bool context_made_ = false;
   bool last_scene_full_ = false;
