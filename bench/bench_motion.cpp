@@ -1,0 +1,131 @@
+// Motion planning benchmark: pick-to-place queries across the (stand-in) cell.
+// For each arm, its three bins (arm1: bins 4-6, arm2: bins 1-3) at a 3 x 3 grid of points (cup
+// 0.15 m above the bin floor, random yaw), each to two points above its AGV's tray (0.2 m above
+// the tray, on the half facing the arm): 108 queries. The other arm waits at home. Reported:
+// median and 95th-percentile wall time of MotionPlanner::plan_to_pose (IK + planning +
+// simplification) and the success rate, as counters and as text.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <random>
+
+#include "raekit/motion/planner.hpp"
+#include "raekit/motion/stand_in_cell.hpp"
+#include "raekit/sim/layout.hpp"
+#include "raekit/sim/mujoco.hpp"
+
+namespace {
+
+using namespace raekit;
+using namespace raekit::motion;
+namespace L = raekit::sim::layout;
+
+struct Query {
+  int arm;
+  Eigen::Isometry3d pick, place;
+};
+
+std::vector<Query> make_queries() {
+  std::vector<Query> qs;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> yaw(-3.14159, 3.14159);
+  for (int arm = 0; arm < 2; ++arm) {
+    const std::array<int, 3> bins = arm == 0 ? std::array<int, 3>{4, 5, 6} : std::array<int, 3>{1, 2, 3};
+    const int agv = arm + 1;
+    const Eigen::Vector3d tray = L::tray_origin(agv);
+    const double toward = arm == 0 ? -1.0 : 1.0;  // the tray half facing the arm
+    for (int b : bins) {
+      for (int i = -1; i <= 1; ++i) {
+        for (int j = -1; j <= 1; ++j) {
+          const Eigen::Vector3d p(L::kBinX + 0.18 * i, L::kBinY[b - 1] + 0.18 * j,
+                                  L::kBinFloorZ + 0.15);
+          for (int k = 0; k < 2; ++k) {
+            const Eigen::Vector3d t = tray + Eigen::Vector3d((k == 0 ? -0.12 : 0.12),
+                                                             toward * 0.2, 0.2);
+            qs.push_back({arm, top_down_tcp_pose(p, yaw(rng)), top_down_tcp_pose(t, yaw(rng))});
+          }
+        }
+      }
+    }
+  }
+  return qs;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double idx = p * (v.size() - 1);
+  const auto lo = static_cast<std::size_t>(idx);
+  const auto hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (idx - lo) * (v[hi] - v[lo]);
+}
+
+void BM_PickPlacePlanning(benchmark::State& state) {
+  auto model = sim::compile_mjcf(stand_in_cell_mjcf(), "cell.xml");
+  auto cm = std::make_shared<const CollisionModel>(model.get());
+  PlannerOptions opt;
+  opt.time_limit = static_cast<double>(state.range(0)) / 1000.0;
+  MotionPlanner planner(cm, opt);
+  const auto queries = make_queries();
+  std::vector<double> times, plan_times, simplify_times;
+  std::map<std::string, int> outcomes;
+  int ok = 0, n = 0, start_unreachable = 0;
+  for (auto _ : state) {
+    times.clear();
+    plan_times.clear();
+    simplify_times.clear();
+    outcomes.clear();
+    ok = n = start_unreachable = 0;
+    for (const auto& q : queries) {
+      const auto& kin = cm->kinematics(q.arm);
+      WorldCollisionState w;
+      w.other_arm = cm->kinematics(1 - q.arm).home();
+      // The pick configuration: the first collision-free IK solution from home.
+      const auto ik = kin.solve_ik(q.pick, kin.home());
+      std::optional<ArmConfig> start;
+      for (const auto& s : ik.solutions)
+        if (planner.is_valid(q.arm, s, w)) {
+          start = s;
+          break;
+        }
+      if (!start) {
+        ++start_unreachable;
+        continue;
+      }
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = planner.plan_to_pose(q.arm, *start, q.place, w);
+      times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      ++n;
+      ok += r.ok();
+      plan_times.push_back(1000 * r.planning_time);
+      simplify_times.push_back(1000 * r.simplify_time);
+      ++outcomes[to_string(r.status)];
+    }
+  }
+  state.counters["queries"] = n;
+  state.counters["pick_ik_failed"] = start_unreachable;
+  state.counters["success_rate"] = n ? static_cast<double>(ok) / n : 0;
+  state.counters["median_ms"] = percentile(times, 0.5);
+  state.counters["p95_ms"] = percentile(times, 0.95);
+  state.counters["max_ms"] = percentile(times, 1.0);
+  state.counters["plan_median_ms"] = percentile(plan_times, 0.5);
+  state.counters["simplify_median_ms"] = percentile(simplify_times, 0.5);
+  std::printf("pick->place planning (%s, budget %.2f s): %d queries, success %.1f%%, median %.1f ms, "
+              "p95 %.1f ms, max %.1f ms; pick poses without a free IK solution: %d\n",
+              opt.planner.c_str(), opt.time_limit, n, n ? 100.0 * ok / n : 0.0,
+              percentile(times, 0.5), percentile(times, 0.95), percentile(times, 1.0),
+              start_unreachable);
+  std::printf("  of which: planner median %.1f ms / p95 %.1f ms, simplifier median %.1f ms\n",
+              percentile(plan_times, 0.5), percentile(plan_times, 0.95),
+              percentile(simplify_times, 0.5));
+  for (const auto& [k, v] : outcomes) std::printf("  %s: %d\n", k.c_str(), v);
+}
+
+}  // namespace
+
+BENCHMARK(BM_PickPlacePlanning)->Arg(1000)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
