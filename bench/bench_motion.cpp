@@ -124,8 +124,47 @@ void BM_PickPlacePlanning(benchmark::State& state) {
   for (const auto& [k, v] : outcomes) std::printf("  %s: %d\n", k.c_str(), v);
 }
 
+// The building blocks: one collision check (arm vs world + other arm + self), FK, IK.
+void BM_InCollision(benchmark::State& state) {
+  auto model = sim::compile_mjcf(stand_in_cell_mjcf(), "cell.xml");
+  CollisionModel cm(model.get());
+  std::mt19937 rng(3);
+  const auto& lim = cm.kinematics(0).limits();
+  std::vector<ArmConfig> qs(256);
+  for (auto& q : qs)
+    for (int i = 0; i < kDof; ++i)
+      q[i] = std::uniform_real_distribution<double>(lim.lower[i], lim.upper[i])(rng);
+  WorldCollisionState w;
+  w.other_arm = cm.kinematics(1).home();
+  std::size_t k = 0;
+  int hits = 0;
+  for (auto _ : state) hits += cm.in_collision(0, qs[k++ % qs.size()], w);
+  state.counters["collision_fraction"] =
+      benchmark::Counter(hits, benchmark::Counter::kAvgIterations);
+}
+
+void BM_SolveIk(benchmark::State& state) {
+  ArmKinematics kin(0);
+  const auto target = top_down_tcp_pose({L::kBinX, L::kBinY[4], L::kBinFloorZ + 0.15}, 0.3);
+  int ok = 0;
+  for (auto _ : state) ok += kin.solve_ik(target, kin.home()).ok();
+  benchmark::DoNotOptimize(ok);
+}
+
+void BM_Fk(benchmark::State& state) {
+  ArmKinematics kin(0);
+  ArmConfig q = kin.home();
+  for (auto _ : state) {
+    q[1] += 1e-6;
+    benchmark::DoNotOptimize(kin.tcp_pose(q));
+  }
+}
+
 }  // namespace
 
+BENCHMARK(BM_InCollision);
+BENCHMARK(BM_SolveIk);
+BENCHMARK(BM_Fk);
 BENCHMARK(BM_PickPlacePlanning)->Arg(1000)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

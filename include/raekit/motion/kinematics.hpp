@@ -48,7 +48,8 @@ struct IkOptions {
   /// Keep the rail at the seed's position (no rail search).
   bool fix_rail = false;
   /// Comfortable horizontal reach band: distance (m) from the base axis to the wrist centre
-  /// (DH frame 5 origin). Rail positions putting the target outside the band are penalised.
+  /// (DH frame 5 origin). Rail positions other than the seed's that put the target outside the
+  /// band are penalised by band_penalty; the seed's own rail is preferred whenever it reaches.
   double comfort_min = 0.35, comfort_max = 1.05;
   /// Rail candidates besides the seed's: the rail that puts the base at the target's y, and
   /// offsets from it in steps of rail_step (m), rail_candidates on each side.
