@@ -17,7 +17,8 @@ namespace raekit::render {
 
 std::array<uint8_t, 3> Image::pixel(int x, int y) const {
   assert(x >= 0 && x < width && y >= 0 && y < height);
-  const size_t i = (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * 3;
+  const size_t i =
+      (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * 3;
   return {rgb[i], rgb[i + 1], rgb[i + 2]};
 }
 

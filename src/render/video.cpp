@@ -97,8 +97,9 @@ void check_ffmpeg(const std::string& ffmpeg) {
         "'{}' not found{}: video output needs ffmpeg; install the Debian package `ffmpeg` "
         "(apt-get install ffmpeg)",
         ffmpeg, ffmpeg.find('/') == std::string::npos ? " on PATH" : ""));
-  const int status =
-      std::system(fmt::format("{} -hide_banner -version >/dev/null 2>&1", shell_quote(full)).c_str());
+  const std::string cmd =
+      fmt::format("{} -hide_banner -version >/dev/null 2>&1", shell_quote(full));
+  const int status = std::system(cmd.c_str());
   if (status != 0)
     throw std::runtime_error(fmt::format(
         "'{}' does not run ({}): reinstall the Debian package `ffmpeg`", full,
