@@ -329,6 +329,7 @@ std::string ProgressReporter::status(double now) const {
 
 void ProgressReporter::print(double now, bool final) {
   last_print_ = now;
+  last_printed_done_ = done_;
   if (opts_.tty) {
     const int filled = total_ > 0 ? done_ * opts_.bar_width / total_ : opts_.bar_width;
     out_ << "\r[" << std::string(std::size_t(filled), '#')
@@ -351,7 +352,10 @@ void ProgressReporter::tick(double now) {
   }
 }
 
-void ProgressReporter::finish(double now) { print(now, true); }
+void ProgressReporter::finish(double now) {
+  if (!opts_.tty && done_ == last_printed_done_) return;  // the last line says it all
+  print(now, true);
+}
 
 // ------------------------------------------------------------------------------------ sweep
 

@@ -110,6 +110,7 @@ class ProgressReporter {
   double duration_sum_ = 0.0;
   double last_print_ = -1e300;
   int last_decile_ = 0;
+  int last_printed_done_ = -1;
   bool printed_tty_ = false;
 };
 
