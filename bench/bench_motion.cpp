@@ -63,10 +63,11 @@ double percentile(std::vector<double> v, double p) {
   return v[lo] + (idx - lo) * (v[hi] - v[lo]);
 }
 
-void BM_PickPlacePlanning(benchmark::State& state) {
+void pick_place_planning(benchmark::State& state, const std::string& planner_name) {
   auto model = sim::compile_mjcf(stand_in_cell_mjcf(), "cell.xml");
   auto cm = std::make_shared<const CollisionModel>(model.get());
   PlannerOptions opt;
+  opt.planner = planner_name;
   opt.time_limit = static_cast<double>(state.range(0)) / 1000.0;
   MotionPlanner planner(cm, opt);
   const auto queries = make_queries();
@@ -160,11 +161,22 @@ void BM_Fk(benchmark::State& state) {
   }
 }
 
-}  // namespace
-
 BENCHMARK(BM_InCollision);
 BENCHMARK(BM_SolveIk);
 BENCHMARK(BM_Fk);
-BENCHMARK(BM_PickPlacePlanning)->Arg(1000)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// Budget 1000 ms per query. RRTConnect is the default planner; the others for comparison
+// (select with --benchmark_filter=PickPlace/RRTConnect).
+const bool registered = [] {
+  for (const char* p : {"RRTConnect", "KPIECE1", "BITstar"})
+    benchmark::RegisterBenchmark((std::string("BM_PickPlace/") + p).c_str(), pick_place_planning,
+                                 std::string(p))
+        ->Arg(1000)
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond);
+  return true;
+}();
+
+}  // namespace
 
 BENCHMARK_MAIN();

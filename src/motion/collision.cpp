@@ -156,7 +156,7 @@ struct CollisionModel::StaticObj {
 };
 
 struct CollisionModel::ArmData {
-  explicit ArmData(int arm) : kin(arm) {}
+  ArmData(int arm, JointLimits limits) : kin(arm, std::move(limits)) {}
   ArmKinematics kin;
   std::vector<ArmGeom> geoms;
   std::vector<std::pair<int, int>> self_pairs;
@@ -301,8 +301,8 @@ CollisionModel::CollisionModel(const mjModel* m, const mjData* d, CollisionOptio
   // Arms.
   for (int a = 0; a < L::kNumArms; ++a) {
     if (arm_root[a] < 0) continue;
-    auto ad = std::make_shared<ArmData>(a);
     const std::string an = L::arm_name(a);
+    auto ad = std::make_shared<ArmData>(a, joint_limits_from_model(m, a));
     std::vector<std::string> kin_bodies = {an + "_base"};
     for (int k = 1; k <= 6; ++k) kin_bodies.push_back(fmt::format("{}_link{}", an, k));
     kin_bodies.push_back(an + "_flange");
@@ -370,6 +370,21 @@ CollisionModel::CollisionModel(const mjModel* m, const mjData* d, CollisionOptio
         ad->self_pairs.push_back(cand[c]);
     arms_[a] = ad;
   }
+}
+
+JointLimits joint_limits_from_model(const mjModel* m, int arm) {
+  JointLimits l = JointLimits::defaults();
+  for (int j = 0; j < kDof; ++j) {
+    const std::string n = L::arm_name(arm) + "_" + L::kJointSuffix[j];
+    const int id = mj_name2id(m, mjOBJ_JOINT, n.c_str());
+    if (id < 0) throw std::invalid_argument("model has no joint '" + n + "'");
+    if (m->jnt_limited[id]) {
+      l.lower[j] = m->jnt_range[2 * id];
+      l.upper[j] = m->jnt_range[2 * id + 1];
+    }
+  }
+  l.validate();
+  return l;
 }
 
 bool CollisionModel::has_arm(int arm) const {

@@ -77,6 +77,11 @@ TEST_F(CellFixture, StaticWorldComesFromTheModel) {
   EXPECT_FALSE(contains(names, "arm1_cup"));
   EXPECT_EQ(cm->num_arm_geoms(0), 8u);  // carriage, 6 links, cup (see arm.xml.in)
   EXPECT_FALSE(cm->self_pairs(0).empty());
+  // Joint limits come from the model's ranges.
+  const auto lim = joint_limits_from_model(model.get(), 1);
+  EXPECT_DOUBLE_EQ(lim.upper[0], 1.18);
+  EXPECT_DOUBLE_EQ(lim.lower[3], -3.1416);
+  EXPECT_DOUBLE_EQ(cm->kinematics(1).limits().upper[1], 6.2832);
 }
 
 TEST_F(CellFixture, HomeIsFreeAndBothArmsCoexist) {

@@ -127,6 +127,7 @@ class CollisionModel {
                                 const WorldCollisionState& state = {}) const;
 
   [[nodiscard]] bool has_arm(int arm) const;
+  /// The arm's kinematics, with the joint limits of the model (joint_limits_from_model).
   [[nodiscard]] const ArmKinematics& kinematics(int arm) const;
   [[nodiscard]] const CollisionOptions& options() const { return options_; }
   /// Names of the static world objects (geom names, or "body/geom#i" when unnamed).
@@ -148,6 +149,11 @@ class CollisionModel {
   [[nodiscard]] CollisionReport check_impl(int arm, const ArmConfig& q,
                                            const WorldCollisionState& state, bool self) const;
 };
+
+/// The position limits of arm `arm` from its joints' ranges in `m` (unlimited joints keep
+/// JointLimits::defaults()). CollisionModel's kinematics use these. Throws std::invalid_argument if
+/// a joint is missing.
+[[nodiscard]] JointLimits joint_limits_from_model(const mjModel* m, int arm);
 
 /// Obstacles for the geoms of free bodies (parts) at their poses in `d`, optionally only bodies
 /// whose name starts with `prefix`. Meshes become their vertex meshes, other geoms primitives.
