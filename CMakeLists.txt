@@ -81,13 +81,15 @@ raekit_module(metrics DEPS raekit_orders)
 raekit_module(motion DEPS raekit_sim raekit_ompl fcl assimp::assimp)
 raekit_module(acting DEPS)
 raekit_module(planning DEPS raekit_acting Threads::Threads)
-raekit_module(domain DEPS raekit_planning raekit_motion raekit_metrics)
+# The execution platform: commands (move, approach, suction, deliver, sense) over the World.
+raekit_module(exec DEPS raekit_motion raekit_acting)
+raekit_module(domain DEPS raekit_planning raekit_exec raekit_metrics)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
 add_executable(raekit ${app_srcs})
 target_link_libraries(raekit PRIVATE raekit_domain raekit_render CLI11::CLI11 spdlog::spdlog)
 
-foreach(m common orders sim render metrics motion acting planning domain)
+foreach(m common orders sim render metrics motion acting planning exec domain)
   raekit_tests(${m} DEPS raekit_${m})
 endforeach()
 # The CLI tests run the binary itself.
