@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -37,6 +38,7 @@ void WorldOptions::validate() const {
   if (!(control_period > 0) || control_period > 0.1)
     throw std::invalid_argument(fmt::format("control_period {} outside (0, 0.1]", control_period));
   if (!(kp > 0) || !(kd > 0)) throw std::invalid_argument("kp and kd must be positive");
+  if (!(suction_hold_g > 0)) throw std::invalid_argument("suction_hold_g must be positive");
 }
 
 World::World(ModelPtr model, PartRegistry parts, const orders::Trial& trial, WorldOptions opts)
@@ -103,6 +105,7 @@ World::World(ModelPtr model, PartRegistry parts, const orders::Trial& trial, Wor
       throw std::invalid_argument(fmt::format("part body '{}' has no free joint", e.name));
     p.qadr = m->jnt_qposadr[jid];
     p.dadr = m->jnt_dofadr[jid];
+    p.mass = m->body_subtreemass[p.body];
     for (int g = 0; g < m->ngeom; ++g)
       if (m->geom_bodyid[g] == p.body) {
         p.geoms.push_back(g);
@@ -173,6 +176,21 @@ bool World::deliver(int agv) {
   return true;
 }
 
+int World::cup_other(const Arm& A, const mjContact& con) const {
+  const int* bodyid = model_->geom_bodyid;
+  if (bodyid[con.geom1] == A.cup_body) return con.geom2;
+  if (bodyid[con.geom2] == A.cup_body) return con.geom1;
+  return -1;
+}
+
+double World::suction_ctrl(int part) const {
+  const mjModel* m = model_.get();
+  const int act = arms_[0].suction_act;
+  const double gain = m->actuator_gainprm[act * mjNGAIN];
+  const double g = std::abs(m->opt.gravity[2]);
+  return std::clamp(opts_.suction_hold_g * part_[part].mass * g / gain, 0.0, 1.0);
+}
+
 void World::update_suction(int arm) {
   mjData* d = d_.get();
   Arm& A = arms_[arm];
@@ -192,15 +210,13 @@ void World::update_suction(int arm) {
     bool touching = false;
     for (int c = 0; c < d->ncon && !touching; ++c) {
       const mjContact& con = d->contact[c];
-      const int other = con.geom1 == A.cup_geom ? con.geom2
-                        : con.geom2 == A.cup_geom ? con.geom1
-                                                  : -1;
-      touching = other >= 0 && geom_part_[other] == A.held && con.dist < 0.002;
+      const int other = cup_other(A, con);
+      touching = other >= 0 && geom_part_[other] == A.held;
     }
     if (touching) A.lost_since.reset();
     else if (!A.lost_since) A.lost_since = d->time;
     if (!A.lost_since || d->time - *A.lost_since < kGripGrace) {
-      d->ctrl[A.suction_act] = 1;
+      d->ctrl[A.suction_act] = suction_ctrl(A.held);
       return;
     }
     A.held = -1;  // the part is gone
@@ -213,10 +229,8 @@ void World::update_suction(int arm) {
   int found = -1;
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
-    int other = -1;
-    if (con.geom1 == A.cup_geom) other = con.geom2;
-    else if (con.geom2 == A.cup_geom) other = con.geom1;
-    if (other < 0 || geom_part_[other] < 0 || con.dist > 0.001) continue;
+    const int other = cup_other(A, con);
+    if (other < 0 || geom_part_[other] < 0) continue;  // contacts exist within the cup margin
     const Eigen::Vector3d n(con.frame[0], con.frame[1], con.frame[2]);
     if (std::abs(n.dot(axis)) >= cos_max) {
       found = geom_part_[other];
@@ -227,7 +241,7 @@ void World::update_suction(int arm) {
     d->ctrl[A.suction_act] = 0;
     return;
   }
-  d->ctrl[A.suction_act] = 1;
+  d->ctrl[A.suction_act] = suction_ctrl(found);
   if (A.held != found && !A.slip_at && grip_slip_prob_ > 0) {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     if (u(rng_) < grip_slip_prob_) A.slip_at = d->time + 0.5 + 2.0 * u(rng_);

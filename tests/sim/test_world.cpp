@@ -171,9 +171,11 @@ TEST(WorldSlow, GripperLiftsPartAndDropsItOnRelease) {
   EXPECT_EQ(w.ground_truth().held[0], "gasket_part_0");
   {
     int n = 0;
-    const int cup = id_of(w.model(), mjOBJ_GEOM, "arm1_cup");
+    const int cup = id_of(w.model(), mjOBJ_BODY, "arm1_cup");
+    const int* bodyid = w.model()->geom_bodyid;
     for (int i = 0; i < w.data()->ncon; ++i)
-      if (w.data()->contact[i].geom1 == cup || w.data()->contact[i].geom2 == cup) ++n;
+      if (bodyid[w.data()->contact[i].geom1] == cup || bodyid[w.data()->contact[i].geom2] == cup)
+        ++n;
     std::printf("cup contacts while gripping: %d\n", n);
   }
   const double z0 = w.part_pose("gasket_part_0").xyz.z();
@@ -181,7 +183,10 @@ TEST(WorldSlow, GripperLiftsPartAndDropsItOnRelease) {
   const Pose held = w.part_pose("gasket_part_0");
   EXPECT_NEAR(held.xyz.z() - z0, 0.2, 0.02) << "the part rises with the cup";
   EXPECT_TRUE(w.gripping(0));
-  EXPECT_NEAR(w.tcp_pose(0).xyz.z() - held.xyz.z(), layout::kGasketHeight, 0.01);
+  EXPECT_NEAR(w.tcp_pose(0).xyz.z() - held.xyz.z(), layout::kGasketHeight + layout::kCupMargin,
+              0.004)
+      << "held flat against the cup";
+  EXPECT_LT(std::abs(held.rpy.x()) + std::abs(held.rpy.y()), 0.1) << "not tilted";
   w.set_suction(0, false);
   w.run_for(1.0);
   EXPECT_FALSE(w.gripping(0));
@@ -212,10 +217,13 @@ TEST(WorldSlow, TiltedApproachBeyond18DegreesDoesNotGrip) {
   w.run_for(0.3);
   // The cup touches the part (a contact exists) but at 30 deg: no grip.
   bool touching = false;
-  const int cup = id_of(w.model(), mjOBJ_GEOM, "arm1_cup");
+  const int cup = id_of(w.model(), mjOBJ_BODY, "arm1_cup");
+  const int* bodyid = w.model()->geom_bodyid;
   for (int i = 0; i < w.data()->ncon; ++i) {
     const auto& con = w.data()->contact[i];
-    const int other = con.geom1 == cup ? con.geom2 : con.geom2 == cup ? con.geom1 : -1;
+    const int other = bodyid[con.geom1] == cup   ? con.geom2
+                      : bodyid[con.geom2] == cup ? con.geom1
+                                                 : -1;
     if (other >= 0 && w.model()->geom_bodyid[other] ==
                           id_of(w.model(), mjOBJ_BODY, "gasket_part_0"))
       touching = true;

@@ -72,6 +72,9 @@ inline constexpr int kStagingColumns = 24;
 inline constexpr double kAgvDriveDistance = 4.0;
 /// Belt carrier surface wrap period (m): the belt body's slide joint is kept in [-wrap, 0].
 inline constexpr double kBeltWrap = 1.0;
+/// Contact margin of the suction cup geom: cup contacts (and the vacuum's pull) act from this
+/// distance, so a held part's top face hangs about kCupMargin below the cup face (site armN_tcp).
+inline constexpr double kCupMargin = 0.004;
 /// Part sizes (collision geometry, metres). The part frame is at the bottom centre of the part,
 /// z up: a part lying on a surface has its origin on it; its top face is at z = part height.
 inline constexpr double kGearRadius = 0.039, kGearHeight = 0.012;

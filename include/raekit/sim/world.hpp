@@ -35,6 +35,9 @@ struct WorldOptions {
   /// Initial (and default reference) configuration of both arms.
   ArmVector home = {0.0, 0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0};
   bool sensors = true;           ///< run the SensorSuite each step
+  /// Vacuum pull on a held part as a multiple of its weight (the adhesion actuator's ctrl is
+  /// scaled per part: a soft contact pulled much harder than needed sinks the part into the cup).
+  double suction_hold_g = 20.0;
   /// Throws std::invalid_argument on a non-positive period or gains.
   void validate() const;
 };
@@ -153,12 +156,16 @@ class World {
   };
   struct Part {
     int body = -1, qadr = -1, dadr = -1;
+    double mass = 0.0;
     std::vector<int> geoms;
     bool parked = false, spawned = false;
   };
 
   void substep_control();
   void update_suction(int arm);
+  [[nodiscard]] double suction_ctrl(int part) const;
+  /// The geom touching the cup body in `con`, or -1 when the contact does not involve the cup.
+  [[nodiscard]] int cup_other(const Arm& A, const mjContact& con) const;
   void after_period();
   void park(int part);
   void set_part_state(int part, const Pose& world, const Eigen::Vector3d& v);
