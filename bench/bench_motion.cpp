@@ -73,13 +73,13 @@ void pick_place_planning(benchmark::State& state, const std::string& planner_nam
   const auto queries = make_queries();
   std::vector<double> times, plan_times, simplify_times;
   std::map<std::string, int> outcomes;
-  int ok = 0, n = 0, start_unreachable = 0;
+  int ok = 0, n = 0, start_unreachable = 0, direct = 0;
   for (auto _ : state) {
     times.clear();
     plan_times.clear();
     simplify_times.clear();
     outcomes.clear();
-    ok = n = start_unreachable = 0;
+    ok = n = start_unreachable = direct = 0;
     for (const auto& q : queries) {
       const auto& kin = cm->kinematics(q.arm);
       WorldCollisionState w;
@@ -101,6 +101,7 @@ void pick_place_planning(benchmark::State& state, const std::string& planner_nam
       times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       ++n;
       ok += r.ok();
+      direct += r.direct;
       plan_times.push_back(1000 * r.planning_time);
       simplify_times.push_back(1000 * r.simplify_time);
       ++outcomes[to_string(r.status)];
@@ -112,6 +113,7 @@ void pick_place_planning(benchmark::State& state, const std::string& planner_nam
   state.counters["median_ms"] = percentile(times, 0.5);
   state.counters["p95_ms"] = percentile(times, 0.95);
   state.counters["max_ms"] = percentile(times, 1.0);
+  state.counters["direct"] = direct;
   state.counters["plan_median_ms"] = percentile(plan_times, 0.5);
   state.counters["simplify_median_ms"] = percentile(simplify_times, 0.5);
   std::printf("pick->place planning (%s, budget %.2f s): %d queries, success %.1f%%, median %.1f ms, "
@@ -119,9 +121,9 @@ void pick_place_planning(benchmark::State& state, const std::string& planner_nam
               opt.planner.c_str(), opt.time_limit, n, n ? 100.0 * ok / n : 0.0,
               percentile(times, 0.5), percentile(times, 0.95), percentile(times, 1.0),
               start_unreachable);
-  std::printf("  of which: planner median %.1f ms / p95 %.1f ms, simplifier median %.1f ms\n",
+  std::printf("  of which: planner median %.1f ms / p95 %.1f ms, simplifier median %.1f ms; %d straight-line (no planner)\n",
               percentile(plan_times, 0.5), percentile(plan_times, 0.95),
-              percentile(simplify_times, 0.5));
+              percentile(simplify_times, 0.5), direct);
   for (const auto& [k, v] : outcomes) std::printf("  %s: %d\n", k.c_str(), v);
 }
 

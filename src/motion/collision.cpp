@@ -326,7 +326,8 @@ CollisionModel::CollisionModel(const mjModel* m, const mjData* d, CollisionOptio
     for (int g = 0; g < m->ngeom; ++g) {
       const int b = m->geom_bodyid[g];
       if (arm_of_body(b) != a || where[b].first < 0) continue;
-      if (!options_.include_visual_geoms && is_visual(m, g)) continue;
+      if (!options_.arm_visual_geoms && is_visual(m, g)) continue;
+      if (m->geom_rbound[g] < options_.arm_min_geom_radius) continue;
       ArmGeom ag;
       ag.name = geom_label(m, g);
       ag.link = where[b].first;

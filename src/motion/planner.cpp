@@ -68,7 +68,8 @@ PlannerRegistry::PlannerRegistry() : impl_(std::make_shared<Impl>()) {
   p["PRM"] = [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::PRM>(si); };
   p["LazyPRM"] = [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::LazyPRM>(si); };
   p["RRTstar"] = [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::RRTstar>(si); };
-  p["BITstar"] = [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::BITstar>(si); };
+  // BIT* defaults to its k-nearest variant, which OMPL insists on calling kBITstar.
+  p["BITstar"] = [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::BITstar>(si, "kBITstar"); };
   p["KPIECE1"] = [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::KPIECE1>(si); };
   p["BKPIECE1"] = [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::BKPIECE1>(si); };
   p["EST"] = [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::EST>(si); };
@@ -121,8 +122,6 @@ void PlannerOptions::validate() const {
                                             planner,
                                             fmt::join(PlannerRegistry::instance().names(), ", ")));
   if (!(time_limit > 0)) throw std::invalid_argument("PlannerOptions: time_limit must be > 0");
-  if (simplify && !(simplify_time > 0))
-    throw std::invalid_argument("PlannerOptions: simplify_time must be > 0");
   if (!(range >= 0)) throw std::invalid_argument("PlannerOptions: range must be >= 0");
   if (!(max_tcp_step > 0)) throw std::invalid_argument("PlannerOptions: max_tcp_step must be > 0");
   if (seed == 0) throw std::invalid_argument("PlannerOptions: seed must be > 0");
@@ -304,6 +303,17 @@ PlanResult MotionPlanner::plan(const PlanRequest& req, const PlannerOptions& opt
     return res;
   }
 
+  if (opt.try_direct) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool direct = motion_valid(req.arm, req.start, req.goal, req.world);
+    res.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (direct) {
+      res.status = PlanStatus::Success;
+      res.direct = true;
+      res.path = {req.start, req.goal};
+      return res;
+    }
+  }
   std::unique_lock<std::mutex> lock(plan_mutex(), std::defer_lock);
   if (opt.deterministic) {
     lock.lock();
@@ -346,9 +356,10 @@ PlanResult MotionPlanner::plan(const PlanRequest& req, const PlannerOptions& opt
   planner->setProblemDefinition(pdef);
   planner->setup();
 
+  const double budget = std::max(1e-3, opt.time_limit - res.planning_time);
   const auto t0 = std::chrono::steady_clock::now();
-  const ob::PlannerStatus st = planner->solve(ob::timedPlannerTerminationCondition(opt.time_limit));
-  res.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const ob::PlannerStatus st = planner->solve(ob::timedPlannerTerminationCondition(budget));
+  res.planning_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (st != ob::PlannerStatus::EXACT_SOLUTION) {
     const bool out_of_time = st == ob::PlannerStatus::TIMEOUT ||
                              st == ob::PlannerStatus::APPROXIMATE_SOLUTION ||
@@ -361,7 +372,10 @@ PlanResult MotionPlanner::plan(const PlanRequest& req, const PlannerOptions& opt
   if (opt.simplify) {
     const auto t1 = std::chrono::steady_clock::now();
     og::PathSimplifier simplifier(si);
-    simplifier.simplify(*path, opt.simplify_time);
+    simplifier.reduceVertices(*path);
+    simplifier.shortcutPath(*path);
+    simplifier.reduceVertices(*path);
+    simplifier.collapseCloseVertices(*path);
     res.simplify_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   }
   for (std::size_t i = 0; i < path->getStateCount(); ++i) res.path.push_back(to_config(path->getState(i)));

@@ -75,7 +75,7 @@ TEST_F(CellFixture, StaticWorldComesFromTheModel) {
   EXPECT_FALSE(contains(names, "cartgeom"));    // on a joint, not listed as static
   EXPECT_FALSE(contains(names, "part_a_geom"));  // a free body
   EXPECT_FALSE(contains(names, "arm1_cup"));
-  EXPECT_EQ(cm->num_arm_geoms(0), 8u);  // carriage, 6 links, cup (see arm.xml.in)
+  EXPECT_EQ(cm->num_arm_geoms(0), 8u);  // carriage, 6 links, cup (not its contact pads)
   EXPECT_FALSE(cm->self_pairs(0).empty());
   // Joint limits come from the model's ranges.
   const auto lim = joint_limits_from_model(model.get(), 1);

@@ -173,6 +173,25 @@ TEST(Planner, RegistryAndOptions) {
   EXPECT_GE(max_point_displacement(a, b), 1.5);
 }
 
+TEST(Planner, DirectMotionWhenTheStraightLineIsFree) {
+  auto cm = wall_model();
+  MotionPlanner planner(cm);
+  const ArmConfig a = cm->kinematics(0).home();
+  ArmConfig b = a;
+  b[1] += 0.3;
+  b[0] += 0.2;
+  const auto r = planner.plan({0, a, b, {}, std::nullopt});
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r.direct);
+  EXPECT_EQ(r.path.size(), 2u);
+  PlannerOptions o;
+  o.try_direct = false;
+  const auto r2 = planner.plan({0, a, b, {}, std::nullopt}, o);
+  ASSERT_TRUE(r2.ok());
+  EXPECT_FALSE(r2.direct);
+  expect_dense_free(*cm, 0, r2.path, {});
+}
+
 TEST(PlannerSlow, EveryNamedPlannerSolvesTheWallQuery) {
   auto cm = wall_model();
   const auto wq = wall_query();

@@ -92,6 +92,11 @@ struct CollisionOptions {
   double self_padding = 0.0;
   /// Include visual-only geoms (contype = conaffinity = 0) in the static world.
   bool include_visual_geoms = false;
+  /// The arms' geoms are their shape for planning: visual-only ones are included (the cup body is
+  /// visual in the template; its contacts come from small pads inside it), and geoms with a
+  /// bounding radius below arm_min_geom_radius (those contact pads) are skipped.
+  bool arm_visual_geoms = true;
+  double arm_min_geom_radius = 0.01;
   /// Arm bodies, by suffix ("base" -> armN_base), not checked against the static world: the
   /// carriage rides on its rail.
   std::vector<std::string> world_ignored_arm_bodies = {"base"};

@@ -7,9 +7,10 @@
 /// creating any OMPL object of the query (OMPL 1.5 re-seeds its seed generator; the "already
 /// started" message this triggers is filtered by our OMPL log handler). So a query gives the same
 /// path for the same seed, whatever ran before, as long as the planner finishes within its time
-/// budget and is itself single-threaded (RRTConnect, RRT, PRM's roadmap construction is
-/// multi-threaded: PRM is deterministic only in its sampling, not in its timing). Non-deterministic
-/// mode plans in parallel threads without the mutex.
+/// budget and is itself single-threaded (RRTConnect, RRT, KPIECE1, BITstar; PRM grows its roadmap
+/// in a second thread, so its result depends on timing). Simplification is iteration-bounded for
+/// the same reason. Other code creating OMPL RNGs concurrently (outside MotionPlanner) breaks the
+/// guarantee. Non-deterministic mode plans in parallel threads without the mutex.
 #include <functional>
 #include <memory>
 #include <optional>
@@ -62,8 +63,11 @@ class PlannerRegistry {
 struct PlannerOptions {
   std::string planner = "RRTConnect";  ///< a PlannerRegistry name
   double time_limit = 1.0;             ///< planning budget (s), a timed termination condition
-  bool simplify = true;                ///< shorten and smooth with ompl's PathSimplifier
-  double simplify_time = 0.2;          ///< simplification budget (s)
+  /// Shorten with ompl's PathSimplifier (reduceVertices, shortcutPath, collapseCloseVertices:
+  /// iteration-bounded, so deterministic; no time-bounded smoothing).
+  bool simplify = true;
+  /// Before planning, try the straight joint-space motion start -> goal.
+  bool try_direct = true;
   double range = 1.0;  ///< planner step in the joint-space metric (0: OMPL's default)
   /// Motion validation: no point of the arm (or held part) moves more than this (m) between two
   /// checked states, by a conservative bound on the joint-space step.
@@ -92,6 +96,7 @@ struct PlanResult {
   std::vector<ArmConfig> path;  ///< start ... goal when status == Success
   double planning_time = 0;     ///< s, planner only
   double simplify_time = 0;     ///< s
+  bool direct = false;          ///< the straight motion was valid: no planner ran
   std::string planner;
   std::string message;          ///< why it failed, for logs
   [[nodiscard]] bool ok() const { return status == PlanStatus::Success; }
