@@ -63,11 +63,13 @@ double percentile(std::vector<double> v, double p) {
   return v[lo] + (idx - lo) * (v[hi] - v[lo]);
 }
 
-void pick_place_planning(benchmark::State& state, const std::string& planner_name) {
+void pick_place_planning(benchmark::State& state, const std::string& planner_name,
+                         bool try_direct) {
   auto model = sim::compile_mjcf(stand_in_cell_mjcf(), "cell.xml");
   auto cm = std::make_shared<const CollisionModel>(model.get());
   PlannerOptions opt;
   opt.planner = planner_name;
+  opt.try_direct = try_direct;
   opt.time_limit = static_cast<double>(state.range(0)) / 1000.0;
   MotionPlanner planner(cm, opt);
   const auto queries = make_queries();
@@ -116,9 +118,9 @@ void pick_place_planning(benchmark::State& state, const std::string& planner_nam
   state.counters["direct"] = direct;
   state.counters["plan_median_ms"] = percentile(plan_times, 0.5);
   state.counters["simplify_median_ms"] = percentile(simplify_times, 0.5);
-  std::printf("pick->place planning (%s, budget %.2f s): %d queries, success %.1f%%, median %.1f ms, "
+  std::printf("pick->place planning (%s%s, budget %.2f s): %d queries, success %.1f%%, median %.1f ms, "
               "p95 %.1f ms, max %.1f ms; pick poses without a free IK solution: %d\n",
-              opt.planner.c_str(), opt.time_limit, n, n ? 100.0 * ok / n : 0.0,
+              opt.planner.c_str(), try_direct ? "" : ", planner always", opt.time_limit, n, n ? 100.0 * ok / n : 0.0,
               percentile(times, 0.5), percentile(times, 0.95), percentile(times, 1.0),
               start_unreachable);
   std::printf("  of which: planner median %.1f ms / p95 %.1f ms, simplifier median %.1f ms; %d straight-line (no planner)\n",
@@ -168,14 +170,17 @@ BENCHMARK(BM_SolveIk);
 BENCHMARK(BM_Fk);
 
 // Budget 1000 ms per query. RRTConnect is the default planner; the others for comparison
-// (select with --benchmark_filter=PickPlace/RRTConnect).
+// (select with --benchmark_filter=PickPlace/RRTConnect). "/planner" variants skip the straight-line
+// shortcut, so the planner runs on every query.
 const bool registered = [] {
-  for (const char* p : {"RRTConnect", "KPIECE1", "BITstar"})
-    benchmark::RegisterBenchmark((std::string("BM_PickPlace/") + p).c_str(), pick_place_planning,
-                                 std::string(p))
-        ->Arg(1000)
-        ->Iterations(1)
-        ->Unit(benchmark::kMillisecond);
+  for (bool direct : {true, false})
+    for (const char* p : {"RRTConnect", "KPIECE1", "BITstar"})
+      benchmark::RegisterBenchmark(
+          (std::string("BM_PickPlace/") + p + (direct ? "" : "/planner")).c_str(),
+          pick_place_planning, std::string(p), direct)
+          ->Arg(1000)
+          ->Iterations(1)
+          ->Unit(benchmark::kMillisecond);
   return true;
 }();
 
