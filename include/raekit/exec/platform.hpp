@@ -1,0 +1,145 @@
+#pragma once
+/// CellPlatform: the acting::Platform of the simulated kitting cell. It executes the commands of
+/// exec/commands.hpp on a sim::World without ever stepping it: the run loop (exec/run_loop.hpp)
+/// steps the World and calls update() once per period, so the two arms' commands run
+/// concurrently and nothing blocks the simulation loop.
+///
+/// The platform sees only what the agent may see: the World's proprioception (arm_state,
+/// gripping, tcp_pose, agv_phase), the contacts of the arms (read-only, exec/geometry.hpp) and the
+/// sensor reports forwarded by the run loop. It never reads or exposes ground_truth().
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "raekit/acting/platform.hpp"
+#include "raekit/exec/commands.hpp"
+#include "raekit/exec/geometry.hpp"
+#include "raekit/motion/collision.hpp"
+#include "raekit/motion/planner.hpp"
+#include "raekit/motion/trajectory.hpp"
+#include "raekit/sim/world.hpp"
+
+namespace raekit::exec {
+
+/// Options of CellPlatform.
+struct PlatformOptions {
+  /// Seed of the planning queries: query k is seeded from (seed, k) (see docs/commands.md).
+  std::uint64_t seed = 1;
+  /// Planner options. time_limit is only a safety cap: RRTConnect stops at its first exact
+  /// solution, so in the normal case the result does not depend on the machine's speed. A query
+  /// that hits the cap fails with "planning cap hit" and is counted in planner_cap_hits().
+  motion::PlannerOptions planner = default_planner();
+  /// Transit (move_above, move_home, rail) velocity/acceleration limits.
+  motion::TrajectoryLimits limits = motion::TrajectoryLimits::defaults().scaled(0.5);
+  /// Cartesian moves (approach, descend_to, retreat) use limits.scaled(cartesian_scale).
+  double cartesian_scale = 0.15;
+  motion::CartesianOptions cartesian;
+  /// Tracking monitor: fail when the TCP error exceeds tcp_error (m) or a joint error exceeds
+  /// joint_error (rad) for longer than error_duration (s).
+  double tcp_error = 0.05, joint_error = 0.2, error_duration = 0.2;
+  /// Timeout of a motion: duration x timeout_factor + timeout_extra (s).
+  double timeout_factor = 2.0, timeout_extra = 2.0;
+  /// Minimum clearance (m) between the arms' geoms: a planned motion closer to the other arm's
+  /// committed motion is refused ("arm conflict"); at run time an arm whose measured or
+  /// look-ahead configuration gets closer is stopped ("arm proximity").
+  double arm_margin = 0.05;
+  double proximity_lookahead = 0.3;  ///< s of reference look-ahead of the proximity monitor
+  double conflict_sample = 0.05;     ///< s between sampled configurations in conflict checks
+  /// Suction settle time (s) before suction on/off is done.
+  double suction_settle = 0.2;
+  /// A sense command fails when no report of its camera arrives within this time (s).
+  double sense_timeout = 2.0;
+  /// A deliver command fails when the AGV is not back at its station within this time (s).
+  double deliver_timeout = 40.0;
+  /// Conservative stand-in for a held part in transit planning (box half extents, hanging
+  /// below the cup): the platform does not know which part it holds.
+  Eigen::Vector3d held_half_extents = Eigen::Vector3d(0.115, 0.115, 0.036);
+  /// Bodies on joints treated as static obstacles at their initial pose (the AGVs at station).
+  std::vector<std::string> static_bodies = {"agv1", "agv2"};
+
+  [[nodiscard]] static motion::PlannerOptions default_planner();
+  /// Throws std::invalid_argument for non-positive or non-finite values.
+  void validate() const;
+};
+
+/// The execution platform of the simulated cell.
+class CellPlatform : public acting::Platform {
+ public:
+  /// Builds the collision model from the World's model (static bodies at their current pose).
+  /// Throws std::invalid_argument for bad options.
+  explicit CellPlatform(sim::World& world, PlatformOptions options = {});
+  ~CellPlatform() override;
+  CellPlatform(const CellPlatform&) = delete;
+  CellPlatform& operator=(const CellPlatform&) = delete;
+
+  /// Validates the arguments and starts the command: arm motions are planned here (synchronous,
+  /// wall time accumulated in planning_time(), no simulated time passes). Never throws for bad
+  /// commands: they report failed with a reason.
+  [[nodiscard]] acting::CommandId start(const acting::Command& command) override;
+  /// running / done / failed, reason, cost, result (see docs/commands.md). Unknown id: failed.
+  [[nodiscard]] acting::CommandStatus status(acting::CommandId id) override;
+  /// Stops the command (an arm holds its current configuration); it reports failed "cancelled".
+  void cancel(acting::CommandId id) override;
+
+  /// Advance every running command by one period: call once after each World::step().
+  void update();
+  /// Sensor reports of the last step (the run loop takes them from the World and forwards them).
+  void on_reports(const std::vector<sim::SensorReport>& reports);
+
+  /// Whether a command is running on arm `arm` (0, 1).
+  [[nodiscard]] bool arm_busy(int arm) const;
+  /// Number of commands still running.
+  [[nodiscard]] int running() const;
+  /// Wall time (s) spent planning, and planning queries that hit the safety cap.
+  [[nodiscard]] double planning_time() const { return planning_time_; }
+  [[nodiscard]] int planner_cap_hits() const { return cap_hits_; }
+  [[nodiscard]] int planning_queries() const { return queries_; }
+  /// Clearance between the arms measured at the last update() (m).
+  [[nodiscard]] double last_arm_clearance() const { return last_clearance_; }
+  /// The smallest clearance measured by update() so far (m).
+  [[nodiscard]] double min_arm_clearance() const { return min_clearance_; }
+  /// TCP tracking error (m) of every period an arm followed a trajectory (for benchmarks).
+  [[nodiscard]] const std::vector<double>& tracking_errors() const { return tracking_errors_; }
+  [[nodiscard]] const PlatformOptions& options() const { return opts_; }
+  [[nodiscard]] const ArmGeoms& arm_geoms() const { return geoms_; }
+  [[nodiscard]] const motion::CollisionModel& collision_model() const { return *collision_; }
+
+  struct Process;  // implementation detail
+
+ private:
+  [[nodiscard]] acting::CommandId add_failed(const acting::Command& c, std::string reason);
+  void start_arm_motion(Process& p, std::vector<motion::ArmConfig> path, bool cartesian);
+  [[nodiscard]] std::optional<std::string> plan_transit(Process& p, const motion::ArmConfig& goal_or_none,
+                                                        const Eigen::Isometry3d* tcp);
+  [[nodiscard]] std::optional<std::string> check_conflict(int arm,
+                                                          const motion::Trajectory& traj) const;
+  [[nodiscard]] motion::WorldCollisionState collision_state(int arm) const;
+  [[nodiscard]] std::vector<motion::ArmConfig> committed(int arm) const;
+  void finish(Process& p, bool ok, std::string reason = {});
+  void hold(int arm, const motion::ArmConfig& q);
+  void step_process(Process& p);
+  [[nodiscard]] std::uint32_t next_seed();
+
+  sim::World& world_;
+  PlatformOptions opts_;
+  std::shared_ptr<const motion::CollisionModel> collision_;
+  std::unique_ptr<motion::MotionPlanner> planner_;
+  ArmGeoms geoms_;
+  std::map<acting::CommandId, std::unique_ptr<Process>> procs_;
+  acting::CommandId next_id_ = 1;
+  std::uint64_t query_counter_ = 0;
+  std::array<motion::ArmConfig, 2> hold_{};          ///< reference of an idle arm
+  std::array<acting::CommandId, 2> arm_cmd_{0, 0};   ///< running command per arm (0: none)
+  double planning_time_ = 0;
+  int cap_hits_ = 0, queries_ = 0;
+  double last_clearance_ = 0, min_clearance_ = 1e9;
+  std::vector<double> tracking_errors_;
+};
+
+/// The configuration of arm `arm` of a World as a motion::ArmConfig (measured).
+[[nodiscard]] motion::ArmConfig measured_config(const sim::World& world, int arm);
+
+}  // namespace raekit::exec

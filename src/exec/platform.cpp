@@ -1,0 +1,558 @@
+#include "raekit/exec/platform.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "raekit/sim/layout.hpp"
+#include "raekit/sim/sensors.hpp"
+
+namespace raekit::exec {
+
+namespace L = sim::layout;
+using acting::Command;
+using acting::CommandId;
+using acting::CommandState;
+using acting::CommandStatus;
+using motion::ArmConfig;
+
+namespace {
+
+/// A bad argument: start() turns it into a failed status.
+struct BadArgs : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+void expect_args(const Command& c, std::size_t n) {
+  if (c.args.size() != n)
+    throw BadArgs(fmt::format("{} takes {} argument(s), got {}", c.name, n, c.args.size()));
+}
+
+double number(const Command& c, std::size_t i, const char* what) {
+  const auto& v = c.args[i];
+  if (!v.is_int() && !v.is_double())
+    throw BadArgs(fmt::format("{}: {} must be a number, got '{}'", c.name, what, v.to_string()));
+  const double x = v.as_double();
+  if (!std::isfinite(x)) throw BadArgs(fmt::format("{}: {} is not finite", c.name, what));
+  return x;
+}
+
+int index_arg(const Command& c, std::size_t i, const char* what, int hi) {
+  const auto& v = c.args[i];
+  if (!v.is_int() || v.as_int() < 1 || v.as_int() > hi)
+    throw BadArgs(
+        fmt::format("{}: {} must be an integer 1..{}, got '{}'", c.name, what, hi, v.to_string()));
+  return static_cast<int>(v.as_int());
+}
+
+ArmConfig to_config(const sim::ArmVector& v) {
+  ArmConfig q;
+  for (int j = 0; j < 7; ++j) q[j] = v[j];
+  return q;
+}
+
+sim::ArmVector to_vector(const ArmConfig& q) {
+  sim::ArmVector v{};
+  for (int j = 0; j < 7; ++j) v[j] = q[j];
+  return v;
+}
+
+}  // namespace
+
+ArmConfig measured_config(const sim::World& world, int arm) {
+  return to_config(world.arm_state(arm).q);
+}
+
+motion::PlannerOptions PlatformOptions::default_planner() {
+  motion::PlannerOptions p;
+  p.planner = "RRTConnect";
+  p.time_limit = 2.0;  // safety cap only
+  p.deterministic = true;
+  return p;
+}
+
+void PlatformOptions::validate() const {
+  planner.validate();
+  limits.validate();
+  cartesian.validate();
+  auto pos = [](double v, const char* n) {
+    if (!(v > 0) || !std::isfinite(v))
+      throw std::invalid_argument(fmt::format("PlatformOptions: {} must be > 0", n));
+  };
+  pos(cartesian_scale, "cartesian_scale");
+  pos(tcp_error, "tcp_error");
+  pos(joint_error, "joint_error");
+  pos(error_duration, "error_duration");
+  pos(timeout_factor, "timeout_factor");
+  pos(arm_margin, "arm_margin");
+  pos(proximity_lookahead, "proximity_lookahead");
+  pos(conflict_sample, "conflict_sample");
+  pos(suction_settle, "suction_settle");
+  pos(sense_timeout, "sense_timeout");
+  pos(deliver_timeout, "deliver_timeout");
+  if (!(timeout_extra >= 0)) throw std::invalid_argument("PlatformOptions: timeout_extra < 0");
+  if (!(held_half_extents.array() > 0).all())
+    throw std::invalid_argument("PlatformOptions: held_half_extents must be > 0");
+}
+
+struct CellPlatform::Process {
+  enum class Kind { Motion, Suction, Deliver, Sense, Wait, Failed };
+  CommandId id = 0;
+  Command cmd;
+  Kind kind = Kind::Failed;
+  CommandStatus st;
+  double t0 = 0, t_end = 0;
+  int arm = -1, agv = 0;
+  // motions
+  motion::Trajectory traj;
+  bool approach = false;  ///< stops at the first cup contact (or grip)
+  double timeout = 0;
+  double travel = 0;
+  ArmConfig last_ref = ArmConfig::Zero();
+  double error_since = -1;
+  // suction, wait, sense, deliver
+  bool suction_on = false;
+  double seconds = 0;
+  std::string camera;
+  bool agv_left = false;
+};
+
+CellPlatform::CellPlatform(sim::World& world, PlatformOptions options)
+    : world_(world), opts_((options.validate(), std::move(options))), geoms_(world.model()) {
+  motion::CollisionOptions co;
+  co.static_bodies = opts_.static_bodies;
+  collision_ = std::make_shared<const motion::CollisionModel>(world.model(), world.data(), co);
+  planner_ = std::make_unique<motion::MotionPlanner>(collision_, opts_.planner);
+  for (int arm = 0; arm < 2; ++arm) hold_[arm] = measured_config(world_, arm);
+  last_clearance_ = geoms_.clearance(hold_[0], hold_[1]);
+}
+
+CellPlatform::~CellPlatform() = default;
+
+std::uint32_t CellPlatform::next_seed() {
+  const std::uint64_t z = sim::mix_seed(opts_.seed, query_counter_++);
+  const auto s = static_cast<std::uint32_t>((z ^ (z >> 32)) & 0xffffffffULL);
+  return s == 0 ? 1u : s;
+}
+
+CommandId CellPlatform::add_failed(const Command& c, std::string reason) {
+  auto p = std::make_unique<Process>();
+  p->id = next_id_++;
+  p->cmd = c;
+  p->kind = Process::Kind::Failed;
+  p->t0 = p->t_end = world_.time();
+  p->st.state = CommandState::failed;
+  p->st.reason = std::move(reason);
+  p->st.cost = kFailurePenalty;
+  const CommandId id = p->id;
+  procs_[id] = std::move(p);
+  return id;
+}
+
+bool CellPlatform::arm_busy(int arm) const { return arm_cmd_.at(arm) != 0; }
+
+int CellPlatform::running() const {
+  int n = 0;
+  for (const auto& [id, p] : procs_) n += p->st.state == CommandState::running;
+  return n;
+}
+
+void CellPlatform::hold(int arm, const ArmConfig& q) {
+  hold_[arm] = q;
+  const sim::ArmVector z{};
+  world_.set_arm_reference(arm, to_vector(q), z, z);
+}
+
+motion::WorldCollisionState CellPlatform::collision_state(int arm) const {
+  motion::WorldCollisionState w;
+  const int other = 1 - arm;
+  // The other arm where its committed motion ends (or where it holds).
+  w.other_arm = hold_[other];
+  if (arm_cmd_[other] != 0) {
+    const auto& p = *procs_.at(arm_cmd_[other]);
+    w.other_arm = p.traj.sample(p.traj.duration()).q;
+  }
+  const Eigen::Vector3d h = opts_.held_half_extents;
+  const motion::HeldObject box{motion::Shape::box(h),
+                               Eigen::Isometry3d(Eigen::Translation3d(0, 0, h.z()))};
+  if (world_.gripping(arm)) w.held = box;
+  if (world_.gripping(other)) w.other_held = box;
+  return w;
+}
+
+std::vector<ArmConfig> CellPlatform::committed(int arm) const {
+  std::vector<ArmConfig> out;
+  if (arm_cmd_[arm] == 0) {
+    out.push_back(hold_[arm]);
+    return out;
+  }
+  const auto& p = *procs_.at(arm_cmd_[arm]);
+  const double now = world_.time() - p.t0, T = p.traj.duration();
+  for (double t = std::max(0.0, now); t < T; t += opts_.conflict_sample)
+    out.push_back(p.traj.sample(t).q);
+  out.push_back(p.traj.sample(T).q);
+  return out;
+}
+
+std::optional<std::string> CellPlatform::check_conflict(int arm,
+                                                        const motion::Trajectory& traj) const {
+  const auto other = committed(1 - arm);
+  double worst = std::numeric_limits<double>::infinity();
+  const double T = traj.duration();
+  for (double t = 0;; t += opts_.conflict_sample) {
+    const ArmConfig q = traj.sample(std::min(t, T)).q;
+    for (const auto& o : other)
+      worst = std::min(worst, arm == 0 ? geoms_.clearance(q, o) : geoms_.clearance(o, q));
+    if (t >= T) break;
+  }
+  if (worst < opts_.arm_margin)
+    return fmt::format("arm conflict: the motion passes {:.3f} m from the other arm's committed "
+                       "motion (margin {:.3f} m)",
+                       worst, opts_.arm_margin);
+  return std::nullopt;
+}
+
+void CellPlatform::start_arm_motion(Process& p, std::vector<ArmConfig> path, bool cartesian) {
+  p.traj = cartesian ? motion::Trajectory::along_path(path, opts_.limits.scaled(opts_.cartesian_scale))
+                     : motion::Trajectory::stop_at_waypoints(path, opts_.limits);
+  p.kind = Process::Kind::Motion;
+  p.timeout = p.traj.duration() * opts_.timeout_factor + opts_.timeout_extra;
+  p.last_ref = path.front();
+  arm_cmd_[p.arm] = p.id;
+  const auto s = p.traj.sample(0);
+  world_.set_arm_reference(p.arm, to_vector(s.q), to_vector(s.qd), to_vector(s.qdd));
+}
+
+std::optional<std::string> CellPlatform::plan_transit(Process& p, const ArmConfig& goal_in,
+                                                      const Eigen::Isometry3d* tcp) {
+  const int arm = p.arm;
+  const ArmConfig start = hold_[arm];
+  const auto world = collision_state(arm);
+  const auto& kin = collision_->kinematics(arm);
+  std::vector<ArmConfig> goals;
+  if (tcp) {
+    const auto ik = kin.solve_ik(*tcp, start);
+    if (!ik.ok()) return fmt::format("unreachable: IK {}", motion::to_string(ik.status));
+    for (const auto& g : ik.solutions)
+      if (planner_->is_valid(arm, g, world)) goals.push_back(g);
+    if (goals.empty())
+      return fmt::format("unreachable: all {} IK solutions in collision", ik.solutions.size());
+  } else {
+    if (!kin.limits().contains(goal_in)) return std::string("unreachable: goal out of joint limits");
+    const auto rep = collision_->check(arm, goal_in, world);
+    if (rep.collision)
+      return fmt::format("no plan: the goal is in collision ({} - {})", rep.first, rep.second);
+    goals.push_back(goal_in);
+  }
+  // Goals too close to where the other arm is committed to be are refused before planning.
+  {
+    const auto other = committed(1 - arm);
+    std::vector<ArmConfig> kept;
+    double worst = std::numeric_limits<double>::infinity();
+    for (const auto& g : goals) {
+      double c = std::numeric_limits<double>::infinity();
+      for (const auto& o : other)
+        c = std::min(c, arm == 0 ? geoms_.clearance(g, o) : geoms_.clearance(o, g));
+      worst = std::min(worst, c);
+      if (c >= opts_.arm_margin) kept.push_back(g);
+    }
+    if (kept.empty())
+      return fmt::format("arm conflict: the goal is {:.3f} m from the other arm's committed "
+                         "motion (margin {:.3f} m)",
+                         worst, opts_.arm_margin);
+    goals = std::move(kept);
+  }
+  std::string last = "no plan";
+  const int max_goals = 4;
+  for (int k = 0; k < std::min<int>(max_goals, static_cast<int>(goals.size())); ++k) {
+    motion::PlannerOptions po = opts_.planner;
+    po.seed = next_seed();
+    motion::PlanRequest req;
+    req.arm = arm;
+    req.start = start;
+    req.goal = goals[k];
+    req.world = world;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto res = planner_->plan(req, po);
+    planning_time_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++queries_;
+    if (res.status == motion::PlanStatus::Timeout) ++cap_hits_;
+    if (!res.ok()) {
+      last = fmt::format("no plan: {}{}{}", motion::to_string(res.status),
+                         res.status == motion::PlanStatus::Timeout ? " (planning cap hit)" : "",
+                         res.message.empty() ? "" : ": " + res.message);
+      if (res.status == motion::PlanStatus::InvalidStart) break;
+      continue;
+    }
+    const auto traj = motion::Trajectory::stop_at_waypoints(res.path, opts_.limits);
+    if (auto c = check_conflict(arm, traj)) {
+      last = *c;
+      continue;
+    }
+    start_arm_motion(p, res.path, false);
+    return std::nullopt;
+  }
+  return last;
+}
+
+CommandId CellPlatform::start(const Command& c) {
+  auto p = std::make_unique<Process>();
+  p->cmd = c;
+  p->t0 = world_.time();
+  try {
+    const std::string& n = c.name;
+    auto arm_of = [&](std::size_t nargs) {
+      expect_args(c, nargs);
+      p->arm = index_arg(c, 0, "arm", 2) - 1;
+      if (arm_cmd_[p->arm] != 0)
+        throw BadArgs(fmt::format("{}: arm {} is busy with command {}", n, p->arm + 1,
+                                  arm_cmd_[p->arm]));
+    };
+    p->id = next_id_;  // arm_cmd_ refers to it once the motion starts
+    std::optional<std::string> fail;
+    if (n == "move_above") {
+      arm_of(5);
+      const Eigen::Vector3d xyz(number(c, 1, "x"), number(c, 2, "y"), number(c, 3, "z"));
+      const auto tcp = motion::top_down_tcp_pose(xyz, number(c, 4, "yaw"));
+      fail = plan_transit(*p, ArmConfig::Zero(), &tcp);
+    } else if (n == "move_home") {
+      arm_of(1);
+      ArmConfig goal = collision_->kinematics(p->arm).home();
+      goal[0] = hold_[p->arm][0];
+      fail = plan_transit(*p, goal, nullptr);
+    } else if (n == "rail") {
+      arm_of(2);
+      const double y = number(c, 1, "y");
+      if (std::abs(y) > L::kRailTravel)
+        throw BadArgs(fmt::format("rail: y = {} outside +-{}", y, L::kRailTravel));
+      ArmConfig goal = hold_[p->arm];
+      goal[0] = y;
+      fail = plan_transit(*p, goal, nullptr);
+    } else if (n == "approach" || n == "descend_to" || n == "retreat") {
+      arm_of(2);
+      const double v = number(c, 1, n == "descend_to" ? "z" : "dz");
+      if (n != "descend_to" && !(v > 0)) throw BadArgs(fmt::format("{}: dz must be > 0", n));
+      const ArmConfig start = hold_[p->arm];
+      const auto& kin = collision_->kinematics(p->arm);
+      Eigen::Isometry3d goal = kin.tcp_pose(start);
+      if (n == "approach") goal.translation().z() -= v;
+      if (n == "retreat") goal.translation().z() += v;
+      if (n == "descend_to") goal.translation().z() = v;
+      const auto line = motion::cartesian_line(kin, start, goal, opts_.cartesian);
+      if (!line.ok()) {
+        fail = fmt::format("unreachable: Cartesian line {} at {:.0f}%{}",
+                           motion::to_string(line.status), 100 * line.fraction,
+                           line.message.empty() ? "" : ": " + line.message);
+      } else {
+        auto path = line.path;
+        if (path.size() < 2) path.push_back(path.back());
+        p->approach = n == "approach";
+        const auto traj =
+            motion::Trajectory::along_path(path, opts_.limits.scaled(opts_.cartesian_scale));
+        fail = check_conflict(p->arm, traj);
+        if (!fail) start_arm_motion(*p, path, true);
+      }
+    } else if (n == "suction") {
+      expect_args(c, 2);
+      p->arm = index_arg(c, 0, "arm", 2) - 1;
+      const auto& v = c.args[1];
+      if (!v.is_int() || (v.as_int() != 0 && v.as_int() != 1))
+        throw BadArgs(fmt::format("suction: on must be 0 or 1, got '{}'", v.to_string()));
+      p->kind = Process::Kind::Suction;
+      p->suction_on = v.as_int() == 1;
+      world_.set_suction(p->arm, p->suction_on);
+    } else if (n == "deliver") {
+      expect_args(c, 1);
+      p->agv = index_arg(c, 0, "agv", 2);
+      if (world_.agv_phase(p->agv) != sim::AgvPhase::AtStation || !world_.deliver(p->agv))
+        fail = fmt::format("deliver: AGV {} is not at its station", p->agv);
+      p->kind = Process::Kind::Deliver;
+    } else if (n == "sense") {
+      expect_args(c, 1);
+      if (!c.args[0].is_string()) throw BadArgs("sense: camera must be a name");
+      p->camera = c.args[0].as_string();
+      const bool known = mj_name2id(world_.model(), mjOBJ_BODY, p->camera.c_str()) >= 0 &&
+                         (p->camera.rfind("logical_camera", 0) == 0 ||
+                          p->camera.rfind("quality_control_sensor", 0) == 0);
+      if (!known) throw BadArgs(fmt::format("sense: unknown camera '{}'", p->camera));
+      p->kind = Process::Kind::Sense;
+    } else if (n == "wait") {
+      expect_args(c, 1);
+      p->seconds = number(c, 0, "seconds");
+      if (p->seconds < 0) throw BadArgs("wait: seconds must be >= 0");
+      p->kind = Process::Kind::Wait;
+    } else {
+      throw BadArgs(fmt::format("unknown command '{}'", n));
+    }
+    if (fail) {
+      if (p->arm >= 0 && arm_cmd_[p->arm] == p->id) arm_cmd_[p->arm] = 0;
+      next_id_ = p->id;  // add_failed takes the same id
+      return add_failed(c, fmt::format("{}: {}", c.to_string(), *fail));
+    }
+  } catch (const BadArgs& e) {
+    return add_failed(c, fmt::format("bad arguments: {}", e.what()));
+  } catch (const std::exception& e) {  // defensive: never crash the caller
+    if (p->arm >= 0 && arm_cmd_[p->arm] == p->id) {
+      arm_cmd_[p->arm] = 0;
+      hold(p->arm, hold_[p->arm]);
+    }
+    next_id_ = p->id ? p->id : next_id_;
+    return add_failed(c, fmt::format("{}: error: {}", c.to_string(), e.what()));
+  }
+  p->id = next_id_++;
+  const CommandId id = p->id;
+  procs_[id] = std::move(p);
+  return id;
+}
+
+CommandStatus CellPlatform::status(CommandId id) {
+  const auto it = procs_.find(id);
+  if (it == procs_.end()) {
+    CommandStatus s;
+    s.state = CommandState::failed;
+    s.reason = fmt::format("unknown command id {}", id);
+    return s;
+  }
+  Process& p = *it->second;
+  if (p.st.state == CommandState::running)
+    p.st.cost = (world_.time() - p.t0) + kTravelCostWeight * p.travel;
+  return p.st;
+}
+
+void CellPlatform::finish(Process& p, bool ok, std::string reason) {
+  p.t_end = world_.time();
+  p.st.state = ok ? CommandState::done : CommandState::failed;
+  if (!ok) p.st.reason = fmt::format("{}: {}", p.cmd.to_string(), reason);
+  p.st.cost = (p.t_end - p.t0) + kTravelCostWeight * p.travel + (ok ? 0.0 : kFailurePenalty);
+  if (p.kind == Process::Kind::Motion && p.arm >= 0 && arm_cmd_[p.arm] == p.id) arm_cmd_[p.arm] = 0;
+}
+
+void CellPlatform::cancel(CommandId id) {
+  const auto it = procs_.find(id);
+  if (it == procs_.end() || it->second->st.state != CommandState::running) return;
+  Process& p = *it->second;
+  if (p.kind == Process::Kind::Motion) hold(p.arm, measured_config(world_, p.arm));
+  finish(p, false, "cancelled");
+}
+
+void CellPlatform::on_reports(const std::vector<sim::SensorReport>& reports) {
+  for (auto& [id, p] : procs_) {
+    if (p->kind != Process::Kind::Sense || p->st.state != CommandState::running) continue;
+    for (const auto& r : reports) {
+      if (r.sensor != p->camera) continue;
+      p->st.result = {static_cast<std::int64_t>(r.detections.size())};
+      finish(*p, true);
+      break;
+    }
+  }
+}
+
+void CellPlatform::step_process(Process& p) {
+  const double now = world_.time();
+  const double el = now - p.t0;
+  switch (p.kind) {
+    case Process::Kind::Failed:
+      return;
+    case Process::Kind::Wait:
+      if (el >= p.seconds - 1e-9) finish(p, true);
+      return;
+    case Process::Kind::Sense:
+      if (el > opts_.sense_timeout)
+        finish(p, false, fmt::format("no report within {} s (sensor blackout?)", opts_.sense_timeout));
+      return;
+    case Process::Kind::Suction:
+      if (el >= opts_.suction_settle - 1e-9) {
+        const bool g = world_.gripping(p.arm);
+        p.st.result = {g ? 1 : 0, g ? "gripping" : "empty"};
+        finish(p, true);
+      }
+      return;
+    case Process::Kind::Deliver: {
+      const auto phase = world_.agv_phase(p.agv);
+      if (phase != sim::AgvPhase::AtStation) p.agv_left = true;
+      if (p.agv_left && phase == sim::AgvPhase::AtStation) finish(p, true);
+      else if (el > opts_.deliver_timeout) finish(p, false, "timeout: the AGV did not return");
+      return;
+    }
+    case Process::Kind::Motion:
+      break;
+  }
+  const int arm = p.arm;
+  const auto& kin = collision_->kinematics(arm);
+  const ArmConfig q = measured_config(world_, arm);
+  const double T = p.traj.duration();
+  const auto contacts = geoms_.contacts(world_.data(), arm);
+  if (contacts.links > 0) {
+    hold(arm, q);
+    finish(p, false, fmt::format("unexpected contact: {}", contacts.link_other));
+    return;
+  }
+  const auto ref = p.traj.sample(el);
+  if (p.approach && (contacts.cup > 0 || world_.gripping(arm))) {
+    hold(arm, ref.q);
+    p.st.result = {1, "touched"};
+    finish(p, true);
+    return;
+  }
+  const double tcp_err = (world_.tcp_pose(arm).xyz - kin.tcp_pose(ref.q).translation()).norm();
+  const double joint_err = (q - ref.q).cwiseAbs().maxCoeff();
+  tracking_errors_.push_back(tcp_err);
+  if (tcp_err > opts_.tcp_error || joint_err > opts_.joint_error) {
+    if (p.error_since < 0) p.error_since = now;
+    if (now - p.error_since > opts_.error_duration) {
+      hold(arm, q);
+      finish(p, false, fmt::format("tracking error: TCP {:.3f} m, joint {:.3f} rad for {:.2f} s",
+                                   tcp_err, joint_err, now - p.error_since));
+      return;
+    }
+  } else {
+    p.error_since = -1;
+  }
+  p.travel += (ref.q - p.last_ref).cwiseAbs().sum();
+  p.last_ref = ref.q;
+  if (el >= T) {
+    hold(arm, ref.q);
+    arm_cmd_[arm] = p.id;  // still ours until settled
+    if (tcp_err < 0.005) {
+      if (p.approach) p.st.result = {0, "free"};
+      finish(p, true);
+    } else if (el > p.timeout) {
+      finish(p, false, fmt::format("timeout after {:.2f} s (TCP error {:.3f} m)", el, tcp_err));
+    }
+    return;
+  }
+  if (el > p.timeout) {
+    hold(arm, q);
+    finish(p, false, "timeout");
+    return;
+  }
+  world_.set_arm_reference(arm, to_vector(ref.q), to_vector(ref.qd), to_vector(ref.qdd));
+}
+
+void CellPlatform::update() {
+  // Proximity monitor: measured clearance, and each moving arm's look-ahead reference against
+  // the other arm where it is now.
+  const std::array<ArmConfig, 2> q = {measured_config(world_, 0), measured_config(world_, 1)};
+  last_clearance_ = geoms_.clearance(q[0], q[1]);
+  min_clearance_ = std::min(min_clearance_, last_clearance_);
+  for (int arm = 0; arm < 2; ++arm) {
+    if (arm_cmd_[arm] == 0) continue;
+    Process& p = *procs_.at(arm_cmd_[arm]);
+    const ArmConfig ahead = p.traj.sample(world_.time() - p.t0 + opts_.proximity_lookahead).q;
+    const double c = arm == 0 ? geoms_.clearance(ahead, q[1]) : geoms_.clearance(q[0], ahead);
+    if (std::min(c, last_clearance_) < opts_.arm_margin && c < last_clearance_ + 1e-9) {
+      hold(arm, q[arm]);
+      finish(p, false, fmt::format("arm proximity: clearance {:.3f} m (look-ahead {:.3f} m) "
+                                   "below the margin {:.3f} m",
+                                   last_clearance_, c, opts_.arm_margin));
+    }
+  }
+  for (auto& [id, p] : procs_)
+    if (p->st.state == CommandState::running) step_process(*p);
+}
+
+}  // namespace raekit::exec

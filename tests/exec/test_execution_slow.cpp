@@ -1,0 +1,123 @@
+// Commands executed in the physics: pick and place per bin, two arms at once, determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "exec_helpers.hpp"
+
+using namespace raekit;
+using namespace raekit::exec;
+using acting::Command;
+using acting::CommandState;
+using exectest::Cell;
+namespace L = sim::layout;
+
+namespace {
+
+std::vector<Command> pick_place_commands(int bin) {
+  const int arm = exectest::arm_for_bin(bin) + 1;
+  const Eigen::Vector3d p = exectest::part_xyz(bin);
+  const double top = p.z() + L::kGasketHeight;
+  const Eigen::Vector3d tray = L::tray_origin(arm);  // arm1 serves agv1, arm2 agv2
+  const double place_z = tray.z() + L::kGasketHeight + L::kCupMargin + 0.003;
+  return {
+      {"move_above", {arm, p.x(), p.y(), top + 0.1, 0.0}},
+      {"approach", {arm, 0.15}},
+      {"suction", {arm, 1}},
+      {"retreat", {arm, 0.15}},
+      {"move_above", {arm, tray.x(), tray.y(), place_z + 0.15, 0.0}},
+      {"descend_to", {arm, place_z}},
+      {"suction", {arm, 0}},
+      {"retreat", {arm, 0.15}},
+  };
+}
+
+}  // namespace
+
+class ExecPickPlaceSlow : public ::testing::TestWithParam<int> {};
+
+TEST_P(ExecPickPlaceSlow, PartFromBinEndsOnTrayCentre) {
+  const int bin = GetParam();
+  Cell c;
+  const int arm = exectest::arm_for_bin(bin);
+  const auto cmds = pick_place_commands(bin);
+  std::vector<acting::CommandStatus> st;
+  for (const auto& cmd : cmds) {
+    st.push_back(c.run(cmd));
+    ASSERT_EQ(st.back().state, CommandState::done) << cmd.to_string() << ": " << st.back().reason;
+  }
+  EXPECT_EQ(st[1].result.at(0), acting::Value(1)) << "approach touched the part";
+  EXPECT_EQ(st[2].result.at(1), acting::Value("gripping"));
+  EXPECT_FALSE(c.world->gripping(arm));
+  (void)c.loop->run_until([] { return false; }, 0.5);  // let it settle
+  const Pose part = c.world->part_pose(exectest::part_name(bin));  // ground truth: test only
+  const Eigen::Vector3d tray = L::tray_origin(arm + 1);
+  const double dxy = (part.xyz - tray).head<2>().norm();
+  std::printf("bin %d: part %.4f m from the tray centre (xy), z %.4f; sim %.2f s, planning %.3f s\n",
+              bin, dxy, part.xyz.z(), c.world->time(), c.platform->planning_time());
+  EXPECT_LT(dxy, 0.01);
+  EXPECT_NEAR(part.xyz.z(), tray.z(), 0.01);
+  EXPECT_EQ(c.platform->planner_cap_hits(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(EachBin, ExecPickPlaceSlow, ::testing::Values(1, 2, 3, 4, 5, 6));
+
+TEST(ExecConcurrencySlow, TwoArmsMoveAtOnceAndKeepTheirDistance) {
+  Cell c;
+  auto& p = *c.platform;
+  const Eigen::Vector3d a = exectest::part_xyz(4), b = exectest::part_xyz(3);
+  // Neighbouring bins 4 and 3 (0.77 m apart): both arms work near the cell's middle.
+  const auto ia = p.start({"move_above", {1, a.x(), a.y(), a.z() + 0.15, 0.3}});
+  const auto ib = p.start({"move_above", {2, b.x(), b.y(), b.z() + 0.15, -0.3}});
+  ASSERT_EQ(p.status(ia).state, CommandState::running) << p.status(ia).reason;
+  ASSERT_EQ(p.status(ib).state, CommandState::running) << p.status(ib).reason;
+  double min_clear = 1e9;
+  int both_moving = 0;
+  while (p.running() > 0 && c.world->time() < 30) {
+    (void)c.loop->step();
+    const double cl = p.arm_geoms().clearance(measured_config(*c.world, 0),
+                                              measured_config(*c.world, 1));
+    min_clear = std::min(min_clear, cl);
+    both_moving += p.arm_busy(0) && p.arm_busy(1);
+  }
+  EXPECT_EQ(p.status(ia).state, CommandState::done) << p.status(ia).reason;
+  EXPECT_EQ(p.status(ib).state, CommandState::done) << p.status(ib).reason;
+  EXPECT_GT(both_moving, 50) << "the two motions overlapped in time";
+  EXPECT_GT(min_clear, p.options().arm_margin);
+  EXPECT_NEAR(min_clear, p.min_arm_clearance(), 1e-9);
+  std::printf("min inter-arm clearance %.3f m over %.2f s\n", min_clear, c.world->time());
+  for (int arm = 0; arm < 2; ++arm) {
+    const Eigen::Vector3d want = (arm == 0 ? a : b) + Eigen::Vector3d(0, 0, 0.15);
+    EXPECT_LT((c.world->tcp_pose(arm).xyz - want).norm(), 0.005);
+  }
+}
+
+TEST(ExecDeterminismSlow, SameSeedSameCommandsSameQpos) {
+  auto once = [](std::vector<double>* qpos, double* planning) {
+    Cell c;
+    auto& p = *c.platform;
+    const Eigen::Vector3d a = exectest::part_xyz(5), b = exectest::part_xyz(2);
+    const auto ia = p.start({"move_above", {1, a.x(), a.y(), a.z() + 0.12, 0.0}});
+    const auto ib = p.start({"move_above", {2, b.x(), b.y(), b.z() + 0.12, 1.0}});
+    ASSERT_EQ(c.loop->wait_for(ia).state, CommandState::done);
+    ASSERT_EQ(c.loop->wait_for(ib).state, CommandState::done);
+    ASSERT_EQ(c.run({"approach", {1, 0.15}}).state, CommandState::done);
+    ASSERT_EQ(c.run({"suction", {1, 1}}).state, CommandState::done);
+    ASSERT_EQ(c.run({"retreat", {1, 0.2}}).state, CommandState::done);
+    ASSERT_EQ(c.run({"move_home", {2}}).state, CommandState::done);
+    const mjData* d = c.world->data();
+    qpos->assign(d->qpos, d->qpos + c.world->model()->nq);
+    *planning = p.planning_time();
+  };
+  std::vector<double> q1, q2;
+  double t1 = 0, t2 = 0;
+  once(&q1, &t1);
+  once(&q2, &t2);
+  ASSERT_EQ(q1.size(), q2.size());
+  ASSERT_FALSE(q1.empty());
+  double worst = 0;
+  for (std::size_t i = 0; i < q1.size(); ++i) worst = std::max(worst, std::abs(q1[i] - q2[i]));
+  std::printf("max |qpos1 - qpos2| = %g (planning %.3f s / %.3f s)\n", worst, t1, t2);
+  EXPECT_LT(worst, 1e-12);
+}
