@@ -35,5 +35,7 @@ RAEKIT_COMMAND(
       sub.add_option("--sigmas", a->opts.sigmas,
                      "Standard errors a change must also exceed to count")
           ->capture_default_str();
-      return [a] { return raekit::metrics::run_check(a->baseline, a->current, a->opts, std::cout); };
+      return [a] {
+        return raekit::metrics::run_check(a->baseline, a->current, a->opts, std::cout);
+      };
     });

@@ -75,6 +75,8 @@ int do_sweep(const SweepArgs& a) {
       fake ? m::fake_runner(m::FakeRunnerOptions::from_env())
            : m::subprocess_runner(m::current_executable(), o.out / "tmp");
   const m::SweepReport rep = m::run_sweep(o, runner, std::cerr);
+  std::error_code ec;
+  std::filesystem::remove(o.out / "tmp", ec);  // only when empty (no failed run's log)
   if (!a.quiet || rep.errors > 0) {
     for (std::size_t i = 0; i < rep.error_messages.size() && i < 20; ++i)
       std::cerr << "sweep: run error: " << rep.error_messages[i] << "\n";

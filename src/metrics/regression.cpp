@@ -16,7 +16,8 @@ namespace raekit::metrics {
 namespace {
 
 std::string fmt_mean(const Summary& s) {
-  return s.n == 0 ? std::string("-") : fmt::format("{:.3f} ± {:.3f} (n {})", s.mean, s.stderr_, s.n);
+  if (s.n == 0) return "-";
+  return fmt::format("{:.3f} ± {:.3f} (n {})", s.mean, s.stderr_, s.n);
 }
 
 std::string fmt_rate(const GroupStats& g) {
@@ -109,8 +110,9 @@ std::string format_check_report(const CheckReport& report) {
   std::vector<std::size_t> w(head.size());
   // Display width: count UTF-8 code points (the ± sign is two bytes).
   const auto width = [](const std::string& s) {
-    return std::size_t(std::count_if(s.begin(), s.end(),
-                                     [](char ch) { return (static_cast<unsigned char>(ch) & 0xC0) != 0x80; }));
+    return std::size_t(std::count_if(s.begin(), s.end(), [](char ch) {
+      return (static_cast<unsigned char>(ch) & 0xC0) != 0x80;
+    }));
   };
   for (std::size_t i = 0; i < head.size(); ++i) {
     w[i] = width(head[i]);

@@ -80,7 +80,8 @@ class DirLock {
     const fs::path p = dir / ".sweep.lock";
     fd_ = ::open(p.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd_ < 0)
-      throw InputError(dir.string(), 0, fmt::format("cannot create lock: {}", std::strerror(errno)));
+      throw InputError(dir.string(), 0,
+                       fmt::format("cannot create lock: {}", std::strerror(errno)));
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
       ::close(fd_);
       throw InputError(dir.string(), 0, "another sweep is using this directory");
@@ -203,12 +204,16 @@ std::string tail_of(const fs::path& log, std::size_t lines = 5) {
   for (std::size_t i = 0; i < lines && pos != std::string::npos && pos > 0; ++i)
     pos = text.rfind('\n', pos - 1);
   std::string t = (pos == std::string::npos) ? text : text.substr(pos + 1);
-  return t.empty() ? "" : " | " + t;
+  std::string joined;
+  for (const char c : t) joined += c == '\n' ? std::string(" | ") : std::string(1, c);
+  return joined.empty() ? "" : " | " + joined;
 }
 
 }  // namespace
 
-std::string to_string(const RunKey& k) { return fmt::format("{} {} {}", k.order, k.engine, k.seed); }
+std::string to_string(const RunKey& k) {
+  return fmt::format("{} {} {}", k.order, k.engine, k.seed);
+}
 
 RunKey key_of(const RunResult& r) { return {r.order, r.engine, r.seed}; }
 
@@ -323,7 +328,7 @@ double ProgressReporter::eta() const {
 std::string ProgressReporter::status(double now) const {
   const int pct = total_ > 0 ? done_ * 100 / total_ : 100;
   return fmt::format("{}/{} runs ({}%), {} unsuccessful, {} errors, elapsed {}, ETA {}", done_,
-                     total_, pct, unsuccessful_, errors_, format_duration(now), 
+                     total_, pct, unsuccessful_, errors_, format_duration(now),
                      format_duration(eta()));
 }
 
@@ -502,6 +507,9 @@ SweepReport run_sweep(const SweepOptions& opts, const RunFn& run, std::ostream& 
       } catch (const std::exception& e) {
         result.reset();
         error = e.what();
+      } catch (...) {
+        result.reset();
+        error = "unknown exception";
       }
       const double dur = std::chrono::duration<double>(Clock::now() - start).count();
       std::lock_guard<std::mutex> g(mu);

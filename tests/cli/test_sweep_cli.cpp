@@ -216,7 +216,7 @@ TEST(CliSweepSlow, KilledSweepResumesExactlyTheMissingRuns) {
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     const std::string sh = "cd " + q(sb.dir.string()) +
-                           " && RAEKIT_FAKE_RUNNER=1 RAEKIT_FAKE_DELAY=0.05 RAEKIT_FAKE_LOG=log1"
+                           " && RAEKIT_FAKE_RUNNER=1 RAEKIT_FAKE_DELAY=0.1 RAEKIT_FAKE_LOG=log1"
                            " exec " + q(kBin) + args;
     execl("/bin/sh", "sh", "-c", sh.c_str(), static_cast<char*>(nullptr));
     _exit(127);
