@@ -538,3 +538,22 @@ TEST(SweepSubprocess, RunsTheExecutableAndReadsItsResult) {
   write_result_atomic(t.path / "result-1.json", want);
   EXPECT_THROW((void)runner(s), std::runtime_error);
 }
+
+TEST(SweepRun, ProgressGoesToTheGivenStream) {
+  TempDir t;
+  auto o = options(t.path, "1-2");
+  o.quiet = false;
+  std::ostringstream os;
+  (void)run_sweep(o, fake_runner(), os);
+  const auto lines = lines_of(os.str());
+  ASSERT_GE(lines.size(), 2u) << os.str();
+  EXPECT_EQ(lines.front(), "sweep: 0/8 runs (0%), 0 unsuccessful, 0 errors, elapsed 0s, ETA ?");
+  EXPECT_EQ(lines.back().rfind("sweep: 8/8 runs (100%), ", 0), 0u) << os.str();
+  EXPECT_EQ(os.str().find('\r'), std::string::npos);
+  // Quiet: nothing.
+  std::ostringstream silent;
+  o.quiet = true;
+  o.seeds = parse_seeds("3");
+  (void)run_sweep(o, fake_runner(), silent);
+  EXPECT_EQ(silent.str(), "");
+}
