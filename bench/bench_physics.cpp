@@ -35,7 +35,8 @@ void BM_RawMjStep(benchmark::State& state) {
   const mjModel* m = fixture().cell.model.get();
   auto d = sim::make_data(m);
   for (auto _ : state) mj_step(m, d.get());
-  state.counters["mj_steps/s"] = benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["mj_steps/s"] =
+      benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RawMjStep)->Unit(benchmark::kMicrosecond);
 

@@ -410,7 +410,8 @@ void World::after_period() {
   for (std::size_t i = 0; i < part_.size(); ++i) {
     if (part_[i].parked) continue;
     const mjtNum* x = d_->xpos + 3 * part_[i].body;
-    if (x[1] < layout::kBeltYEnd && std::abs(x[0] - layout::kBeltX) < layout::kBeltWidth / 2 + 0.1 &&
+    if (x[1] < layout::kBeltYEnd &&
+        std::abs(x[0] - layout::kBeltX) < layout::kBeltWidth / 2 + 0.1 &&
         x[2] > layout::kBeltTopZ - 0.1) {
       park(static_cast<int>(i));
       moved = true;
@@ -450,10 +451,12 @@ void World::after_period() {
     if (drop_done_[r]) continue;
     const orders::DropRegion& reg = drops_[r];
     const int tray = tray_of_frame(reg.frame);
-    const Pose frame = tray ? tray_pose(tray) : resolve_frame(reg.frame.empty() ? "world" : reg.frame);
+    const Pose frame =
+        tray ? tray_pose(tray) : resolve_frame(reg.frame.empty() ? "world" : reg.frame);
     for (auto& A : arms_) {
       if (A.held < 0 || parts_.parts[A.held].type != reg.type) continue;
-      const Eigen::Vector3d p = Eigen::Map<const Eigen::Vector3d>(d_->xpos + 3 * part_[A.held].body);
+      const Eigen::Vector3d p =
+          Eigen::Map<const Eigen::Vector3d>(d_->xpos + 3 * part_[A.held].body);
       if (!in_drop_region(reg, frame, p)) continue;
       const int part = A.held;
       A.held = -1;

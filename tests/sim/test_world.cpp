@@ -35,12 +35,14 @@ bool in_truth(const GroundTruth& g, const std::string& name) {
 TEST(WorldSlow, BeltCarriesPartsAtBeltSpeedAndRemovesThemPastTheEnd) {
   std::vector<PartSpec> parts;
   PartSpec g = spec("gear_part_0", "gear_part", {});
-  g.pose = frame_to_world("belt", Pose{Eigen::Vector3d(0, -1.0, 0), {}});
+  // (Pose{xyz, {}} would leave rpy uninitialised: Eigen vectors are not zeroed by {}.)
+  g.pose = frame_to_world("belt", Pose{Eigen::Vector3d(0, -1.0, 0), Eigen::Vector3d::Zero()});
   g.from_belt = true;
   g.spawn_time = 0.5;
   parts.push_back(g);
   PartSpec e = spec("disk_part_0", "disk_part", {});
-  e.pose = frame_to_world("belt", Pose{Eigen::Vector3d(0.1, -7.7, 0), {}});  // near the end
+  // near the belt end
+  e.pose = frame_to_world("belt", Pose{Eigen::Vector3d(0.1, -7.7, 0), Eigen::Vector3d::Zero()});
   e.from_belt = true;
   e.spawn_time = 0.1;
   parts.push_back(e);
@@ -89,10 +91,12 @@ TEST(WorldSlow, Final01PartsRestInBinsFor10s) {
 TEST(WorldSlow, AgvDeliversTrayContentsAndReturnsEmpty) {
   std::vector<PartSpec> parts;
   PartSpec a = spec("gear_part_0", "gear_part", {});
-  a.pose = frame_to_world("agv1::kit_tray_1", Pose{Eigen::Vector3d(0.1, 0.15, 0), {0, 0, 0.5}});
+  a.pose = frame_to_world("agv1::kit_tray_1",
+                          Pose{Eigen::Vector3d(0.1, 0.15, 0), Eigen::Vector3d(0, 0, 0.5)});
   a.faulty = true;
   PartSpec b = spec("gasket_part_0", "gasket_part", {});
-  b.pose = frame_to_world("agv1::kit_tray_1", Pose{Eigen::Vector3d(-0.1, -0.1, 0), {}});
+  b.pose = frame_to_world("agv1::kit_tray_1",
+                          Pose{Eigen::Vector3d(-0.1, -0.1, 0), Eigen::Vector3d::Zero()});
   parts = {a, b};
   Cell c = build_cell(parts);
   orders::Trial trial;

@@ -47,7 +47,8 @@ struct PartRegistry {
 
 /// Options of the scene builder.
 struct SceneOptions {
-  std::string scene_dir = RAEKIT_SOURCE_DIR "/scenes";  ///< cell.xml, arm.xml.in, arm_actuators.xml.in
+  /// Directory of cell.xml, arm.xml.in and arm_actuators.xml.in.
+  std::string scene_dir = RAEKIT_SOURCE_DIR "/scenes";
   double timestep = 0.002;  ///< s
   int nconmax = 1500;       ///< contact buffer
   int njmax = 6000;         ///< constraint buffer

@@ -6,7 +6,8 @@
 ///
 /// What the agent may read: time, arm_state, gripping (the vacuum sensor), agv_phase,
 /// announcements, take_sensor_reports, sensors_blacked_out, time_up. The hidden state (part
-/// identities, poses, faulty flags, deliveries) is only in ground_truth(), for the scorer and tests.
+/// identities, poses, faulty flags, deliveries) is only in ground_truth(), for the scorer and
+/// tests.
 #include <array>
 #include <cstdint>
 #include <optional>
