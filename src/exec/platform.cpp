@@ -89,6 +89,7 @@ void PlatformOptions::validate() const {
   pos(error_duration, "error_duration");
   pos(timeout_factor, "timeout_factor");
   pos(arm_margin, "arm_margin");
+  pos(stop_margin, "stop_margin");
   pos(proximity_lookahead, "proximity_lookahead");
   pos(conflict_sample, "conflict_sample");
   pos(suction_settle, "suction_settle");
@@ -544,11 +545,11 @@ void CellPlatform::update() {
     Process& p = *procs_.at(arm_cmd_[arm]);
     const ArmConfig ahead = p.traj.sample(world_.time() - p.t0 + opts_.proximity_lookahead).q;
     const double c = arm == 0 ? geoms_.clearance(ahead, q[1]) : geoms_.clearance(q[0], ahead);
-    if (std::min(c, last_clearance_) < opts_.arm_margin && c < last_clearance_ + 1e-9) {
+    if (std::min(c, last_clearance_) < opts_.stop_margin && c < last_clearance_ + 1e-9) {
       hold(arm, q[arm]);
       finish(p, false, fmt::format("arm proximity: clearance {:.3f} m (look-ahead {:.3f} m) "
                                    "below the margin {:.3f} m",
-                                   last_clearance_, c, opts_.arm_margin));
+                                   last_clearance_, c, opts_.stop_margin));
     }
   }
   for (auto& [id, p] : procs_)

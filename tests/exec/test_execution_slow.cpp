@@ -121,3 +121,50 @@ TEST(ExecDeterminismSlow, SameSeedSameCommandsSameQpos) {
   std::printf("max |qpos1 - qpos2| = %g (planning %.3f s / %.3f s)\n", worst, t1, t2);
   EXPECT_LT(worst, 1e-12);
 }
+
+TEST(ExecMonitorsSlow, ProximityMonitorStopsAnArmBeforeContact) {
+  // Plan with a tiny margin but monitor with a large one: arm1's rail move toward arm2 passes
+  // the planner and is stopped by the run-time monitor before it ends.
+  PlatformOptions po;
+  po.arm_margin = 0.001;
+  Cell probe(po);
+  motion::ArmConfig goal = measured_config(*probe.world, 0);
+  goal[0] = -1.1;
+  const double at_goal = probe.platform->arm_geoms().clearance(goal,
+                                                               measured_config(*probe.world, 1));
+  ASSERT_GT(at_goal, po.arm_margin);
+  po.stop_margin = at_goal + 0.15;
+  Cell c(po);
+  ASSERT_GT(c.platform->last_arm_clearance(), po.stop_margin);
+  const auto id = c.platform->start({"rail", {1, -1.1}});
+  ASSERT_EQ(c.platform->status(id).state, CommandState::running) << c.platform->status(id).reason;
+  const auto s = c.loop->wait_for(id, 20);
+  EXPECT_EQ(s.state, CommandState::failed);
+  EXPECT_NE(s.reason.find("arm proximity"), std::string::npos) << s.reason;
+  EXPECT_GT(s.cost, kFailurePenalty);
+  const double rail_stop = c.world->arm_state(0).q[0];
+  (void)c.loop->run_until([] { return false; }, 1.0);
+  EXPECT_GT(rail_stop, -1.1 + 0.05) << "stopped before the goal";
+  EXPECT_NEAR(c.world->arm_state(0).q[0], rail_stop, 0.02) << "and holds there";
+  EXPECT_GT(c.platform->min_arm_clearance(), at_goal + 0.05);
+  std::printf("stopped at rail %.3f (goal -1.1), min clearance %.3f m, stop margin %.3f m\n",
+              rail_stop, c.platform->min_arm_clearance(), po.stop_margin);
+}
+
+TEST(ExecMonitorsSlow, PressingIntoTheBinFloorFailsWithAMonitorReason) {
+  // The cup is stopped by the floor: the tracking error grows, and the arm, deflected, may touch
+  // the bin with a link first. Either monitor must fail the command.
+  Cell c;
+  const Eigen::Vector3d p = exectest::part_xyz(5) + Eigen::Vector3d(0.15, 0.15, 0);  // beside it
+  ASSERT_EQ(c.run({"move_above", {1, p.x(), p.y(), p.z() + 0.1, 0.0}}).state, CommandState::done);
+  const auto s = c.run({"descend_to", {1, p.z() - 0.1}}, 20);
+  EXPECT_EQ(s.state, CommandState::failed);
+  EXPECT_TRUE(s.reason.find("tracking error") != std::string::npos ||
+              s.reason.find("unexpected contact") != std::string::npos)
+      << s.reason;
+  std::printf("%s\n", s.reason.c_str());
+  EXPECT_FALSE(c.platform->arm_busy(0));
+  // It holds where it stopped: the TCP stays above the floor it was pushed against.
+  (void)c.loop->run_until([] { return false; }, 0.5);
+  EXPECT_GT(c.world->tcp_pose(0).xyz.z(), L::kBinFloorZ - 0.01);
+}

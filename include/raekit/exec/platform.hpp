@@ -35,17 +35,21 @@ struct PlatformOptions {
   /// Transit (move_above, move_home, rail) velocity/acceleration limits.
   motion::TrajectoryLimits limits = motion::TrajectoryLimits::defaults().scaled(0.5);
   /// Cartesian moves (approach, descend_to, retreat) use limits.scaled(cartesian_scale).
-  double cartesian_scale = 0.15;
+  double cartesian_scale = 0.3;
   motion::CartesianOptions cartesian;
   /// Tracking monitor: fail when the TCP error exceeds tcp_error (m) or a joint error exceeds
   /// joint_error (rad) for longer than error_duration (s).
   double tcp_error = 0.05, joint_error = 0.2, error_duration = 0.2;
   /// Timeout of a motion: duration x timeout_factor + timeout_extra (s).
   double timeout_factor = 2.0, timeout_extra = 2.0;
-  /// Minimum clearance (m) between the arms' geoms: a planned motion closer to the other arm's
-  /// committed motion is refused ("arm conflict"); at run time an arm whose measured or
-  /// look-ahead configuration gets closer is stopped ("arm proximity").
+  /// Minimum clearance (m) between the arms' geoms of a planned motion: a motion (or goal)
+  /// closer to the other arm's committed motion is refused ("arm conflict").
   double arm_margin = 0.05;
+  /// Run-time proximity monitor: an arm whose measured or look-ahead configuration comes closer
+  /// than this to the other arm (while getting closer) is stopped, holding its measured
+  /// configuration, and its command fails ("arm proximity"). Below arm_margin, so tracking
+  /// deviations of a planned motion do not trigger it.
+  double stop_margin = 0.03;
   double proximity_lookahead = 0.3;  ///< s of reference look-ahead of the proximity monitor
   double conflict_sample = 0.05;     ///< s between sampled configurations in conflict checks
   /// Suction settle time (s) before suction on/off is done.
