@@ -67,12 +67,13 @@ void BM_ExecutePickPlaceTransits(benchmark::State& state) {
         const auto t0 = std::chrono::steady_clock::now();
         const auto id = platform.start(c);
         const double ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
         if (transit) start_ms.push_back(ms);
         const auto s = loop.wait_for(id, 60);
         const auto& e = platform.tracking_errors();
-        (transit ? transit_err : cart_err).insert((transit ? transit_err : cart_err).end(),
-                                                   e.begin() + e0, e.end());
+        (transit ? transit_err : cart_err)
+            .insert((transit ? transit_err : cart_err).end(), e.begin() + e0, e.end());
         (transit ? transits : carts) += 1;
         if (s.state == CommandState::done) {
           (transit ? transit_ok : cart_ok) += 1;
@@ -82,8 +83,8 @@ void BM_ExecutePickPlaceTransits(benchmark::State& state) {
         }
         return s.state == CommandState::done;
       };
-      const std::array<int, 3> bins = arm == 0 ? std::array<int, 3>{4, 5, 6}
-                                               : std::array<int, 3>{1, 2, 3};
+      const std::array<int, 3> bins =
+          arm == 0 ? std::array<int, 3>{4, 5, 6} : std::array<int, 3>{1, 2, 3};
       const Eigen::Vector3d tray = L::tray_origin(a);
       const double toward = arm == 0 ? -1.0 : 1.0;
       int k = 0;
@@ -92,7 +93,8 @@ void BM_ExecutePickPlaceTransits(benchmark::State& state) {
           for (int j = -1; j <= 1; ++j, ++k) {
             const Eigen::Vector3d p(L::kBinX + 0.18 * i, L::kBinY[b - 1] + 0.18 * j,
                                     L::kBinFloorZ + 0.15);
-            const Eigen::Vector3d t = tray + Eigen::Vector3d(k % 2 ? -0.12 : 0.12, toward * 0.2, 0.2);
+            const Eigen::Vector3d t =
+                tray + Eigen::Vector3d(k % 2 ? -0.12 : 0.12, toward * 0.2, 0.2);
             if (run({"move_above", {a, p.x(), p.y(), p.z(), yaw(rng)}}, true)) {
               run({"approach", {a, 0.08}}, false);
               run({"retreat", {a, 0.08}}, false);
@@ -114,19 +116,23 @@ void BM_ExecutePickPlaceTransits(benchmark::State& state) {
   state.counters["cart_err_mean_mm"] = 1000 * mean(cart_err);
   state.counters["cart_err_p95_mm"] = 1000 * percentile(cart_err, 0.95);
   state.counters["planner_cap_hits"] = cap_hits;
-  std::printf("executed %d transits (success %.1f%%) and %d Cartesian moves (success %.1f%%) in "
-              "%.1f s simulated, %.1f s wall; planner cap hits %d\n",
-              transits, transits ? 100.0 * transit_ok / transits : 0.0, carts,
-              carts ? 100.0 * cart_ok / carts : 0.0, sim_time, wall, cap_hits);
-  std::printf("  CellPlatform::start (IK + planning + conflict check): median %.1f ms, p95 %.1f ms, "
-              "max %.1f ms\n",
-              percentile(start_ms, 0.5), percentile(start_ms, 0.95), percentile(start_ms, 1.0));
-  std::printf("  TCP tracking error, transits: mean %.2f mm, p95 %.2f mm, max %.2f mm (%zu periods)\n",
-              1000 * mean(transit_err), 1000 * percentile(transit_err, 0.95),
-              1000 * percentile(transit_err, 1.0), transit_err.size());
-  std::printf("  TCP tracking error, Cartesian: mean %.2f mm, p95 %.2f mm, max %.2f mm (%zu periods)\n",
-              1000 * mean(cart_err), 1000 * percentile(cart_err, 0.95),
-              1000 * percentile(cart_err, 1.0), cart_err.size());
+  std::printf(
+      "executed %d transits (success %.1f%%) and %d Cartesian moves (success %.1f%%) in "
+      "%.1f s simulated, %.1f s wall; planner cap hits %d\n",
+      transits, transits ? 100.0 * transit_ok / transits : 0.0, carts,
+      carts ? 100.0 * cart_ok / carts : 0.0, sim_time, wall, cap_hits);
+  std::printf(
+      "  CellPlatform::start (IK + planning + conflict check): median %.1f ms, p95 %.1f ms, "
+      "max %.1f ms\n",
+      percentile(start_ms, 0.5), percentile(start_ms, 0.95), percentile(start_ms, 1.0));
+  std::printf(
+      "  TCP tracking error, transits: mean %.2f mm, p95 %.2f mm, max %.2f mm (%zu periods)\n",
+      1000 * mean(transit_err), 1000 * percentile(transit_err, 0.95),
+      1000 * percentile(transit_err, 1.0), transit_err.size());
+  std::printf(
+      "  TCP tracking error, Cartesian: mean %.2f mm, p95 %.2f mm, max %.2f mm (%zu periods)\n",
+      1000 * mean(cart_err), 1000 * percentile(cart_err, 0.95), 1000 * percentile(cart_err, 1.0),
+      cart_err.size());
   for (const auto& [k, v] : failures) std::printf("  failed: %s... x%d\n", k.c_str(), v);
 }
 

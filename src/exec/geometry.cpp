@@ -1,12 +1,11 @@
 #include "raekit/exec/geometry.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
-
 #include <fmt/format.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "raekit/sim/layout.hpp"
 #include "raekit/sim/mujoco.hpp"
@@ -28,7 +27,8 @@ std::string geom_label(const mjModel* m, int g) {
 
 }  // namespace
 
-ArmGeoms::ArmGeoms(const mjModel* m) : m_(m), kin_{motion::ArmKinematics(0), motion::ArmKinematics(1)} {
+ArmGeoms::ArmGeoms(const mjModel* m)
+    : m_(m), kin_{motion::ArmKinematics(0), motion::ArmKinematics(1)} {
   for (int arm = 0; arm < 2; ++arm) {
     Arm& A = arms_[arm];
     const std::string n = L::arm_name(arm);
@@ -39,13 +39,12 @@ ArmGeoms::ArmGeoms(const mjModel* m) : m_(m), kin_{motion::ArmKinematics(0), mot
       const int pose_index = std::min(k, 7);  // the cup's frame is the flange's
       Eigen::Isometry3d body_in_pose = Eigen::Isometry3d::Identity();
       if (k == 8) {
-        body_in_pose.translation() = Eigen::Vector3d(m->body_pos[3 * b], m->body_pos[3 * b + 1],
-                                                     m->body_pos[3 * b + 2]);
+        body_in_pose.translation() =
+            Eigen::Vector3d(m->body_pos[3 * b], m->body_pos[3 * b + 1], m->body_pos[3 * b + 2]);
         const mjtNum* bq = m->body_quat + 4 * b;
         body_in_pose.linear() = Eigen::Quaterniond(bq[0], bq[1], bq[2], bq[3]).toRotationMatrix();
       }
-      for (int g = m->body_geomadr[b]; g >= 0 && g < m->body_geomadr[b] + m->body_geomnum[b];
-           ++g) {
+      for (int g = m->body_geomadr[b]; g >= 0 && g < m->body_geomadr[b] + m->body_geomnum[b]; ++g) {
         if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;  // visual
         const mjtNum* gp = m->geom_pos + 3 * g;
         const mjtNum* gq = m->geom_quat + 4 * g;
@@ -93,8 +92,8 @@ ArmContacts ArmGeoms::contacts(const mjData* d, int arm) const {
       ++out.cup;
     } else {
       if (out.links == 0)
-        out.link_other = fmt::format("{} touches {}", geom_label(m_, my_geom),
-                                     geom_label(m_, other_geom));
+        out.link_other =
+            fmt::format("{} touches {}", geom_label(m_, my_geom), geom_label(m_, other_geom));
       ++out.links;
     }
   }

@@ -1,12 +1,12 @@
 #include "raekit/exec/platform.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "raekit/sim/layout.hpp"
 #include "raekit/sim/sensors.hpp"
@@ -211,15 +211,17 @@ std::optional<std::string> CellPlatform::check_conflict(int arm,
     if (t >= T) break;
   }
   if (worst < opts_.arm_margin)
-    return fmt::format("arm conflict: the motion passes {:.3f} m from the other arm's committed "
-                       "motion (margin {:.3f} m)",
-                       worst, opts_.arm_margin);
+    return fmt::format(
+        "arm conflict: the motion passes {:.3f} m from the other arm's committed "
+        "motion (margin {:.3f} m)",
+        worst, opts_.arm_margin);
   return std::nullopt;
 }
 
 void CellPlatform::start_arm_motion(Process& p, std::vector<ArmConfig> path, bool cartesian) {
-  p.traj = cartesian ? motion::Trajectory::along_path(path, opts_.limits.scaled(opts_.cartesian_scale))
-                     : motion::Trajectory::stop_at_waypoints(path, opts_.limits);
+  p.traj = cartesian
+               ? motion::Trajectory::along_path(path, opts_.limits.scaled(opts_.cartesian_scale))
+               : motion::Trajectory::stop_at_waypoints(path, opts_.limits);
   p.kind = Process::Kind::Motion;
   p.timeout = p.traj.duration() * opts_.timeout_factor + opts_.timeout_extra;
   p.last_ref = path.front();
@@ -243,7 +245,8 @@ std::optional<std::string> CellPlatform::plan_transit(Process& p, const ArmConfi
     if (goals.empty())
       return fmt::format("unreachable: all {} IK solutions in collision", ik.solutions.size());
   } else {
-    if (!kin.limits().contains(goal_in)) return std::string("unreachable: goal out of joint limits");
+    if (!kin.limits().contains(goal_in))
+      return std::string("unreachable: goal out of joint limits");
     const auto rep = collision_->check(arm, goal_in, world);
     if (rep.collision)
       return fmt::format("no plan: the goal is in collision ({} - {})", rep.first, rep.second);
@@ -262,9 +265,10 @@ std::optional<std::string> CellPlatform::plan_transit(Process& p, const ArmConfi
       if (c >= opts_.arm_margin) kept.push_back(g);
     }
     if (kept.empty())
-      return fmt::format("arm conflict: the goal is {:.3f} m from the other arm's committed "
-                         "motion (margin {:.3f} m)",
-                         worst, opts_.arm_margin);
+      return fmt::format(
+          "arm conflict: the goal is {:.3f} m from the other arm's committed "
+          "motion (margin {:.3f} m)",
+          worst, opts_.arm_margin);
     goals = std::move(kept);
   }
   std::string last = "no plan";
@@ -310,8 +314,8 @@ CommandId CellPlatform::start(const Command& c) {
       expect_args(c, nargs);
       p->arm = index_arg(c, 0, "arm", 2) - 1;
       if (arm_cmd_[p->arm] != 0)
-        throw BadArgs(fmt::format("{}: arm {} is busy with command {}", n, p->arm + 1,
-                                  arm_cmd_[p->arm]));
+        throw BadArgs(
+            fmt::format("{}: arm {} is busy with command {}", n, p->arm + 1, arm_cmd_[p->arm]));
     };
     p->id = next_id_;  // arm_cmd_ refers to it once the motion starts
     std::optional<std::string> fail;
@@ -463,7 +467,8 @@ void CellPlatform::step_process(Process& p) {
       return;
     case Process::Kind::Sense:
       if (el > opts_.sense_timeout)
-        finish(p, false, fmt::format("no report within {} s (sensor blackout?)", opts_.sense_timeout));
+        finish(p, false,
+               fmt::format("no report within {} s (sensor blackout?)", opts_.sense_timeout));
       return;
     case Process::Kind::Suction:
       if (el >= opts_.suction_settle - 1e-9) {
@@ -475,8 +480,10 @@ void CellPlatform::step_process(Process& p) {
     case Process::Kind::Deliver: {
       const auto phase = world_.agv_phase(p.agv);
       if (phase != sim::AgvPhase::AtStation) p.agv_left = true;
-      if (p.agv_left && phase == sim::AgvPhase::AtStation) finish(p, true);
-      else if (el > opts_.deliver_timeout) finish(p, false, "timeout: the AGV did not return");
+      if (p.agv_left && phase == sim::AgvPhase::AtStation)
+        finish(p, true);
+      else if (el > opts_.deliver_timeout)
+        finish(p, false, "timeout: the AGV did not return");
       return;
     }
     case Process::Kind::Motion:
@@ -506,8 +513,9 @@ void CellPlatform::step_process(Process& p) {
     if (p.error_since < 0) p.error_since = now;
     if (now - p.error_since > opts_.error_duration) {
       hold(arm, q);
-      finish(p, false, fmt::format("tracking error: TCP {:.3f} m, joint {:.3f} rad for {:.2f} s",
-                                   tcp_err, joint_err, now - p.error_since));
+      finish(p, false,
+             fmt::format("tracking error: TCP {:.3f} m, joint {:.3f} rad for {:.2f} s", tcp_err,
+                         joint_err, now - p.error_since));
       return;
     }
   } else {
@@ -547,9 +555,10 @@ void CellPlatform::update() {
     const double c = arm == 0 ? geoms_.clearance(ahead, q[1]) : geoms_.clearance(q[0], ahead);
     if (std::min(c, last_clearance_) < opts_.stop_margin && c < last_clearance_ + 1e-9) {
       hold(arm, q[arm]);
-      finish(p, false, fmt::format("arm proximity: clearance {:.3f} m (look-ahead {:.3f} m) "
-                                   "below the margin {:.3f} m",
-                                   last_clearance_, c, opts_.stop_margin));
+      finish(p, false,
+             fmt::format("arm proximity: clearance {:.3f} m (look-ahead {:.3f} m) "
+                         "below the margin {:.3f} m",
+                         last_clearance_, c, opts_.stop_margin));
     }
   }
   for (auto& [id, p] : procs_)

@@ -50,12 +50,13 @@ TEST_P(ExecPickPlaceSlow, PartFromBinEndsOnTrayCentre) {
   EXPECT_EQ(st[1].result.at(0), acting::Value(1)) << "approach touched the part";
   EXPECT_EQ(st[2].result.at(1), acting::Value("gripping"));
   EXPECT_FALSE(c.world->gripping(arm));
-  (void)c.loop->run_until([] { return false; }, 0.5);  // let it settle
+  (void)c.loop->run_until([] { return false; }, 0.5);              // let it settle
   const Pose part = c.world->part_pose(exectest::part_name(bin));  // ground truth: test only
   const Eigen::Vector3d tray = L::tray_origin(arm + 1);
   const double dxy = (part.xyz - tray).head<2>().norm();
-  std::printf("bin %d: part %.4f m from the tray centre (xy), z %.4f; sim %.2f s, planning %.3f s\n",
-              bin, dxy, part.xyz.z(), c.world->time(), c.platform->planning_time());
+  std::printf(
+      "bin %d: part %.4f m from the tray centre (xy), z %.4f; sim %.2f s, planning %.3f s\n", bin,
+      dxy, part.xyz.z(), c.world->time(), c.platform->planning_time());
   EXPECT_LT(dxy, 0.01);
   EXPECT_NEAR(part.xyz.z(), tray.z(), 0.01);
   EXPECT_EQ(c.platform->planner_cap_hits(), 0);
@@ -66,8 +67,9 @@ INSTANTIATE_TEST_SUITE_P(EachBin, ExecPickPlaceSlow, ::testing::Values(1, 2, 3, 
 TEST(ExecConcurrencySlow, TwoArmsMoveAtOnceAndKeepTheirDistance) {
   Cell c;
   auto& p = *c.platform;
-  const Eigen::Vector3d a = exectest::part_xyz(4), b = exectest::part_xyz(3);
-  // Neighbouring bins 4 and 3 (0.77 m apart): both arms work near the cell's middle.
+  // The facing halves of the neighbouring bins 4 and 3: the targets are 0.41 m apart.
+  const Eigen::Vector3d a = exectest::part_xyz(4) + Eigen::Vector3d(0.1, -0.18, 0);
+  const Eigen::Vector3d b = exectest::part_xyz(3) + Eigen::Vector3d(0.1, 0.18, 0);
   const auto ia = p.start({"move_above", {1, a.x(), a.y(), a.z() + 0.15, 0.3}});
   const auto ib = p.start({"move_above", {2, b.x(), b.y(), b.z() + 0.15, -0.3}});
   ASSERT_EQ(p.status(ia).state, CommandState::running) << p.status(ia).reason;
@@ -76,8 +78,8 @@ TEST(ExecConcurrencySlow, TwoArmsMoveAtOnceAndKeepTheirDistance) {
   int both_moving = 0;
   while (p.running() > 0 && c.world->time() < 30) {
     (void)c.loop->step();
-    const double cl = p.arm_geoms().clearance(measured_config(*c.world, 0),
-                                              measured_config(*c.world, 1));
+    const double cl =
+        p.arm_geoms().clearance(measured_config(*c.world, 0), measured_config(*c.world, 1));
     min_clear = std::min(min_clear, cl);
     both_moving += p.arm_busy(0) && p.arm_busy(1);
   }
@@ -109,6 +111,7 @@ TEST(ExecDeterminismSlow, SameSeedSameCommandsSameQpos) {
     const mjData* d = c.world->data();
     qpos->assign(d->qpos, d->qpos + c.world->model()->nq);
     *planning = p.planning_time();
+    EXPECT_EQ(p.planner_cap_hits(), 0) << "no query may depend on the wall-clock cap";
   };
   std::vector<double> q1, q2;
   double t1 = 0, t2 = 0;
@@ -130,8 +133,8 @@ TEST(ExecMonitorsSlow, ProximityMonitorStopsAnArmBeforeContact) {
   Cell probe(po);
   motion::ArmConfig goal = measured_config(*probe.world, 0);
   goal[0] = -1.1;
-  const double at_goal = probe.platform->arm_geoms().clearance(goal,
-                                                               measured_config(*probe.world, 1));
+  const double at_goal =
+      probe.platform->arm_geoms().clearance(goal, measured_config(*probe.world, 1));
   ASSERT_GT(at_goal, po.arm_margin);
   po.stop_margin = at_goal + 0.15;
   Cell c(po);

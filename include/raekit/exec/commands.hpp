@@ -5,18 +5,22 @@
 /// AGVs 1 or 2 (int); positions in metres (world frame, int or double), angles in radians.
 /// Implemented by exec::CellPlatform (exec/platform.hpp); details in docs/commands.md.
 ///
-/// | name         | args                        | done when / fails when |
-/// |--------------|-----------------------------|------------------------|
-/// | move_above   | arm, x, y, z, yaw           | TCP at (x,y,z), cup pointing down (-z), yaw about z; collision-aware plan + trajectory / unreachable, no plan in budget, arm conflict, tracking error, unexpected contact, arm proximity, timeout |
-/// | move_home    | arm                         | arm at its stow configuration at the current rail position |
-/// | rail         | arm, y                      | rail carriage at y (relative to the rail centre, abs(y) <= kRailTravel) |
-/// | approach     | arm, dz                     | straight down until the cup touches something or grips (result [1, "touched"]) or dz travelled (result [0, "free"]) |
-/// | descend_to   | arm, z                      | straight line down/up to TCP height z (placing) |
-/// | retreat      | arm, dz                     | straight up by dz |
-/// | suction      | arm, on(0/1)                | after a 0.2 s settle; result [1, "gripping"] or [0, "empty"] (the vacuum sensor) |
-/// | deliver      | agv                         | the AGV drove off, its tray was scored, and it is back at its station / AGV not at station |
-/// | sense        | camera                      | the next report of that logical camera (or quality-control sensor) has arrived; result [number of detections] / no report within 2 s |
-/// | wait         | seconds                     | that much simulated time has passed |
+/// - move_above(arm, x, y, z, yaw): TCP at (x, y, z), cup pointing down (-z), rotated by yaw
+///   about z; collision-aware plan + trajectory. Fails: unreachable, no plan, arm conflict,
+///   tracking error, unexpected contact, arm proximity, timeout.
+/// - move_home(arm): the arm at its stow configuration at the current rail position.
+/// - rail(arm, y): the rail carriage at y (relative to the rail centre, |y| <= kRailTravel).
+/// - approach(arm, dz): straight down until the cup touches something or grips (result
+///   [1, "touched"]) or dz has been travelled (result [0, "free"]).
+/// - descend_to(arm, z): straight line down (or up) to TCP height z (placing).
+/// - retreat(arm, dz): straight up by dz.
+/// - suction(arm, on): on = 1 / off = 0; done after a 0.2 s settle with the vacuum sensor as
+///   result: [1, "gripping"] or [0, "empty"].
+/// - deliver(agv): done when the AGV drove off, its tray was scored and it is back at its
+///   station. Fails at once when the AGV is not at its station.
+/// - sense(camera): done when the next report of that logical camera (or quality-control
+///   sensor) has arrived; result [number of detections]. Fails without a report within 2 s.
+/// - wait(seconds): done when that much simulated time has passed.
 ///
 /// Every command fails at start (status failed, reason "bad arguments: ...", cost = penalty) for
 /// an unknown name, a wrong number or type of arguments, or out-of-range values; an arm motion

@@ -3,13 +3,12 @@
 /// without touching them: which geoms the suction cup and the arm links touch (from mjData
 /// contacts), and the clearance between the two arms (capsules of the arm geoms posed by forward
 /// kinematics, independent of the physics: MuJoCo does not collide the arms with each other).
-#include <array>
-#include <string>
-#include <vector>
-
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
 
 #include "raekit/motion/kinematics.hpp"
 
@@ -35,7 +34,7 @@ class ArmGeoms {
 
  private:
   struct Capsule {
-    int body = 0;  ///< index in ArmKinematics::body_poses (the cup rides on the flange)
+    int body = 0;          ///< index in ArmKinematics::body_poses (the cup rides on the flange)
     Eigen::Vector3d a, b;  ///< segment ends in the body frame
     double radius = 0;
   };
@@ -44,9 +43,8 @@ class ArmGeoms {
     int cup = -1;
     std::vector<Capsule> capsules;
   };
-  [[nodiscard]] std::vector<std::array<Eigen::Vector3d, 2>> segments(int arm,
-                                                                     const motion::ArmConfig& q)
-      const;
+  [[nodiscard]] std::vector<std::array<Eigen::Vector3d, 2>> segments(
+      int arm, const motion::ArmConfig& q) const;
   [[nodiscard]] int arm_of_body(int body) const;
   const mjModel* m_;
   std::array<Arm, 2> arms_;

@@ -116,7 +116,8 @@ class CellPlatform : public acting::Platform {
  private:
   [[nodiscard]] acting::CommandId add_failed(const acting::Command& c, std::string reason);
   void start_arm_motion(Process& p, std::vector<motion::ArmConfig> path, bool cartesian);
-  [[nodiscard]] std::optional<std::string> plan_transit(Process& p, const motion::ArmConfig& goal_or_none,
+  [[nodiscard]] std::optional<std::string> plan_transit(Process& p,
+                                                        const motion::ArmConfig& goal_or_none,
                                                         const Eigen::Isometry3d* tcp);
   [[nodiscard]] std::optional<std::string> check_conflict(int arm,
                                                           const motion::Trajectory& traj) const;
@@ -135,8 +136,8 @@ class CellPlatform : public acting::Platform {
   std::map<acting::CommandId, std::unique_ptr<Process>> procs_;
   acting::CommandId next_id_ = 1;
   std::uint64_t query_counter_ = 0;
-  std::array<motion::ArmConfig, 2> hold_{};          ///< reference of an idle arm
-  std::array<acting::CommandId, 2> arm_cmd_{0, 0};   ///< running command per arm (0: none)
+  std::array<motion::ArmConfig, 2> hold_{};         ///< reference of an idle arm
+  std::array<acting::CommandId, 2> arm_cmd_{0, 0};  ///< running command per arm (0: none)
   double planning_time_ = 0;
   int cap_hits_ = 0, queries_ = 0;
   double last_clearance_ = 0, min_clearance_ = 1e9;
