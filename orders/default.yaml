@@ -29,7 +29,7 @@ orders:
       part_2:
         type: piston_rod_part
         pose:
-          xyz: [0.0, 0.15, 0]
+          xyz: [-0.12, 0.0, 0]
           rpy: [0, 0, 0]
       part_3:
         type: gasket_part

@@ -1,0 +1,186 @@
+#pragma once
+/// The kitting agent's belief: what it knows about the cell, built ONLY from sensor reports
+/// (logical cameras, quality-control sensors, the break beam), the robots' proprioception (vacuum
+/// sensor, joint state), its own actions (what it placed where) and public information (announced
+/// orders, the cell layout, the belt speed of the trial's settings). It never reads ground truth.
+///
+/// Parts have belief ids (never ground-truth names). Data association: a detection of the same
+/// type within `same_part_radius` of a believed part's predicted position is that part; belt parts
+/// are predicted forward at the belt speed; a part inside a reporting camera's view that is not
+/// re-detected for `forget_after` seconds is removed. No reports (sensor blackout) = no deletions.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "raekit/acting/state.hpp"
+#include "raekit/common/pose.hpp"
+#include "raekit/orders/trial.hpp"
+#include "raekit/sim/sensors.hpp"
+
+namespace raekit::domain {
+
+/// Belief update parameters.
+struct BeliefOptions {
+  double same_part_radius = 0.03;  ///< m: same type this close -> the same part
+  double belt_radius = 0.06;       ///< m: association radius for parts on the moving belt
+  double forget_after = 1.0;       ///< s unseen inside a reporting camera's view -> removed
+  double belt_speed = 0.2;         ///< m/s toward -y (the trial's raekit.belt_speed)
+  double qc_radius = 0.04;         ///< m: a QC detection this close to a tray part marks it faulty
+  double surface_tolerance = 0.04; ///< m: detections farther than this above a surface are ignored
+  /// Throws std::invalid_argument on non-positive values.
+  void validate() const;
+};
+
+/// Where a believed part is.
+enum class Where { Bin, Belt, Tray, Held, Unknown };
+[[nodiscard]] const char* to_string(Where w);
+
+/// One believed part.
+struct BeliefPart {
+  int id = 0;              ///< belief id (from 1), never a ground-truth name
+  std::string type;
+  Pose pose;               ///< world pose at `seen_at` (for belt parts: at that instant)
+  Where where = Where::Unknown;
+  int bin = 0;             ///< 1..6 when where == Bin
+  int agv = 0;             ///< 1..2 when where == Tray
+  int arm = 0;             ///< 1..2 when where == Held
+  double seen_at = 0.0;    ///< sim time of the last detection (or of our own placement)
+  bool faulty = false;     ///< a QC sensor reported it faulty
+  bool reserved = false;   ///< a method is fetching it
+  bool ours = false;       ///< placed on a tray by us (we know which slot it fills)
+};
+
+/// What an arm knows about itself (proprioception) and what it holds (our own actions).
+struct ArmBelief {
+  bool gripping = false;   ///< the vacuum sensor
+  int held = 0;            ///< belief id of the held part, 0 = none known
+  bool releasing = false;  ///< a release (suction off) is in progress: losing the grip is expected
+  Eigen::Vector3d tcp = Eigen::Vector3d::Zero();  ///< cup position (forward kinematics)
+  std::array<double, 7> q{};
+  int drops = 0;           ///< grips lost unexpectedly
+  Eigen::Vector3d drop_at = Eigen::Vector3d::Zero();  ///< cup position at the last drop
+  /// Our own planned target point: the belt intercept, or the relay's hand-off spot.
+  Eigen::Vector3d belt_target = Eigen::Vector3d::Zero();
+};
+
+/// One product slot of a kit.
+enum class SlotState { Pending, Placed, Lost };
+struct Slot {
+  orders::Product product;
+  SlotState state = SlotState::Pending;
+  int part = 0;             ///< belief id of the part placed (Placed)
+  std::string reason;       ///< why it was lost (Lost)
+  int attempts = 0;         ///< transfers started
+  int transfers = 0;        ///< transfers that ended with the part placed
+  int failures = 0;         ///< transfers that failed (accounted when a fill method starts)
+  bool waited = false;      ///< m_fill_wait already waited for a part
+  double wait_since = 0.0;  ///< when m_fill_wait started waiting
+  bool checked = false;     ///< a QC sense ran after its placement
+};
+
+/// One shipment being built.
+struct Kit {
+  std::string order;        ///< the order id (an update's id once it replaced the original)
+  std::string root;         ///< the root order id (what the announcer and scorer key on)
+  int shipment = 0;
+  std::string destination;  ///< "agv1", "agv2", "any"
+  int agv = 0;              ///< 0 until build_kit binds it
+  std::vector<Slot> slots;
+  bool delivered = false;
+  bool finished = false;    ///< build_kit ended (delivered, or given up)
+  bool cancelled = false;   ///< replaced by an update
+};
+
+/// A delivery we made (our own action), in delivery order.
+struct DeliveryRecord {
+  std::string order, root;
+  int shipment = 0;
+  int agv = 0;
+  double time = 0.0;
+};
+
+/// The belief state ξ of the kitting domain.
+class Belief : public acting::CloneableState<Belief> {
+ public:
+  /// Throws std::invalid_argument when `options` is invalid.
+  explicit Belief(BeliefOptions options = {});
+
+  // ---- inputs ----
+  void set_time(double t) { time_ = t; }
+  void set_blackout(bool b) { blackout_ = b; }
+  /// Proprioception of arm 1..2: the vacuum sensor, the joint state and the cup position. A grip
+  /// lost while holding a part and not releasing it is a drop: the part is forgotten (cameras will
+  /// find it where it fell) and ArmBelief::drops counts it. Returns true on a drop.
+  bool set_arm(int arm, bool gripping, const std::array<double, 7>& q,
+               const Eigen::Vector3d& tcp);
+  /// Feeds sensor reports (call once per tick with what the world gave).
+  void observe(const std::vector<sim::SensorReport>& reports);
+  /// An announced order: adds a kit per shipment. An update (`replaces` set) cancels the kits of
+  /// the order it replaces and takes over their AGV and tray contents (rework).
+  void announce(const orders::Order& order);
+
+  // ---- queries ----
+  [[nodiscard]] double time() const { return time_; }
+  [[nodiscard]] bool blackout() const { return blackout_; }
+  [[nodiscard]] const BeliefOptions& options() const { return options_; }
+  [[nodiscard]] const std::vector<BeliefPart>& parts() const { return parts_; }
+  [[nodiscard]] const BeliefPart* find(int id) const;
+  [[nodiscard]] BeliefPart* find(int id);
+  /// The part's position now (belt parts moved forward at the belt speed).
+  [[nodiscard]] Eigen::Vector3d predicted(const BeliefPart& p) const { return predicted(p, time_); }
+  [[nodiscard]] Eigen::Vector3d predicted(const BeliefPart& p, double t) const;
+  /// Parts available to fetch: type `type`, in a bin or on the belt, not faulty, not reserved.
+  [[nodiscard]] std::vector<int> available(const std::string& type) const;
+  [[nodiscard]] const ArmBelief& arm(int a) const { return arms_.at(a - 1); }
+  [[nodiscard]] ArmBelief& arm(int a) { return arms_.at(a - 1); }
+  /// Parts on tray `agv`.
+  [[nodiscard]] std::vector<int> on_tray(int agv) const;
+  /// Whether the break beam is broken now (a belt part is passing it).
+  [[nodiscard]] bool beam_broken() const { return beam_; }
+
+  // ---- the agent's own actions ----
+  /// Adds a part (tests, and a part we put down somewhere); returns its id.
+  int add_part(const std::string& type, const Pose& pose, Where where, int index = 0);
+  /// Classifies a world position: Bin (with bin), Belt, Tray (with agv) or Unknown.
+  [[nodiscard]] static Where locate(const Eigen::Vector3d& p, int* index);
+  void remove_part(int id);
+  /// Clears `reserved` on every part not held.
+  void clear_reservations();
+  /// The arm grips part `id`.
+  void mark_held(int arm, int id);
+  /// The arm released its part at `pose` (we put it there): located by locate().
+  void mark_released(int arm, const Pose& pose);
+  /// The arm let go of its part somewhere unknown (thrown away): forgotten.
+  void mark_discarded(int arm);
+
+  // ---- orders and kits ----
+  std::vector<orders::Order> orders;     ///< announced, in announcement order
+  std::vector<Kit> kits;                 ///< one per shipment of each announced order
+  std::vector<DeliveryRecord> deliveries;
+  std::vector<std::string> completed;    ///< order ids whose fulfilment ended
+  std::vector<std::string> notes;        ///< what was lost and why (for the result's `lost`)
+  double time_limit = -1.0;              ///< the trial's public time limit (-1: none)
+  /// The kit for (order id or root id, shipment), not cancelled; nullptr when none.
+  [[nodiscard]] Kit* kit(const std::string& order, int shipment);
+  [[nodiscard]] const Kit* kit(const std::string& order, int shipment) const;
+
+  [[nodiscard]] std::string describe() const override;
+
+ private:
+  void observe_camera(const sim::SensorReport& r);
+  void observe_quality(const sim::SensorReport& r);
+
+  BeliefOptions options_;
+  double time_ = 0.0;
+  bool blackout_ = false;
+  bool beam_ = false;
+  std::vector<BeliefPart> parts_;
+  std::array<ArmBelief, 2> arms_{};
+  int next_id_ = 1;
+};
+
+}  // namespace raekit::domain

@@ -1,0 +1,73 @@
+#pragma once
+/// The kitting operational models: RAE methods over the Belief, triggering the commands of
+/// exec/commands.hpp. Task tree (docs/domain.md):
+///
+///   fulfil_order(order)            m_fulfil
+///   build_kit(order, shipment)     m_on_agv(agv)                       agv1/agv2/any rule
+///   fill_slot(order, s, k)         m_fill | m_fill_again | m_fill_wait | m_flipped |
+///                                  m_out_of_reach | m_give_up
+///   transfer(order, s, k)          m_direct(arm) | m_relay(from, to, x, y)
+///   get_part(arm, type)            m_from_bin(part) | m_from_belt(part) | m_from_tray(part)
+///   pick_from(arm, part)           m_pick_bin                           (the relay's hand-off)
+///   place_part(arm, order, s, k)   m_place | m_place_again | m_recover  (after a drop)
+///   recover_part(arm, type)        m_repick_dropped(part) | m_fetch_another
+///   check_part(order, s, k)        m_qc_sense | m_qc_deferred           (blackout)
+///   discard(agv, part)             m_throw_away(arm)                    (faulty, unwanted)
+///   clear_hands()                  m_clear
+///   deliver_kit(order, s)          m_deliver
+///
+/// Methods read only the Belief. Arms and AGVs are 1 or 2.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "raekit/acting/method.hpp"
+#include "raekit/domain/belief.hpp"
+
+namespace raekit::domain {
+
+/// Tunables of the methods.
+struct MethodOptions {
+  double pregrasp = 0.10;        ///< m above a part's top before the approach
+  double approach_extra = 0.015;  ///< m the approach may go below the believed top face
+  double lift = 0.15;            ///< m of retreat after a grasp or a release
+  double place_above = 0.12;     ///< m above the target before descending
+  double place_gap = 0.006;      ///< m between the held part's bottom and the tray at release
+  int max_attempts = 4;          ///< transfers per slot before giving up
+  double wait_for_part = 60.0;   ///< s m_fill_wait waits for a part to appear (belt arrivals)
+  double blackout_wait = 20.0;   ///< s build_kit waits for sensors before delivering unchecked
+  double time_reserve = 45.0;    ///< s before the time limit: stop filling and deliver
+  double belt_lead = 6.0;        ///< s ahead of a belt part where the arm waits for it
+  double belt_descend = 0.6;     ///< s from starting the approach to touching a belt part
+  /// Throws std::invalid_argument for non-positive values.
+  void validate() const;
+};
+
+/// The operational models, registered in a fresh library.
+[[nodiscard]] acting::MethodLibrary make_library(const MethodOptions& options = {});
+/// Registers the operational models in `lib`.
+void register_methods(acting::MethodLibrary& lib, const MethodOptions& options = {});
+
+// ---- helpers used by the methods (public for tests) ----
+
+/// World target (origin of the part) and yaw of slot `k` of `kit` on its AGV.
+[[nodiscard]] Eigen::Vector3d slot_target(const Kit& kit, int k);
+/// Whether arm 1..2 reaches believed part `part` now (its top, from above).
+[[nodiscard]] bool arm_reaches_part(const Belief& b, int arm, const BeliefPart& part,
+                                    const MethodOptions& o = {});
+/// Whether arm 1..2 reaches slot `k` of `kit` on AGV `agv`.
+[[nodiscard]] bool arm_reaches_slot(int arm, int agv, const Kit& kit, int k);
+/// Available parts of `type` that arm 1..2 can fetch now (bins, belt, stray tray parts).
+[[nodiscard]] std::vector<int> fetchable(const Belief& b, int arm, const std::string& type,
+                                         const MethodOptions& o = {});
+/// A free hand-off spot in bin 3 or 4 reachable by both arms (no believed part within 0.14 m).
+[[nodiscard]] bool handoff_spot(const Belief& b, Eigen::Vector3d* spot);
+/// AGVs 1..2 allowed by a destination ("agv1", "agv2", "any").
+[[nodiscard]] std::vector<int> allowed_agvs(const std::string& destination);
+/// Whether AGV `agv` is free for `kit` (no other live kit bound to it).
+[[nodiscard]] bool agv_free(const Belief& b, int agv, const Kit& kit);
+/// Tray parts of the kit's AGV that fill no placed slot of it, or are faulty (to remove).
+[[nodiscard]] std::vector<int> unwanted_on_tray(const Belief& b, const Kit& kit);
+
+}  // namespace raekit::domain

@@ -1,0 +1,32 @@
+# raekit challenge: a flipped part. part_0 must lie upside down; we cannot flip parts: it is lost
+# with "flipping not supported", the other product is still placed and the kit delivered.
+time_limit: 400
+options:
+  belt_population_cycles: 0
+orders:
+  order_0:
+    announcement_condition: time
+    announcement_condition_value: 0.0
+    shipment_count: 1
+    destinations: [agv1]
+    products:
+      part_0:
+        type: pulley_part
+        pose: {xyz: [0.1, -0.1, 0], rpy: ['pi', 0, 0]}
+      part_1:
+        type: gear_part
+        pose: {xyz: [-0.1, -0.15, 0], rpy: [0, 0, 0]}
+models_over_bins:
+  bin5:
+    models:
+      pulley_part:
+        xyz_start: [0.3, 0.15, 0.0]
+        xyz_end: [0.3, 0.15, 0.0]
+        num_models_x: 1
+        num_models_y: 1
+      gear_part:
+        xyz_start: [0.3, 0.45, 0.0]
+        xyz_end: [0.3, 0.45, 0.0]
+        num_models_x: 1
+        num_models_y: 1
+random_seed: 1

@@ -1,0 +1,363 @@
+#include "raekit/domain/belief.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "raekit/sim/events.hpp"
+#include "raekit/sim/layout.hpp"
+
+namespace raekit::domain {
+
+namespace L = sim::layout;
+
+void BeliefOptions::validate() const {
+  auto pos = [](double v, const char* n) {
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw std::invalid_argument(fmt::format("BeliefOptions: {} must be > 0", n));
+  };
+  pos(same_part_radius, "same_part_radius");
+  pos(belt_radius, "belt_radius");
+  pos(forget_after, "forget_after");
+  pos(belt_speed, "belt_speed");
+  pos(qc_radius, "qc_radius");
+  pos(surface_tolerance, "surface_tolerance");
+}
+
+const char* to_string(Where w) {
+  switch (w) {
+    case Where::Bin: return "bin";
+    case Where::Belt: return "belt";
+    case Where::Tray: return "tray";
+    case Where::Held: return "held";
+    case Where::Unknown: return "unknown";
+  }
+  return "?";
+}
+
+namespace {
+
+const std::vector<sim::LogicalCameraSpec>& camera_specs() {
+  static const std::vector<sim::LogicalCameraSpec> specs = sim::default_cameras();
+  return specs;
+}
+
+const sim::LogicalCameraSpec* camera_spec(const std::string& name) {
+  for (const auto& s : camera_specs())
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+}  // namespace
+
+Belief::Belief(BeliefOptions options) : options_(options) { options_.validate(); }
+
+Where Belief::locate(const Eigen::Vector3d& p, int* index) {
+  if (index) *index = 0;
+  for (int b = 1; b <= L::kNumBins; ++b) {
+    if (std::abs(p.x() - L::kBinX) <= L::kBinSize / 2 + 0.01 &&
+        std::abs(p.y() - L::kBinY[b - 1]) <= L::kBinSize / 2 + 0.01 && p.z() > L::kBinFloorZ - 0.03 &&
+        p.z() < L::kBinFloorZ + 0.12) {
+      if (index) *index = b;
+      return Where::Bin;
+    }
+  }
+  for (int a = 1; a <= L::kNumAgvs; ++a) {
+    if (std::abs(p.x() - L::kAgvX) <= L::kTraySizeX / 2 + 0.02 &&
+        std::abs(p.y() - L::kAgvY[a - 1]) <= L::kTraySizeY / 2 + 0.02 && p.z() > L::kTrayZ - 0.03 &&
+        p.z() < L::kTrayZ + 0.12) {
+      if (index) *index = a;
+      return Where::Tray;
+    }
+  }
+  if (std::abs(p.x() - L::kBeltX) <= L::kBeltWidth / 2 + 0.01 && p.z() > L::kBeltTopZ - 0.03 &&
+      p.z() < L::kBeltTopZ + 0.12 && p.y() > L::kBeltYEnd && p.y() <= L::kBeltYStart + 0.1)
+    return Where::Belt;
+  return Where::Unknown;
+}
+
+namespace {
+
+/// Height of the resting surface under a located point.
+double surface_z(Where w) {
+  switch (w) {
+    case Where::Bin: return L::kBinFloorZ;
+    case Where::Tray: return L::kTrayZ;
+    case Where::Belt: return L::kBeltTopZ;
+    default: return 0.0;
+  }
+}
+
+}  // namespace
+
+Eigen::Vector3d Belief::predicted(const BeliefPart& p, double t) const {
+  Eigen::Vector3d x = p.pose.xyz;
+  if (p.where == Where::Belt) x.y() -= options_.belt_speed * std::max(0.0, t - p.seen_at);
+  if (p.where == Where::Held) x = arms_.at(p.arm - 1).tcp;
+  return x;
+}
+
+const BeliefPart* Belief::find(int id) const {
+  for (const auto& p : parts_)
+    if (p.id == id) return &p;
+  return nullptr;
+}
+
+BeliefPart* Belief::find(int id) {
+  for (auto& p : parts_)
+    if (p.id == id) return &p;
+  return nullptr;
+}
+
+std::vector<int> Belief::available(const std::string& type) const {
+  std::vector<int> out;
+  for (const auto& p : parts_) {
+    if (p.type != type || p.faulty || p.reserved) continue;
+    if (p.where == Where::Bin) out.push_back(p.id);
+    if (p.where == Where::Belt && predicted(p).y() > L::kBeltYEnd + 0.5) out.push_back(p.id);
+  }
+  return out;
+}
+
+std::vector<int> Belief::on_tray(int agv) const {
+  std::vector<int> out;
+  for (const auto& p : parts_)
+    if (p.where == Where::Tray && p.agv == agv) out.push_back(p.id);
+  return out;
+}
+
+int Belief::add_part(const std::string& type, const Pose& pose, Where where, int index) {
+  BeliefPart p;
+  p.id = next_id_++;
+  p.type = type;
+  p.pose = pose;
+  p.where = where;
+  if (where == Where::Bin) p.bin = index;
+  if (where == Where::Tray) p.agv = index;
+  if (where == Where::Held) p.arm = index;
+  p.seen_at = time_;
+  parts_.push_back(p);
+  return p.id;
+}
+
+void Belief::remove_part(int id) {
+  std::erase_if(parts_, [id](const BeliefPart& p) { return p.id == id; });
+  for (auto& a : arms_)
+    if (a.held == id) a.held = 0;
+}
+
+void Belief::clear_reservations() {
+  for (auto& p : parts_)
+    if (p.where != Where::Held) p.reserved = false;
+}
+
+void Belief::mark_held(int arm, int id) {
+  ArmBelief& a = arms_.at(arm - 1);
+  a.held = id;
+  a.releasing = false;
+  if (BeliefPart* p = find(id)) {
+    p->where = Where::Held;
+    p->arm = arm;
+    p->bin = p->agv = 0;
+    p->reserved = true;
+  }
+}
+
+void Belief::mark_released(int arm, const Pose& pose) {
+  ArmBelief& a = arms_.at(arm - 1);
+  if (BeliefPart* p = find(a.held)) {
+    int idx = 0;
+    p->pose = pose;
+    p->where = locate(pose.xyz, &idx);
+    p->bin = p->where == Where::Bin ? idx : 0;
+    p->agv = p->where == Where::Tray ? idx : 0;
+    p->arm = 0;
+    p->seen_at = time_;
+    p->reserved = false;
+    p->ours = p->where == Where::Tray;
+    const int id = p->id;
+    const std::string type = p->type;
+    if (p->where == Where::Unknown) {
+      remove_part(id);
+    } else {
+      // A camera may have seen it settle before we recorded the release: one part, not two.
+      std::erase_if(parts_, [&](const BeliefPart& q) {
+        return q.id != id && q.type == type && q.where != Where::Held &&
+               (q.pose.xyz - pose.xyz).norm() < options_.same_part_radius * 2;
+      });
+    }
+  }
+  a.held = 0;
+  a.releasing = false;
+}
+
+void Belief::mark_discarded(int arm) {
+  ArmBelief& a = arms_.at(arm - 1);
+  if (a.held) remove_part(a.held);
+  a.held = 0;
+  a.releasing = false;
+}
+
+bool Belief::set_arm(int arm, bool gripping, const std::array<double, 7>& q,
+                     const Eigen::Vector3d& tcp) {
+  ArmBelief& a = arms_.at(arm - 1);
+  const bool lost = a.gripping && !gripping && a.held != 0 && !a.releasing;
+  a.gripping = gripping;
+  a.q = q;
+  a.tcp = tcp;
+  if (lost) {
+    ++a.drops;
+    a.drop_at = tcp;
+    remove_part(a.held);  // it fell somewhere: the cameras will tell where
+    a.held = 0;
+  }
+  return lost;
+}
+
+void Belief::observe(const std::vector<sim::SensorReport>& reports) {
+  for (const auto& r : reports) {
+    switch (r.kind) {
+      case sim::SensorKind::LogicalCamera: observe_camera(r); break;
+      case sim::SensorKind::QualityControl: observe_quality(r); break;
+      case sim::SensorKind::BreakBeam: beam_ = r.object_detected; break;
+    }
+  }
+  // Belt parts predicted past the belt end are gone.
+  std::erase_if(parts_, [&](const BeliefPart& p) {
+    return p.where == Where::Belt && predicted(p).y() < L::kBeltYEnd;
+  });
+}
+
+void Belief::observe_camera(const sim::SensorReport& r) {
+  const double t = r.time;
+  std::vector<bool> matched(parts_.size(), false);
+  for (const auto& d : r.detections) {
+    const Pose w = sim::to_world(r, d);
+    int idx = 0;
+    const Where where = locate(w.xyz, &idx);
+    if (where == Where::Unknown) continue;  // in the air, on the floor: not pickable
+    if (w.xyz.z() - surface_z(where) > options_.surface_tolerance) continue;
+    // A part held (or just being lifted) by a gripping arm is not a new part.
+    bool near_cup = false;
+    for (const auto& a : arms_)
+      if ((a.gripping || a.releasing) && (a.tcp - w.xyz).norm() < 0.12) near_cup = true;
+    if (near_cup) continue;
+    int best = -1;
+    double best_d = 1e9;
+    for (std::size_t i = 0; i < parts_.size(); ++i) {
+      const BeliefPart& p = parts_[i];
+      if (p.type != d.type || p.where == Where::Held || matched[i]) continue;
+      const double radius = (p.where == Where::Belt || where == Where::Belt)
+                                ? options_.belt_radius
+                                : options_.same_part_radius;
+      const double dist = (predicted(p, t) - w.xyz).norm();
+      if (dist <= radius && dist < best_d) {
+        best = static_cast<int>(i);
+        best_d = dist;
+      }
+    }
+    if (best < 0) {
+      BeliefPart p;
+      p.id = next_id_++;
+      p.type = d.type;
+      p.pose = w;
+      p.where = where;
+      p.bin = where == Where::Bin ? idx : 0;
+      p.agv = where == Where::Tray ? idx : 0;
+      p.seen_at = t;
+      parts_.push_back(p);
+      matched.push_back(true);
+      continue;
+    }
+    BeliefPart& p = parts_[best];
+    matched[best] = true;
+    p.pose = w;
+    p.seen_at = t;
+    if (p.where != where) p.ours = false;
+    p.where = where;
+    p.bin = where == Where::Bin ? idx : 0;
+    p.agv = where == Where::Tray ? idx : 0;
+  }
+  // Parts that this camera should see but did not, for a while: gone.
+  const sim::LogicalCameraSpec* spec = camera_spec(r.sensor);
+  if (!spec) return;
+  std::vector<int> gone;
+  for (std::size_t i = 0; i < parts_.size(); ++i) {
+    const BeliefPart& p = parts_[i];
+    if (matched[i] || p.where == Where::Held || p.reserved) continue;
+    if (!spec->sees(predicted(p, t))) continue;
+    if (t - p.seen_at > options_.forget_after) gone.push_back(p.id);
+  }
+  for (int id : gone) remove_part(id);
+}
+
+void Belief::observe_quality(const sim::SensorReport& r) {
+  for (const auto& d : r.detections) {
+    const Pose w = sim::to_world(r, d);
+    BeliefPart* best = nullptr;
+    double best_d = options_.qc_radius;
+    for (auto& p : parts_) {
+      if (p.where != Where::Tray) continue;
+      const double dist = (p.pose.xyz - w.xyz).head<2>().norm();
+      if (dist <= best_d) {
+        best = &p;
+        best_d = dist;
+      }
+    }
+    if (best) best->faulty = true;
+  }
+}
+
+void Belief::announce(const orders::Order& order) {
+  orders.push_back(order);
+  const std::string root = order.replaces.empty() ? sim::base_order_id(order) : order.replaces;
+  std::vector<Kit> old;
+  for (auto& k : kits) {
+    if (k.root == root && !k.cancelled && !k.delivered) {
+      k.cancelled = true;
+      old.push_back(k);
+    }
+  }
+  for (int s = 0; s < order.shipment_count; ++s) {
+    Kit k;
+    k.order = order.id;
+    k.root = root;
+    k.shipment = s;
+    k.destination = s < static_cast<int>(order.destinations.size()) ? order.destinations[s] : "any";
+    for (const auto& p : order.products) k.slots.push_back(Slot{.product = p});
+    // Rework: keep the tray of the replaced kit when its AGV is still allowed.
+    for (const auto& o : old) {
+      if (o.shipment != s || o.agv == 0) continue;
+      const std::string want = fmt::format("agv{}", o.agv);
+      if (k.destination == "any" || k.destination == want) k.agv = o.agv;
+    }
+    // Delivered shipments of the replaced order stay delivered.
+    for (const auto& d : deliveries)
+      if (d.root == root && d.shipment == s) k.delivered = true;
+    kits.push_back(std::move(k));
+  }
+}
+
+Kit* Belief::kit(const std::string& order, int shipment) {
+  for (auto& k : kits)
+    if ((k.order == order || k.root == order) && k.shipment == shipment && !k.cancelled) return &k;
+  return nullptr;
+}
+
+const Kit* Belief::kit(const std::string& order, int shipment) const {
+  return const_cast<Belief*>(this)->kit(order, shipment);
+}
+
+std::string Belief::describe() const {
+  std::map<std::string, int> by_where;
+  for (const auto& p : parts_) ++by_where[to_string(p.where)];
+  std::string s = fmt::format("t={:.2f} parts={}", time_, parts_.size());
+  for (const auto& [w, n] : by_where) s += fmt::format(" {}={}", w, n);
+  if (blackout_) s += " blackout";
+  return s;
+}
+
+}  // namespace raekit::domain

@@ -1,0 +1,52 @@
+#include "raekit/domain/reach.hpp"
+
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <tuple>
+
+#include "raekit/motion/kinematics.hpp"
+#include "raekit/sim/layout.hpp"
+
+namespace raekit::domain {
+
+namespace {
+
+bool solve(int arm, const Eigen::Vector3d& p) {
+  static const motion::ArmKinematics kin[2] = {motion::ArmKinematics(0), motion::ArmKinematics(1)};
+  const auto& k = kin[arm - 1];
+  return k.solve_ik(motion::top_down_tcp_pose(p, 0.0), k.home()).ok();
+}
+
+}  // namespace
+
+bool can_reach(int arm, const Eigen::Vector3d& point, double above) {
+  static std::mutex mu;
+  static std::map<std::tuple<int, long, long, long, long>, bool> cache;
+  const auto key = std::make_tuple(arm, std::lround(point.x() * 100), std::lround(point.y() * 100),
+                                   std::lround(point.z() * 100), std::lround(above * 100));
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+  }
+  // The grasp itself (cup face a little above the part's origin) and the pre-grasp above it.
+  const bool ok = solve(arm, point) && solve(arm, point + Eigen::Vector3d(0, 0, above));
+  std::lock_guard<std::mutex> lock(mu);
+  cache[key] = ok;
+  return ok;
+}
+
+BeltReach belt_reach(int arm) {
+  namespace L = sim::layout;
+  BeltReach r;
+  for (double y = -3.5; y <= 3.5; y += 0.05) {
+    if (can_reach(arm, {L::kBeltX, y, L::kBeltTopZ + 0.02})) {
+      r.lo = std::min(r.lo, y);
+      r.hi = std::max(r.hi, y);
+    }
+  }
+  if (r.lo > r.hi) r = BeltReach{};
+  return r;
+}
+
+}  // namespace raekit::domain

@@ -1,0 +1,258 @@
+#include "raekit/domain/run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "raekit/acting/engine.hpp"
+#include "raekit/common/error.hpp"
+#include "raekit/domain/engines.hpp"
+#include "raekit/domain/trace.hpp"
+#include "raekit/exec/platform.hpp"
+#include "raekit/exec/run_loop.hpp"
+#include "raekit/metrics/scorer.hpp"
+#include "raekit/orders/parse.hpp"
+#include "raekit/sim/events.hpp"
+#include "raekit/sim/scene.hpp"
+
+namespace raekit::domain {
+
+void RunOptions::validate() const {
+  if (order.empty()) throw InputError("run", 0, "no order file given");
+  if (!(max_time >= 0.0) || !std::isfinite(max_time))
+    throw InputError("run", 0, "max time must be >= 0");
+  if (order_retries < 0) throw InputError("run", 0, "order retries must be >= 0");
+  methods.validate();
+}
+
+namespace {
+
+/// Sums the cost of every finished command.
+struct CostListener : acting::Listener {
+  double cost = 0.0;
+  void on_command_end(acting::StackId, const acting::Command&, acting::CommandId,
+                      const acting::CommandStatus& s) override {
+    cost += s.cost;
+  }
+};
+
+std::string root_of(const orders::Order& o) { return o.replaces.empty() ? o.id : o.replaces; }
+
+}  // namespace
+
+metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
+  opt.validate();
+  const auto wall0 = std::chrono::steady_clock::now();
+  const orders::Trial trial = orders::load_trial(opt.order);
+  const acting::MethodLibrary library = make_library(opt.methods);
+  SelectorContext sctx{opt.seed, &library, trial.time_limit};
+  EngineSelector selector = make_selector(opt.engine, sctx);  // unknown engine: InputError
+
+  sim::Cell cell = sim::build_cell(trial, opt.seed);
+  sim::WorldOptions wopt;
+  wopt.seed = opt.seed;
+  sim::World world(cell.model, cell.parts, trial, wopt);
+  exec::PlatformOptions popt;
+  popt.seed = opt.seed;
+  exec::CellPlatform platform(world, popt);
+  exec::RunLoop loop(world, platform);
+
+  BeliefOptions bopt;
+  bopt.belt_speed = trial.raekit.belt_speed;
+  Belief belief(bopt);
+  belief.time_limit = trial.time_limit;
+  acting::Engine engine(library, platform, *selector.selector, belief);
+  JsonlTrace trace(opt.trace, [&world] { return world.time(); });
+  CostListener costs;
+  engine.add_listener(trace);
+  engine.add_listener(costs);
+  loop.subscribe([&belief](const std::vector<sim::SensorReport>& r) { belief.observe(r); });
+
+  const double max_time =
+      opt.max_time > 0 ? opt.max_time : (trial.time_limit > 0 ? trial.time_limit + 5.0 : 1500.0);
+
+  std::size_t announced = 0;
+  std::vector<std::string> queue;                 // order ids waiting for fulfilment
+  std::map<std::string, acting::StackId> stack_of;  // order id -> its fulfil stack
+  std::map<std::string, int> reposts;
+  std::string current;                            // order being fulfilled
+  std::size_t completed_seen = 0;
+  bool blackout = false;
+  std::array<int, 2> drops{0, 0};
+  std::vector<std::string> warnings;
+  bool unstable = false;
+  std::size_t deliveries_seen = 0;
+
+  auto sync_proprioception = [&] {
+    belief.set_time(world.time());
+    belief.set_blackout(world.sensors_blacked_out());
+    for (int a = 0; a < 2; ++a) {
+      const sim::ArmState st = world.arm_state(a);
+      belief.set_arm(a + 1, world.gripping(a), st.q, world.tcp_pose(a).xyz);
+    }
+  };
+  sync_proprioception();
+
+  while (true) {
+    const sim::StepStatus status = loop.step();  // World::step, reports -> belief, platform
+    if (status == sim::StepStatus::Unstable) {
+      unstable = true;
+      warnings.push_back(fmt::format("t={:.2f}: simulation unstable, run stopped", world.time()));
+      break;
+    }
+    sync_proprioception();
+    for (int a = 0; a < 2; ++a) {
+      if (belief.arm(a + 1).drops != drops[a]) {
+        drops[a] = belief.arm(a + 1).drops;
+        trace.event("drop", {{"arm", a + 1}});
+      }
+    }
+    if (belief.blackout() != blackout) {
+      blackout = belief.blackout();
+      trace.event(blackout ? "blackout_start" : "blackout_end");
+    }
+    // New announcements.
+    const auto& ann = world.announcements();
+    for (; announced < ann.size(); ++announced) {
+      const orders::Order& o = ann[announced].order;
+      belief.announce(o);
+      trace.event("announcement", {{"order", o.id}, {"replaces", o.replaces}});
+      if (!o.replaces.empty()) {
+        // The update replaces the original: stop working on it, rework with the new order.
+        for (auto it = queue.begin(); it != queue.end();) {
+          it = (*it == o.replaces || it->rfind(o.replaces + "_update_", 0) == 0) ? queue.erase(it)
+                                                                                 : it + 1;
+        }
+        if (!current.empty() &&
+            (current == o.replaces || current.rfind(o.replaces + "_update_", 0) == 0)) {
+          engine.abort(stack_of[current], "replaced by " + o.id);
+          belief.clear_reservations();
+          for (int a = 1; a <= 2; ++a) belief.arm(a).releasing = false;
+          current.clear();
+        }
+        queue.insert(queue.begin(), o.id);
+      } else {
+        queue.push_back(o.id);
+      }
+    }
+    // The order being fulfilled ended?
+    if (!current.empty()) {
+      if (auto out = engine.outcome(stack_of[current])) {
+        const bool done = std::find(belief.completed.begin(), belief.completed.end(), current) !=
+                          belief.completed.end();
+        if (!out->success && !done) {
+          bool work_left = false;
+          for (const auto& k : belief.kits)
+            if (k.order == current && !k.cancelled && !k.finished) work_left = true;
+          if (work_left && reposts[current] < opt.order_retries && !world.time_up()) {
+            ++reposts[current];
+            queue.insert(queue.begin(), current);
+          } else {
+            belief.notes.push_back(fmt::format("{}: fulfilment failed: {}", current, out->reason));
+            belief.completed.push_back(current);
+          }
+        }
+        current.clear();
+      }
+    }
+    if (current.empty() && !queue.empty()) {
+      current = queue.front();
+      queue.erase(queue.begin());
+      stack_of[current] = engine.post_task(acting::Task{"fulfil_order", {current}});
+    }
+    engine.step();
+    for (; completed_seen < belief.completed.size(); ++completed_seen) {
+      const std::string& id = belief.completed[completed_seen];
+      world.mark_order_completed(id);
+      trace.event("order_completed", {{"order", id}});
+    }
+    for (; deliveries_seen < belief.deliveries.size(); ++deliveries_seen) {
+      const auto& d = belief.deliveries[deliveries_seen];
+      trace.event("delivery", {{"order", d.order}, {"shipment", d.shipment}, {"agv", d.agv}});
+    }
+    if (hooks.on_tick) {
+      std::string s = current.empty() ? "idle" : current;
+      if (!engine.agenda().empty()) s = acting::describe(engine.agenda().front());
+      hooks.on_tick(world, fmt::format("t={:.1f} {}", world.time(), s));
+    }
+    // The end.
+    if (world.time_up()) {
+      trace.event("time_limit");
+      break;
+    }
+    if (world.time() >= max_time) {
+      trace.event("max_time");
+      warnings.push_back(fmt::format("stopped at the maximum sim time {:.0f} s", max_time));
+      break;
+    }
+    if (current.empty() && queue.empty() && engine.idle() && announced >= trial.orders.size())
+      break;
+    if (!opt.quiet && std::fmod(world.time() + 1e-9, 30.0) < 0.0099)
+      std::cerr << fmt::format("t={:.0f} s: {}\n", world.time(),
+                               current.empty() ? std::string("idle") : current);
+  }
+
+  // ---- scoring: the only ground-truth read ----
+  std::vector<orders::Order> announced_orders;
+  for (const auto& a : world.announcements()) announced_orders.push_back(a.order);
+  const std::vector<orders::Order> active = metrics::apply_updates(announced_orders);
+  std::vector<std::vector<metrics::Delivery>> per_order(active.size());
+  const sim::GroundTruth gt = world.ground_truth();
+  std::array<std::vector<const DeliveryRecord*>, 2> records;
+  for (const auto& d : belief.deliveries)
+    if (d.agv >= 1 && d.agv <= 2) records[d.agv - 1].push_back(&d);
+  std::array<std::size_t, 2> used{0, 0};
+  for (const auto& d : gt.deliveries) {
+    const int a = d.agv - 1;
+    if (a < 0 || a > 1 || used[a] >= records[a].size()) {
+      warnings.push_back(fmt::format("delivery on agv{} at {:.1f} s matches no order", d.agv,
+                                     d.time));
+      continue;
+    }
+    const DeliveryRecord& r = *records[a][used[a]++];
+    metrics::Delivery md;
+    md.agv = d.agv;
+    md.time = d.time;
+    md.shipment = r.shipment;
+    for (const auto& p : d.parts) md.parts.push_back(metrics::TrayPart{p.type, p.pose, p.faulty});
+    for (std::size_t i = 0; i < active.size(); ++i)
+      if (root_of(active[i]) == r.root) per_order[i].push_back(md);
+  }
+  const metrics::TrialScore score = metrics::score_trial(active, per_order, false);
+
+  metrics::RunResult r;
+  r.order = opt.order;
+  r.engine = opt.engine;
+  r.seed = opt.seed;
+  metrics::apply_score(r, score);
+  std::vector<std::string> lost = belief.notes;
+  for (const auto& o : trial.orders) {
+    bool seen = false;
+    for (const auto& a : announced_orders) seen = seen || a.id == o.id;
+    if (!seen) lost.push_back(fmt::format("{}: never announced", o.id));
+  }
+  lost.insert(lost.end(), r.lost.begin(), r.lost.end());
+  if (unstable) lost.push_back("the simulation became unstable; the run was stopped");
+  r.lost = lost;
+  r.warnings.insert(r.warnings.end(), warnings.begin(), warnings.end());
+  for (const auto& w : world.warnings()) r.warnings.push_back(w);
+  r.sim_time = world.time();
+  r.cost = costs.cost;
+  r.retries = static_cast<int>(engine.stats().retries);
+  r.failed_commands = static_cast<int>(engine.stats().commands_failed);
+  r.decisions = static_cast<long>(engine.stats().decisions);
+  r.planning_time = selector.planning_time ? selector.planning_time() : 0.0;
+  r.rollouts = selector.rollouts ? selector.rollouts() : 0;
+  r.finalize();
+  r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  trace.event("end", {{"score", r.score}, {"max_score", r.max_score}, {"success", r.success}});
+  trace.close();
+  return r;
+}
+
+}  // namespace raekit::domain

@@ -1,0 +1,101 @@
+#pragma once
+// A fake execution platform for the domain's method tests: every command of exec/commands.hpp
+// finishes after a few polls; the arms "hold" a part after an approach with suction on (the
+// proprioception is written into the Belief as the run loop would); sense re-reports nothing.
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "raekit/acting/platform.hpp"
+#include "raekit/domain/belief.hpp"
+
+namespace raekit::domain::testing {
+
+class FakeCellPlatform : public acting::Platform {
+ public:
+  explicit FakeCellPlatform(Belief& belief) : belief_(belief) {}
+  /// Commands named `name` fail (the next `count` times).
+  void fail_next(const std::string& name, int count = 1) { fail_[name] += count; }
+  /// The next grasp gets no grip.
+  void no_grip_next(int count = 1) { no_grip_ += count; }
+  /// The held part of the arm is lost at the next move_above.
+  void drop_next_move() { drop_ = true; }
+
+  acting::CommandId start(const acting::Command& c) override {
+    runs_.push_back({c, 0});
+    started.push_back(c.to_string());
+    return runs_.size();
+  }
+  acting::CommandStatus status(acting::CommandId id) override {
+    Run& r = runs_.at(id - 1);
+    if (r.final) return *r.final;
+    if (++r.polls < 2) return {acting::CommandState::running, "", 0.5};
+    acting::CommandStatus s{acting::CommandState::done, "", 1.0, {}};
+    const auto& c = r.command;
+    if (fail_[c.name] > 0) {
+      --fail_[c.name];
+      s.state = acting::CommandState::failed;
+      s.reason = c.name + ": scripted failure";
+    } else if (c.name == "suction") {
+      const int arm = static_cast<int>(c.args[0].as_int());
+      if (c.args[1].as_int() == 1) {
+        if (touched_.count(arm) && no_grip_ == 0) gripping_[arm] = true;
+        if (touched_.count(arm) && no_grip_ > 0) {
+          --no_grip_;
+          touched_.erase(arm);
+        }
+      } else {
+        gripping_[arm] = false;
+      }
+      s.result = {gripping_[arm] ? 1 : 0};
+      sync(arm);
+    } else if (c.name == "approach") {
+      touched_.insert(static_cast<int>(c.args[0].as_int()));
+      s.result = {1};
+    } else if (c.name == "move_above" || c.name == "retreat") {
+      const int arm = static_cast<int>(c.args[0].as_int());
+      if (c.name == "retreat") touched_.erase(arm);
+      if (c.name == "move_above") tcp_[arm] = Eigen::Vector3d(c.args[1].as_double(),
+                                                               c.args[2].as_double(),
+                                                               c.args[3].as_double());
+      if (drop_ && gripping_[arm] && c.name == "move_above") {
+        drop_ = false;
+        gripping_[arm] = false;
+      }
+      sync(arm);
+    } else if (c.name == "deliver") {
+      ++deliveries;
+    }
+    r.final = s;
+    if (s.state == acting::CommandState::done && on_done) on_done(c);
+    return s;
+  }
+
+  std::vector<std::string> started;
+  int deliveries = 0;
+  /// Called after each command that finished done (e.g. to inject sensor reports).
+  std::function<void(const acting::Command&)> on_done;
+
+ private:
+  struct Run {
+    acting::Command command;
+    int polls = 0;
+    std::optional<acting::CommandStatus> final = {};
+  };
+  void sync(int arm) {
+    belief_.set_arm(arm, gripping_[arm], {}, tcp_[arm]);
+  }
+  Belief& belief_;
+  std::vector<Run> runs_;
+  std::map<std::string, int> fail_;
+  std::map<int, bool> gripping_;
+  std::map<int, Eigen::Vector3d> tcp_;
+  std::set<int> touched_;
+  int no_grip_ = 0;
+  bool drop_ = false;
+};
+
+}  // namespace raekit::domain::testing

@@ -1,0 +1,315 @@
+// The operational models: applicability and parameters on hand-built beliefs, and whole
+// refinements on a fake platform (no simulation).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "domain/fake_platform.hpp"
+#include "domain/helpers.hpp"
+#include "raekit/acting/engine.hpp"
+#include "raekit/domain/methods.hpp"
+#include "raekit/domain/reach.hpp"
+
+using namespace raekit;
+using namespace raekit::domain;
+using raekit::domain::testing::at;
+using raekit::domain::testing::FakeCellPlatform;
+using raekit::domain::testing::in_bin;
+using raekit::domain::testing::report;
+namespace L = raekit::sim::layout;
+
+namespace {
+
+orders::Product product(const std::string& name, const std::string& type, double x, double y,
+                        double yaw = 0.0, double roll = 0.0) {
+  orders::Product p;
+  p.name = name;
+  p.type = type;
+  p.pose.xyz = Eigen::Vector3d(x, y, 0);
+  p.pose.rpy = Eigen::Vector3d(roll, 0, yaw);
+  return p;
+}
+
+orders::Order order(const std::string& id, std::vector<orders::Product> products,
+                    std::vector<std::string> dest = {"any"}) {
+  orders::Order o;
+  o.id = id;
+  o.shipment_count = static_cast<int>(dest.size());
+  o.destinations = std::move(dest);
+  o.products = std::move(products);
+  return o;
+}
+
+std::vector<std::string> names(const std::vector<acting::MethodInstance>& v) {
+  std::vector<std::string> out;
+  for (const auto& m : v) out.push_back(m.to_string());
+  return out;
+}
+
+class Methods : public ::testing::Test {
+ protected:
+  acting::MethodLibrary lib = make_library();
+  Belief b;
+  std::vector<std::string> inst(const std::string& task, acting::Values args) {
+    return names(lib.instances(acting::Task{task, std::move(args)}, b));
+  }
+};
+
+}  // namespace
+
+TEST(Reach, ArmsReachTheirSideOfTheCell) {
+  const double top = L::kBinFloorZ + 0.02;
+  EXPECT_TRUE(can_reach(2, {L::kBinX, L::kBinY[0], top}));
+  EXPECT_FALSE(can_reach(1, {L::kBinX, L::kBinY[0], top}));
+  EXPECT_TRUE(can_reach(1, {L::kBinX, L::kBinY[5], top}));
+  EXPECT_FALSE(can_reach(2, {L::kBinX, L::kBinY[5], top}));
+  for (int bin : {3, 4}) {
+    EXPECT_TRUE(can_reach(1, {L::kBinX, L::kBinY[bin - 1], top})) << bin;
+    EXPECT_TRUE(can_reach(2, {L::kBinX, L::kBinY[bin - 1], top})) << bin;
+  }
+  EXPECT_TRUE(can_reach(1, L::tray_origin(1) + Eigen::Vector3d(0, 0, 0.02)));
+  EXPECT_FALSE(can_reach(2, L::tray_origin(1) + Eigen::Vector3d(0, 0, 0.02)));
+  EXPECT_TRUE(can_reach(2, L::tray_origin(2) + Eigen::Vector3d(0, 0, 0.02)));
+  EXPECT_FALSE(can_reach(1, L::tray_origin(2) + Eigen::Vector3d(0, 0, 0.02)));
+  const BeltReach r1 = belt_reach(1), r2 = belt_reach(2);
+  EXPECT_LT(r1.lo, r1.hi);
+  EXPECT_LT(r2.lo, r2.hi);
+  EXPECT_GT(r1.hi, r2.hi);
+}
+
+TEST_F(Methods, DirectWithTheArmThatReachesTheTray) {
+  b.announce(order("o", {product("p0", "gear_part", 0, 0)}));
+  b.kits[0].agv = 1;
+  b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  EXPECT_EQ(inst("transfer", {"o", 0, 0}), std::vector<std::string>{"m_direct(1)"});
+  b.kits[0].agv = 2;  // arm2's tray: arm2 reaches bin 5 too (the IK says so)
+  EXPECT_EQ(inst("transfer", {"o", 0, 0}), std::vector<std::string>{"m_direct(2)"});
+  b.remove_part(b.parts()[0].id);
+  b.add_part("gear_part", in_bin(6), Where::Bin, 6);  // bin 6: arm1 only, so relay
+  EXPECT_EQ(inst("transfer", {"o", 0, 0}), std::vector<std::string>{"m_relay(1, 2)"});
+}
+
+TEST_F(Methods, RelayOnlyWhenTheTrayArmCannotFetchThePart) {
+  b.announce(order("o", {product("p0", "gear_part", 0, 0)}));
+  b.kits[0].agv = 1;
+  b.add_part("gear_part", in_bin(1), Where::Bin, 1);  // arm2 only
+  EXPECT_EQ(inst("transfer", {"o", 0, 0}), std::vector<std::string>{"m_relay(2, 1)"});
+  b.add_part("gear_part", in_bin(4, 0.1), Where::Bin, 4);  // both arms: direct is possible too
+  const auto v = inst("transfer", {"o", 0, 0});
+  EXPECT_EQ(v, (std::vector<std::string>{"m_direct(1)", "m_relay(2, 1)"}));
+  // No free hand-off spot in bins 3 and 4: no relay.
+  for (int bin : {3, 4})
+    for (double dx : {-0.2, 0.0, 0.2})
+      for (double dy : {-0.2, 0.0, 0.2}) b.add_part("disk_part", in_bin(bin, dx, dy), Where::Bin, bin);
+  EXPECT_EQ(inst("transfer", {"o", 0, 0}), std::vector<std::string>{"m_direct(1)"});
+}
+
+TEST_F(Methods, OneGetPartInstancePerCandidate) {
+  const int a = b.add_part("gear_part", in_bin(5, -0.1), Where::Bin, 5);
+  const int c = b.add_part("gear_part", in_bin(6, 0.1), Where::Bin, 6);
+  const int d = b.add_part("gear_part", in_bin(1), Where::Bin, 1);
+  b.add_part("disk_part", in_bin(5, 0.1), Where::Bin, 5);
+  const int f = b.add_part("gear_part", in_bin(5, 0.1, 0.1), Where::Bin, 5);
+  b.find(f)->faulty = true;  // known faulty: never a candidate
+  const int belt = b.add_part("gear_part", at(L::kBeltX, 3.0, L::kBeltTopZ), Where::Belt);
+  EXPECT_EQ(inst("get_part", {1, "gear_part"}),
+            (std::vector<std::string>{fmt::format("m_from_bin({})", a),
+                                      fmt::format("m_from_bin({})", c),
+                                      fmt::format("m_from_belt({})", belt)}));
+  const auto arm2 = inst("get_part", {2, "gear_part"});
+  auto has = [&](const std::string& m) { return std::find(arm2.begin(), arm2.end(), m) != arm2.end(); };
+  EXPECT_TRUE(has(fmt::format("m_from_bin({})", d))) << "bin 1";
+  EXPECT_FALSE(has(fmt::format("m_from_bin({})", c))) << "bin 6 is out of arm2's reach";
+  // Reserved parts are not candidates.
+  b.find(a)->reserved = true;
+  EXPECT_EQ(inst("get_part", {1, "gear_part"}).size(), 2u);
+}
+
+TEST_F(Methods, FlippedProductsAreLostWithAReason) {
+  b.announce(order("o", {product("p0", "gear_part", 0, 0, 0, 3.14159)}));
+  b.kits[0].agv = 1;
+  b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  EXPECT_EQ(inst("fill_slot", {"o", 0, 0}), std::vector<std::string>{"m_flipped()"});
+}
+
+TEST_F(Methods, NoPartWaitsThenGivesUp) {
+  b.announce(order("o", {product("p0", "pulley_part", 0, 0)}));
+  b.kits[0].agv = 1;
+  EXPECT_EQ(inst("fill_slot", {"o", 0, 0}), std::vector<std::string>{"m_fill_wait()"});
+  b.kits[0].slots[0].waited = true;
+  EXPECT_EQ(inst("fill_slot", {"o", 0, 0}), std::vector<std::string>{"m_give_up()"});
+  b.add_part("pulley_part", in_bin(5), Where::Bin, 5);
+  EXPECT_EQ(inst("fill_slot", {"o", 0, 0}), std::vector<std::string>{"m_fill()"});
+  b.kits[0].slots[0].attempts = 4;
+  b.kits[0].slots[0].transfers = 4;
+  EXPECT_EQ(inst("fill_slot", {"o", 0, 0}), std::vector<std::string>{"m_give_up()"});
+}
+
+TEST_F(Methods, BuildKitFollowsTheDestinationRule) {
+  b.announce(order("o", {product("p0", "gear_part", 0, 0)}, {"agv2", "any", "agv1"}));
+  EXPECT_EQ(inst("build_kit", {"o", 0}), std::vector<std::string>{"m_on_agv(2)"});
+  EXPECT_EQ(inst("build_kit", {"o", 1}), (std::vector<std::string>{"m_on_agv(1)", "m_on_agv(2)"}));
+  EXPECT_EQ(inst("build_kit", {"o", 2}), std::vector<std::string>{"m_on_agv(1)"});
+  b.kits[0].agv = 2;  // shipment 0 is being built on agv2
+  EXPECT_EQ(inst("build_kit", {"o", 1}), std::vector<std::string>{"m_on_agv(1)"});
+}
+
+TEST_F(Methods, QualityCheckIsDeferredDuringBlackout) {
+  b.announce(order("o", {product("p0", "gear_part", 0, 0)}));
+  b.kits[0].agv = 1;
+  EXPECT_EQ(inst("check_part", {"o", 0, 0}), std::vector<std::string>{"m_qc_sense()"});
+  b.set_blackout(true);
+  EXPECT_EQ(inst("check_part", {"o", 0, 0}), std::vector<std::string>{"m_qc_deferred()"});
+}
+
+namespace {
+
+/// Runs fulfil_order(id) on the fake platform until idle.
+struct FakeRun {
+  acting::MethodLibrary lib = make_library();
+  Belief b;
+  FakeCellPlatform platform{b};
+  acting::FirstSelector first;
+  acting::TraceRecorder trace;
+  void run(const std::string& id, std::size_t max_steps = 5000) {
+    acting::Engine engine(lib, platform, first, b);
+    engine.add_listener(trace);
+    engine.post_task(acting::Task{"fulfil_order", {id}});
+    for (std::size_t i = 0; i < max_steps && engine.step(); ++i) b.set_time(b.time() + 0.1);
+    ASSERT_TRUE(engine.idle()) << "did not finish";
+    ASSERT_EQ(engine.outcomes().size(), 1u);
+    success = engine.outcomes()[0].success;
+    reason = engine.outcomes()[0].reason;
+  }
+  bool success = false;
+  std::string reason;
+};
+
+}  // namespace
+
+TEST(MethodsOnFakePlatform, FulfilsAnOrderFromTheBins) {
+  FakeRun r;
+  r.b.announce(order("o", {product("p0", "gear_part", 0.1, 0.1, 0.5),
+                           product("p1", "piston_rod_part", -0.1, -0.1)}));
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  r.b.add_part("piston_rod_part", in_bin(4), Where::Bin, 4);
+  r.run("o");
+  EXPECT_TRUE(r.success) << r.reason;
+  const Kit& k = r.b.kits[0];
+  EXPECT_TRUE(k.delivered);
+  EXPECT_EQ(k.agv, 1) << "FirstSelector takes agv1 for 'any'";
+  for (const auto& s : k.slots) EXPECT_EQ(s.state, SlotState::Placed);
+  EXPECT_EQ(r.platform.deliveries, 1);
+  ASSERT_EQ(r.b.deliveries.size(), 1u);
+  EXPECT_EQ(r.b.deliveries[0].agv, 1);
+  EXPECT_EQ(r.b.completed, std::vector<std::string>{"o"});
+  // The gear was placed at its target with the target's yaw.
+  const Eigen::Vector3d t = L::tray_origin(1) + Eigen::Vector3d(0.1, 0.1, 0);
+  const std::string place =
+      fmt::format("move_above(1, {}, {}, ", t.x(), t.y());
+  EXPECT_TRUE(std::any_of(r.platform.started.begin(), r.platform.started.end(),
+                          [&](const std::string& s) { return s.rfind(place, 0) == 0; }));
+}
+
+TEST(MethodsOnFakePlatform, FaultyPartIsThrownAwayAndReplaced) {
+  FakeRun r;
+  r.b.announce(order("o", {product("p0", "gear_part", 0.0, 0.0)}));
+  r.b.add_part("gear_part", in_bin(5, -0.1), Where::Bin, 5);
+  r.b.add_part("gear_part", in_bin(5, 0.1), Where::Bin, 5);
+  bool flagged = false;
+  r.platform.on_done = [&](const acting::Command& c) {
+    if (c.name == "sense" && !flagged) {
+      flagged = true;
+      r.b.observe({report("quality_control_sensor_1", r.b.time(),
+                          {{"", at(L::kAgvX, L::kAgvY[0], L::kTrayZ)}})});
+    }
+  };
+  r.run("o");
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_TRUE(flagged);
+  EXPECT_EQ(r.b.kits[0].slots[0].state, SlotState::Placed);
+  EXPECT_EQ(r.b.kits[0].slots[0].attempts, 2);
+  EXPECT_FALSE(r.trace.grep("decision discard").empty());
+  EXPECT_FALSE(r.trace.grep("part thrown away").empty());
+}
+
+TEST(MethodsOnFakePlatform, DroppedPartIsRecoveredWithAnotherPart) {
+  FakeRun r;
+  r.b.announce(order("o", {product("p0", "gear_part", 0.0, 0.0)}));
+  r.b.add_part("gear_part", in_bin(5, -0.1), Where::Bin, 5);
+  r.b.add_part("gear_part", in_bin(5, 0.1), Where::Bin, 5);
+  r.platform.drop_next_move();  // the first transit towards the tray loses the part
+  r.run("o");
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_EQ(r.b.arm(1).drops, 1);
+  EXPECT_EQ(r.b.kits[0].slots[0].state, SlotState::Placed);
+  EXPECT_FALSE(r.trace.grep("dropped in transit").empty());
+}
+
+TEST(MethodsOnFakePlatform, NotEnoughPartsDeliversWhatItHas) {
+  FakeRun r;
+  MethodOptions o;
+  o.wait_for_part = 2.0;
+  r.lib = make_library(o);
+  r.b.announce(order("o", {product("p0", "gear_part", 0.1, 0.0),
+                           product("p1", "gear_part", -0.1, 0.0)}));
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  r.run("o");
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_TRUE(r.b.kits[0].delivered);
+  EXPECT_EQ(r.b.kits[0].slots[0].state, SlotState::Placed);
+  EXPECT_EQ(r.b.kits[0].slots[1].state, SlotState::Lost);
+  ASSERT_EQ(r.b.notes.size(), 1u);
+  EXPECT_NE(r.b.notes[0].find("no good part"), std::string::npos) << r.b.notes[0];
+}
+
+TEST(MethodsOnFakePlatform, FlippedProductIsSkippedTheRestPlaced) {
+  FakeRun r;
+  r.b.announce(order("o", {product("p0", "gear_part", 0.1, 0.0, 0, 3.14159),
+                           product("p1", "gear_part", -0.1, 0.0)}));
+  r.b.add_part("gear_part", in_bin(5, 0.1), Where::Bin, 5);
+  r.b.add_part("gear_part", in_bin(5, -0.1), Where::Bin, 5);
+  r.run("o");
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_EQ(r.b.kits[0].slots[0].state, SlotState::Lost);
+  EXPECT_EQ(r.b.kits[0].slots[0].reason, "flipping not supported");
+  EXPECT_EQ(r.b.kits[0].slots[1].state, SlotState::Placed);
+}
+
+TEST(MethodsOnFakePlatform, UpdateReworksTheTray) {
+  FakeRun r;
+  r.b.announce(order("o", {product("p0", "gear_part", 0.1, 0.0),
+                           product("p1", "gear_part", -0.1, 0.0)}));
+  // The original was half built on agv1: one gear at p0's target, one at p1's.
+  r.b.kits[0].agv = 1;
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector3d t = slot_target(r.b.kits[0], k);
+    const int id = r.b.add_part("gear_part", at(t.x(), t.y(), t.z()), Where::Tray, 1);
+    r.b.kits[0].slots[k].state = SlotState::Placed;
+    r.b.kits[0].slots[k].part = id;
+  }
+  r.b.add_part("piston_rod_part", in_bin(5), Where::Bin, 5);
+  // The update keeps p0 and wants a piston rod instead of the second gear.
+  orders::Order u = order("o_update_0", {product("p0", "gear_part", 0.1, 0.0),
+                                         product("p2", "piston_rod_part", -0.1, 0.1)});
+  u.replaces = "o";
+  r.b.announce(u);
+  r.run("o_update_0");
+  EXPECT_TRUE(r.success) << r.reason;
+  const Kit* k = r.b.kit("o", 0);
+  ASSERT_NE(k, nullptr);
+  EXPECT_EQ(k->order, "o_update_0");
+  EXPECT_TRUE(k->delivered);
+  EXPECT_EQ(k->slots[0].attempts, 0) << "the gear already in place is kept";
+  EXPECT_EQ(k->slots[1].state, SlotState::Placed);
+  EXPECT_EQ(r.trace.grep("decision discard").size(), 1u) << "the unwanted gear is removed";
+}
+
+TEST(MethodOptions, Validate) {
+  MethodOptions o;
+  o.max_attempts = 0;
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  EXPECT_THROW(make_library(o), std::invalid_argument);
+}

@@ -1,0 +1,170 @@
+// Whole runs on the simulated cell (MuJoCo, motion planning, RAE): slow, in *Slow* suites.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "raekit/domain/run.hpp"
+
+using namespace raekit;
+using raekit::domain::RunOptions;
+
+namespace {
+
+std::string order_path(const std::string& name) {
+  return std::string(RAEKIT_SOURCE_DIR) + "/orders/" + name;
+}
+std::string ariac(const std::string& name) { return std::string(RAEKIT_ARIAC_DIR) + "/" + name; }
+
+metrics::RunResult run(const std::string& path, std::uint64_t seed = 1,
+                       const std::string& trace = "") {
+  RunOptions o;
+  o.order = path;
+  o.seed = seed;
+  o.quiet = true;
+  o.trace = trace;
+  return domain::run_order(o);
+}
+
+std::string describe(const metrics::RunResult& r) {
+  std::string s = fmt::format("score {}/{} sim {:.1f} s cost {:.1f} retries {}", r.score,
+                              r.max_score, r.sim_time, r.cost, r.retries);
+  for (const auto& l : r.lost) s += "\n  lost: " + l;
+  for (const auto& w : r.warnings) s += "\n  warning: " + w;
+  return s;
+}
+
+bool lost_mentions(const metrics::RunResult& r, const std::string& needle) {
+  for (const auto& l : r.lost)
+    if (l.find(needle) != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+// ---- the shared ARIAC 2019 trials ----
+
+class DomainFinal01Slow : public ::testing::TestWithParam<int> {};
+
+TEST_P(DomainFinal01Slow, FullScore) {
+  const auto r = run(ariac("ariac2019_final_01.yaml"), GetParam());
+  EXPECT_TRUE(r.success) << describe(r);
+  EXPECT_EQ(r.score, r.max_score) << describe(r);
+  EXPECT_GT(r.max_score, 0);
+}
+INSTANTIATE_TEST_SUITE_P(Seeds, DomainFinal01Slow, ::testing::Values(1, 2, 3, 4, 5));
+
+TEST(DomainAriacSlow, OthersRunToTheEndAndExplainWhatWasLost) {
+  for (const char* f : {"ariac2019_qual_b_1.yaml", "ariac2019_qual_b_2.yaml",
+                        "ariac2019_sample_not_enough_products.yaml"}) {
+    const auto r = run(ariac(f));
+    SCOPED_TRACE(f);
+    EXPECT_GT(r.max_score, 0) << describe(r);
+    EXPECT_GT(r.score, 0) << describe(r);
+    if (r.score < r.max_score) EXPECT_FALSE(r.lost.empty()) << describe(r);
+    for (const auto& w : r.warnings)
+      EXPECT_EQ(w.find("maximum sim time"), std::string::npos) << describe(r);
+  }
+}
+
+// ---- our challenge orders ----
+
+TEST(DomainChallengesSlow, Faulty) {
+  const auto r = run(order_path("faulty.yaml"));
+  EXPECT_TRUE(r.success) << describe(r);
+}
+
+TEST(DomainChallengesSlow, NotEnoughParts) {
+  const auto r = run(order_path("not_enough.yaml"));
+  EXPECT_FALSE(r.success);
+  EXPECT_GT(r.score, 0) << describe(r);
+  EXPECT_TRUE(lost_mentions(r, "no good part")) << describe(r);
+}
+
+TEST(DomainChallengesSlow, BeltOnly) {
+  const auto r = run(order_path("belt_only.yaml"));
+  EXPECT_TRUE(r.success) << describe(r);
+}
+
+TEST(DomainChallengesSlow, Drop) {
+  const auto r = run(order_path("drop.yaml"));
+  EXPECT_TRUE(r.success) << describe(r);
+}
+
+TEST(DomainChallengesSlow, Update) {
+  const auto r = run(order_path("update.yaml"));
+  EXPECT_TRUE(r.success) << describe(r);
+}
+
+TEST(DomainChallengesSlow, RequiredAgv) {
+  const auto r = run(order_path("required_agv.yaml"));
+  EXPECT_TRUE(r.success) << describe(r);
+  ASSERT_EQ(r.shipments.size(), 1u);
+  EXPECT_EQ(r.shipments[0].at("agv").get<int>(), 2);
+}
+
+TEST(DomainChallengesSlow, Blackout) {
+  const auto r = run(order_path("blackout.yaml"));
+  EXPECT_TRUE(r.success) << describe(r);
+}
+
+TEST(DomainChallengesSlow, TimeLimit) {
+  const auto r = run(order_path("time_limit.yaml"));
+  EXPECT_LE(r.sim_time, 91.0) << describe(r);
+  EXPECT_GT(r.score, 0) << "what was on the tray was delivered: " << describe(r);
+  EXPECT_FALSE(r.success);
+  EXPECT_TRUE(lost_mentions(r, "out of time")) << describe(r);
+}
+
+TEST(DomainChallengesSlow, Flipped) {
+  const auto r = run(order_path("flipped.yaml"));
+  EXPECT_FALSE(r.success);
+  EXPECT_GT(r.score, 0) << describe(r);
+  EXPECT_TRUE(lost_mentions(r, "flipping not supported")) << describe(r);
+}
+
+// ---- determinism and the trace ----
+
+TEST(DomainDeterminismSlow, SameOrderEngineSeedSameResult) {
+  const auto a = run(order_path("default.yaml"), 3);
+  const auto b = run(order_path("default.yaml"), 3);
+  EXPECT_EQ(a.score, b.score);
+  EXPECT_EQ(a.sim_time, b.sim_time);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.retries, b.retries);
+  EXPECT_EQ(a.failed_commands, b.failed_commands);
+  EXPECT_EQ(a.lost, b.lost);
+}
+
+TEST(DomainTraceSlow, EveryDecisionCommandAndEventIsALine) {
+  const auto dir = std::filesystem::temp_directory_path() / "raekit_domain_trace";
+  std::filesystem::create_directories(dir);
+  const auto path = (dir / "trace.jsonl").string();
+  const auto r = run(order_path("default.yaml"), 1, path);
+  std::ifstream in(path);
+  std::map<std::string, int> kinds, events;
+  std::string line;
+  int n = 0;
+  double cost = 0;
+  while (std::getline(in, line)) {
+    const auto j = nlohmann::json::parse(line);  // every line is one JSON object
+    ++n;
+    const std::string k = j.at("k");
+    ++kinds[k];
+    if (k == "event") ++events[j.at("event").get<std::string>()];
+    if (k == "command_end") cost += j.at("cost").get<double>();
+  }
+  EXPECT_GT(n, 20);
+  EXPECT_GT(kinds["decision"], 0);
+  EXPECT_EQ(kinds["command_start"], kinds["command_end"]);
+  EXPECT_EQ(events["announcement"], 1);
+  EXPECT_EQ(events["delivery"], 1);
+  EXPECT_EQ(events["end"], 1);
+  EXPECT_NEAR(cost, r.cost, 1e-6 * std::max(1.0, r.cost));
+}
