@@ -122,3 +122,19 @@ TEST(CellPlatform, ConflictingRailMotionsAreRefused) {
   EXPECT_TRUE(contains(s.reason, "arm conflict")) << s.reason;
   std::printf("%s\n", s.reason.c_str());
 }
+
+TEST(CellPlatform, MotionPastItsTimeoutFails) {
+  PlatformOptions po;
+  po.timeout_factor = 0.2;  // timeout = 0.2 x duration: the motion cannot finish in time
+  po.timeout_extra = 0.0;
+  Cell c(po);
+  const auto id = c.platform->start({"rail", {1, 0.6}});
+  ASSERT_EQ(c.platform->status(id).state, CommandState::running) << c.platform->status(id).reason;
+  const double t0 = c.world->time();
+  const auto s = c.loop->wait_for(id, 10);
+  EXPECT_EQ(s.state, CommandState::failed);
+  EXPECT_TRUE(contains(s.reason, "timeout")) << s.reason;
+  EXPECT_LT(c.world->time() - t0, 1.0);
+  EXPECT_LT(c.world->arm_state(0).q[0], 0.5) << "stopped on the way";
+  EXPECT_GT(s.cost, kFailurePenalty);
+}
