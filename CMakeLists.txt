@@ -10,7 +10,15 @@ endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 # Where the read-only ARIAC trial files live (tests read them in place, never copied).
-set(RAEKIT_ARIAC_DIR "${CMAKE_SOURCE_DIR}/../shared/ariac" CACHE PATH "ARIAC trial YAML directory")
+# Default: ../shared/ariac beside the checkout, else the workplace's /work/shared/ariac.
+set(_ariac "${CMAKE_SOURCE_DIR}/../shared/ariac")
+if(NOT EXISTS "${_ariac}/ariac2019_final_01.yaml" AND EXISTS "/work/shared/ariac/ariac2019_final_01.yaml")
+  set(_ariac "/work/shared/ariac")
+endif()
+set(RAEKIT_ARIAC_DIR "${_ariac}" CACHE PATH "ARIAC trial YAML directory")
+if(NOT EXISTS "${RAEKIT_ARIAC_DIR}/ariac2019_final_01.yaml")
+  message(WARNING "ARIAC trial files not found in ${RAEKIT_ARIAC_DIR}: tests that read them will fail")
+endif()
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(mujoco REQUIRED)

@@ -18,7 +18,7 @@ namespace {
 
 using namespace raekit;
 
-const char* kTrial = RAEKIT_SOURCE_DIR "/../shared/ariac/ariac2019_final_01.yaml";
+const char* kTrial = RAEKIT_ARIAC_DIR "/ariac2019_final_01.yaml";
 
 struct Fixture {
   orders::Trial trial;
