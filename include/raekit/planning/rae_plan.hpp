@@ -1,0 +1,200 @@
+#pragma once
+/// RAE-Plan (Patra, Ghallab, Nau, Traverso, ICAPS 2019, "Acting and Planning Using Operational
+/// Models"): at a choice point with several candidate method instances, estimate each candidate
+/// by Monte-Carlo rollouts on a clone of the state and take the one with the best utility.
+///
+/// Generic: the rollout itself is a user-supplied function (planning/engine_rollout.hpp builds one
+/// from a nested acting::Engine over a simulated platform; the kitting domain builds one over a
+/// belief world). See docs/rae_plan.md.
+///
+/// Determinism: rollout j of candidate c at decision d draws its random stream from
+/// rollout_seed(run seed, d, c, j) (splitmix64), never from thread scheduling, and results are
+/// aggregated in (candidate, sample) order, so the choice and every record except wall times do
+/// not depend on `threads`.
+#include <algorithm>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "raekit/acting/method.hpp"
+#include "raekit/acting/selector.hpp"
+#include "raekit/acting/state.hpp"
+#include "raekit/planning/selector.hpp"
+
+namespace raekit::planning {
+
+/// What one rollout is asked to simulate: refine `task` with `method` on `state` (a clone, owned
+/// by the rollout: mutate it freely).
+struct RolloutRequest {
+  acting::Task task;                     ///< the task being refined at the choice point
+  std::size_t candidate = 0;             ///< index of `method` among the choice's candidates
+  std::size_t sample = 0;                ///< which of the candidate's samples (0..samples-1)
+  acting::MethodInstance method;         ///< the candidate, a fresh copy (body at its start)
+  std::unique_ptr<acting::State> state;  ///< State::clone() of the state at the choice point
+  std::uint64_t seed = 0;                ///< the rollout's random stream (rollout_seed)
+  std::uint64_t decision = 0;            ///< the engine-wide decision index
+  std::size_t depth = 0;                 ///< refinement depth limit (RaePlanOptions::depth)
+  double horizon_s = 0.0;                ///< simulated-time limit (0 = none)
+  /// Advisory wall-clock deadline of the decision. A rollout that stops early because of it makes
+  /// its result depend on machine speed; the library's own rollouts ignore it (docs/rae_plan.md).
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  /// Which pool worker runs it (0..threads-1), for per-worker resources (e.g. one World each).
+  /// A rollout's outcome must not depend on it.
+  std::size_t worker = 0;
+};
+
+/// What one rollout found.
+struct RolloutOutcome {
+  bool success = false;   ///< the candidate refined the task
+  double cost = 0.0;      ///< cost spent (e.g. simulated seconds of commands), >= 0
+  double sim_time = 0.0;  ///< simulated seconds the rollout covered
+  bool truncated = false; ///< stopped at the depth/horizon before the method ended
+};
+
+/// A rollout: must be callable concurrently from several threads (one request per call).
+using RolloutFn = std::function<RolloutOutcome(const RolloutRequest&)>;
+
+/// How candidates are compared.
+enum class Utility {
+  /// Highest success rate first, then highest expected efficiency (lexicographic).
+  success_then_efficiency,
+  /// Highest expected efficiency E[1/cost] only (failed rollouts count 0), as in Patra et al.
+  expected_efficiency,
+};
+
+/// "success_then_efficiency" / "expected_efficiency".
+[[nodiscard]] const char* to_string(Utility u);
+/// Inverse of to_string; throws std::invalid_argument for another name.
+[[nodiscard]] Utility utility_from_string(const std::string& name);
+
+/// RAE-Plan's options.
+struct RaePlanOptions {
+  /// Rollouts per evaluated candidate (k).
+  std::size_t samples = 8;
+  /// Candidates evaluated per decision (b): the first b in candidate (registration) order;
+  /// 0 = all. Candidates beyond b are never chosen when b < candidates.
+  std::size_t breadth = 0;
+  /// Refinement depth limit passed to rollouts (a nested engine's max_depth).
+  std::size_t depth = 16;
+  /// Simulated-time horizon passed to rollouts (0 = none): a rollout stops there, unfinished.
+  double horizon_s = 0.0;
+  /// Worker threads running the rollouts (1 = on the calling thread).
+  std::size_t threads = std::max(1u, std::thread::hardware_concurrency());
+  /// Wall-clock budget per decision in seconds (0 = none). By default only REPORTED: all
+  /// rollouts still run, so the choice stays deterministic; see `strict_budget`.
+  double decision_budget_s = 0.0;
+  /// When true, a decision whose budget is exhausted stops starting rollouts and takes the
+  /// fallback choice (ArbitrarySelector(seed) at that decision). The fallback itself is
+  /// deterministic but WHETHER it happens depends on machine speed and load.
+  bool strict_budget = false;
+  /// Deterministic cap on rollouts per decision (0 = breadth x samples). When breadth x samples
+  /// exceeds it, each evaluated candidate gets max(1, cap / evaluated) samples (a "cap hit").
+  std::size_t max_rollouts = 0;
+  /// Candidate comparison.
+  Utility utility = Utility::success_then_efficiency;
+  /// Costs below this count as this in 1/cost (a free success would be infinitely efficient).
+  double min_cost = 1e-6;
+  /// Keep a DecisionRecord per planned decision (records()).
+  bool keep_records = true;
+
+  /// Throws std::invalid_argument when samples or threads is 0, or a number is negative/not
+  /// finite, or min_cost is not positive.
+  void validate() const;
+};
+
+/// The estimate of one candidate at a decision.
+struct CandidateEstimate {
+  std::size_t index = 0;       ///< into the decision's candidates
+  std::string method;          ///< MethodInstance::to_string()
+  bool evaluated = false;      ///< within the breadth and rollouts were run
+  std::size_t rollouts = 0;    ///< rollouts run for it
+  std::size_t successes = 0;
+  std::size_t truncated = 0;   ///< rollouts stopped at the depth/horizon
+  double success_rate = 0.0;   ///< successes / rollouts
+  double mean_cost = 0.0;      ///< mean cost of the successful rollouts (0 when none)
+  double efficiency = 0.0;     ///< mean over rollouts of 1/cost (failure: 0)
+  double mean_sim_time = 0.0;  ///< mean simulated seconds per rollout
+};
+
+/// One planned decision (a choice point with more than one candidate).
+struct DecisionRecord {
+  std::uint64_t decision = 0;  ///< ChoiceContext::decision
+  acting::StackId stack = 0;
+  std::size_t depth = 0;
+  bool retry = false;
+  std::string task;                         ///< Task::to_string()
+  std::vector<CandidateEstimate> estimates; ///< one per candidate, in candidate order
+  std::size_t chosen = 0;
+  std::size_t rollouts = 0;     ///< rollouts run for this decision
+  double wall_s = 0.0;          ///< planning wall time of this decision
+  bool cap_hit = false;         ///< max_rollouts reduced the samples
+  bool budget_hit = false;      ///< the wall budget was exhausted (before all rollouts ended)
+  bool fell_back = false;       ///< strict budget: the fallback choice was taken
+};
+
+/// Totals over a run (for the result JSON).
+struct PlanningStats {
+  std::uint64_t decisions = 0;          ///< planned decisions (more than one candidate)
+  std::uint64_t trivial_decisions = 0;  ///< choices with a single candidate (no rollout)
+  std::uint64_t rollouts = 0;
+  double planning_time_s = 0.0;         ///< wall seconds spent in planned decisions
+  std::uint64_t cap_hits = 0;
+  std::uint64_t budget_hits = 0;
+  std::uint64_t fallbacks = 0;
+};
+
+/// The seed of rollout `sample` of candidate `candidate` at decision `decision` of a run seeded
+/// `run_seed`: nested splitmix64, independent of threads and of evaluation order.
+[[nodiscard]] std::uint64_t rollout_seed(std::uint64_t run_seed, std::uint64_t decision,
+                                         std::size_t candidate, std::size_t sample);
+
+/// The better of two estimates under `utility`: true when `a` is strictly better than `b`
+/// (unevaluated candidates are worse than evaluated ones; equal is not better).
+[[nodiscard]] bool better(const CandidateEstimate& a, const CandidateEstimate& b, Utility utility);
+
+/// RAE-Plan as an acting::MethodSelector. choose() is called on the engine's thread; rollouts run
+/// on an internal pool of `threads` workers created at construction.
+class RaePlanSelector final : public acting::MethodSelector {
+ public:
+  /// Throws std::invalid_argument when `options` is invalid or `rollout` is empty.
+  RaePlanSelector(RolloutFn rollout, RaePlanOptions options, std::uint64_t seed);
+  ~RaePlanSelector() override;
+  RaePlanSelector(const RaePlanSelector&) = delete;
+  RaePlanSelector& operator=(const RaePlanSelector&) = delete;
+
+  /// A single candidate is taken at once (a trivial decision); otherwise rollouts decide. An
+  /// exception thrown by a rollout is rethrown here (the first in (candidate, sample) order)
+  /// after the decision's other rollouts have finished.
+  [[nodiscard]] std::size_t choose(const acting::Task& task,
+                                   const std::vector<acting::MethodInstance>& candidates,
+                                   const acting::State& state,
+                                   const acting::ChoiceContext& context) override;
+
+  /// Called after each planned decision (on the engine's thread).
+  void set_on_decision(std::function<void(const DecisionRecord&)> callback) {
+    on_decision_ = std::move(callback);
+  }
+  /// The planned decisions so far (when keep_records).
+  [[nodiscard]] const std::vector<DecisionRecord>& records() const { return records_; }
+  [[nodiscard]] const PlanningStats& stats() const { return stats_; }
+  [[nodiscard]] const RaePlanOptions& options() const { return options_; }
+  [[nodiscard]] std::uint64_t seed() const { return seed_; }
+
+ private:
+  class Pool;
+  RolloutFn rollout_;
+  RaePlanOptions options_;
+  std::uint64_t seed_;
+  ArbitrarySelector fallback_;
+  std::unique_ptr<Pool> pool_;
+  std::function<void(const DecisionRecord&)> on_decision_;
+  std::vector<DecisionRecord> records_;
+  PlanningStats stats_;
+};
+
+}  // namespace raekit::planning

@@ -1,0 +1,98 @@
+#include "raekit/planning/engine_rollout.hpp"
+
+#include <stdexcept>
+
+#include "raekit/acting/engine.hpp"
+
+namespace raekit::planning {
+
+void EngineRolloutOptions::validate() const {
+  if (max_steps == 0) throw std::invalid_argument("EngineRolloutOptions: max_steps must be >= 1");
+}
+
+namespace {
+
+/// The first root choice goes to the candidate; a root Retry marks the candidate failed; every
+/// other choice is the fallback's (ArbitrarySelector seeded with the rollout's seed).
+class ForcedFirstSelector final : public acting::MethodSelector {
+ public:
+  ForcedFirstSelector(const acting::MethodInstance& candidate, std::uint64_t seed,
+                      bool retry_candidate)
+      : candidate_(candidate), fallback_(seed), retry_candidate_(retry_candidate) {}
+
+  std::size_t choose(const acting::Task& task,
+                     const std::vector<acting::MethodInstance>& candidates,
+                     const acting::State& state, const acting::ChoiceContext& context) override {
+    if (context.depth == 0 && !context.retry && !forced_) {
+      forced_ = true;
+      for (std::size_t i = 0; i < candidates.size(); ++i) {
+        if (candidates[i].same_as(candidate_)) return i;
+      }
+      not_applicable_ = true;  // the clone does not ground the candidate: a failure
+      return 0;
+    }
+    if (context.depth == 0 && context.retry && !retry_candidate_) {
+      candidate_failed_ = true;
+      return 0;
+    }
+    return fallback_.choose(task, candidates, state, context);
+  }
+
+  [[nodiscard]] bool stop() const { return not_applicable_ || candidate_failed_; }
+
+ private:
+  const acting::MethodInstance& candidate_;
+  ArbitrarySelector fallback_;
+  bool retry_candidate_;
+  bool forced_ = false;
+  bool not_applicable_ = false;
+  bool candidate_failed_ = false;
+};
+
+}  // namespace
+
+RolloutFn make_engine_rollout(const acting::MethodLibrary& library, PlatformFactory factory,
+                              EngineRolloutOptions options) {
+  options.validate();
+  if (!factory) throw std::invalid_argument("make_engine_rollout: empty platform factory");
+  return [&library, factory = std::move(factory), options](const RolloutRequest& request) {
+    acting::State& state = *request.state;
+    SimulatedPlatform sim = factory(state, request);
+    if (!sim.platform) throw std::runtime_error("make_engine_rollout: factory gave no platform");
+    ForcedFirstSelector selector(request.method, request.seed, options.retry_candidate);
+    acting::EngineOptions eo;
+    eo.max_depth = request.depth;
+    acting::Engine engine(library, *sim.platform, selector, state, eo);
+    const acting::StackId id = engine.post_task(request.task);
+
+    RolloutOutcome out;
+    std::size_t steps = 0;
+    auto now = [&] { return sim.sim_time ? sim.sim_time() : static_cast<double>(steps); };
+    while (!engine.idle()) {
+      if (steps >= options.max_steps ||
+          (request.horizon_s > 0.0 && now() >= request.horizon_s)) {
+        out.truncated = true;
+        break;
+      }
+      engine.step();
+      ++steps;
+      if (sim.advance) sim.advance();
+      if (selector.stop()) break;
+    }
+    out.sim_time = now();
+    if (const auto o = engine.outcome(id); o && !selector.stop()) {
+      out.success = o->success;
+      out.cost = o->cost;
+    } else {
+      for (const auto& s : engine.agenda()) {
+        if (s.id == id) out.cost = s.cost;
+      }
+      if (o) out.cost = o->cost;
+      out.success = false;
+      engine.abort(id, "rollout ended");
+    }
+    return out;
+  };
+}
+
+}  // namespace raekit::planning

@@ -1,0 +1,278 @@
+#include "raekit/planning/rae_plan.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+
+namespace raekit::planning {
+
+const char* to_string(Utility u) {
+  switch (u) {
+    case Utility::success_then_efficiency:
+      return "success_then_efficiency";
+    case Utility::expected_efficiency:
+      return "expected_efficiency";
+  }
+  return "?";
+}
+
+Utility utility_from_string(const std::string& name) {
+  if (name == "success_then_efficiency") return Utility::success_then_efficiency;
+  if (name == "expected_efficiency") return Utility::expected_efficiency;
+  throw std::invalid_argument("RaePlanOptions: unknown utility '" + name +
+                              "' (success_then_efficiency, expected_efficiency)");
+}
+
+void RaePlanOptions::validate() const {
+  auto bad = [](const std::string& what) {
+    throw std::invalid_argument("RaePlanOptions: " + what);
+  };
+  if (samples == 0) bad("samples must be at least 1");
+  if (threads == 0) bad("threads must be at least 1");
+  if (depth == 0) bad("depth must be at least 1");
+  if (!std::isfinite(horizon_s) || horizon_s < 0.0) bad("horizon_s must be finite and >= 0");
+  if (!std::isfinite(decision_budget_s) || decision_budget_s < 0.0) {
+    bad("decision_budget_s must be finite and >= 0");
+  }
+  if (!std::isfinite(min_cost) || min_cost <= 0.0) bad("min_cost must be finite and > 0");
+  if (utility != Utility::success_then_efficiency && utility != Utility::expected_efficiency) {
+    bad("unknown utility");
+  }
+}
+
+std::uint64_t rollout_seed(std::uint64_t run_seed, std::uint64_t decision, std::size_t candidate,
+                           std::size_t sample) {
+  // One splitmix64 round per coordinate, so that nearby tuples give unrelated streams.
+  std::uint64_t x = splitmix64(run_seed ^ 0x5241452d506c616eULL);  // "RAE-Plan"
+  x = splitmix64(x ^ decision);
+  x = splitmix64(x ^ static_cast<std::uint64_t>(candidate));
+  return splitmix64(x ^ static_cast<std::uint64_t>(sample));
+}
+
+bool better(const CandidateEstimate& a, const CandidateEstimate& b, Utility utility) {
+  if (a.evaluated != b.evaluated) return a.evaluated;
+  if (utility == Utility::success_then_efficiency && a.success_rate != b.success_rate) {
+    return a.success_rate > b.success_rate;
+  }
+  return a.efficiency > b.efficiency;
+}
+
+/// A fixed pool of workers running one batch of jobs at a time; run() blocks until the batch is
+/// done. Jobs are claimed in index order, but what a job computes must not depend on who runs it.
+class RaePlanSelector::Pool {
+ public:
+  using Job = std::function<void(std::size_t job, std::size_t worker)>;
+
+  explicit Pool(std::size_t threads) {
+    for (std::size_t w = 1; w < threads; ++w) workers_.emplace_back([this, w] { loop(w); });
+  }
+  ~Pool() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    for (auto& t : workers_) t.join();
+  }
+
+  /// Runs jobs 0..n-1 on the workers and the calling thread (worker 0).
+  void run(std::size_t n, const Job& job) {
+    if (workers_.empty()) {
+      for (std::size_t i = 0; i < n; ++i) job(i, 0);
+      return;
+    }
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      job_ = &job;
+      n_ = n;
+      next_.store(0);
+      active_ = workers_.size();
+      ++generation_;
+    }
+    cv_.notify_all();
+    work(0);
+    std::unique_lock<std::mutex> lock(m_);
+    done_cv_.wait(lock, [this] { return active_ == 0; });
+    job_ = nullptr;
+  }
+
+ private:
+  void work(std::size_t worker) {
+    for (;;) {
+      const std::size_t i = next_.fetch_add(1);
+      if (i >= n_) return;
+      (*job_)(i, worker);
+    }
+  }
+  void loop(std::size_t worker) {
+    std::uint64_t seen = 0;
+    for (;;) {
+      {
+        std::unique_lock<std::mutex> lock(m_);
+        cv_.wait(lock, [&] { return stop_ || generation_ != seen; });
+        if (stop_) return;
+        seen = generation_;
+      }
+      work(worker);
+      {
+        std::lock_guard<std::mutex> lock(m_);
+        --active_;
+      }
+      done_cv_.notify_one();
+    }
+  }
+
+  std::vector<std::thread> workers_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::condition_variable done_cv_;
+  const Job* job_ = nullptr;
+  std::size_t n_ = 0;
+  std::atomic<std::size_t> next_{0};
+  std::size_t active_ = 0;
+  std::uint64_t generation_ = 0;
+  bool stop_ = false;
+};
+
+RaePlanSelector::RaePlanSelector(RolloutFn rollout, RaePlanOptions options, std::uint64_t seed)
+    : rollout_(std::move(rollout)), options_(options), seed_(seed), fallback_(seed) {
+  options_.validate();
+  if (!rollout_) throw std::invalid_argument("RaePlanSelector: empty rollout function");
+  pool_ = std::make_unique<Pool>(options_.threads);
+}
+
+RaePlanSelector::~RaePlanSelector() = default;
+
+std::size_t RaePlanSelector::choose(const acting::Task& task,
+                                    const std::vector<acting::MethodInstance>& candidates,
+                                    const acting::State& state,
+                                    const acting::ChoiceContext& context) {
+  using Clock = std::chrono::steady_clock;
+  if (candidates.size() <= 1) {
+    ++stats_.trivial_decisions;
+    return 0;
+  }
+  const auto t0 = Clock::now();
+  DecisionRecord rec;
+  rec.decision = context.decision;
+  rec.stack = context.stack;
+  rec.depth = context.depth;
+  rec.retry = context.retry;
+  rec.task = task.to_string();
+
+  const std::size_t n = candidates.size();
+  std::size_t evaluated = options_.breadth == 0 ? n : std::min(n, options_.breadth);
+  std::size_t samples = options_.samples;
+  if (options_.max_rollouts > 0 && evaluated * samples > options_.max_rollouts) {
+    rec.cap_hit = true;
+    evaluated = std::min(evaluated, options_.max_rollouts);
+    samples = std::max<std::size_t>(1, options_.max_rollouts / evaluated);
+  }
+  const auto deadline =
+      options_.decision_budget_s > 0.0
+          ? t0 + std::chrono::duration_cast<Clock::duration>(
+                     std::chrono::duration<double>(options_.decision_budget_s))
+          : Clock::time_point::max();
+
+  // Requests are prepared on this thread (State::clone and body copies need not be thread-safe).
+  const std::size_t jobs = evaluated * samples;
+  std::vector<RolloutRequest> requests(jobs);
+  for (std::size_t c = 0; c < evaluated; ++c) {
+    for (std::size_t s = 0; s < samples; ++s) {
+      RolloutRequest& r = requests[c * samples + s];
+      r.task = task;
+      r.candidate = c;
+      r.sample = s;
+      r.method = candidates[c];
+      r.state = state.clone();
+      r.seed = rollout_seed(seed_, context.decision, c, s);
+      r.decision = context.decision;
+      r.depth = options_.depth;
+      r.horizon_s = options_.horizon_s;
+      r.deadline = deadline;
+    }
+  }
+  std::vector<std::optional<RolloutOutcome>> results(jobs);
+  std::vector<std::exception_ptr> errors(jobs);
+  std::atomic<bool> skipped{false};
+  const bool strict = options_.strict_budget && options_.decision_budget_s > 0.0;
+  pool_->run(jobs, [&](std::size_t i, std::size_t worker) {
+    if (strict && Clock::now() >= deadline) {
+      skipped.store(true);
+      return;
+    }
+    try {
+      requests[i].worker = worker;
+      results[i] = rollout_(requests[i]);
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+    requests[i].state.reset();  // free the clone on the worker
+  });
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+
+  // Aggregate in (candidate, sample) order: the sums, hence the choice, are thread-independent.
+  rec.estimates.resize(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    CandidateEstimate& e = rec.estimates[c];
+    e.index = c;
+    e.method = candidates[c].to_string();
+    if (c >= evaluated) continue;
+    double cost_sum = 0.0;
+    double eff_sum = 0.0;
+    double sim_sum = 0.0;
+    for (std::size_t s = 0; s < samples; ++s) {
+      const auto& out = results[c * samples + s];
+      if (!out) continue;
+      ++e.rollouts;
+      sim_sum += out->sim_time;
+      if (out->truncated) ++e.truncated;
+      if (out->success) {
+        ++e.successes;
+        cost_sum += out->cost;
+        eff_sum += 1.0 / std::max(out->cost, options_.min_cost);
+      }
+    }
+    e.evaluated = e.rollouts > 0;
+    if (e.evaluated) {
+      e.success_rate = static_cast<double>(e.successes) / static_cast<double>(e.rollouts);
+      e.efficiency = eff_sum / static_cast<double>(e.rollouts);
+      e.mean_sim_time = sim_sum / static_cast<double>(e.rollouts);
+    }
+    if (e.successes > 0) e.mean_cost = cost_sum / static_cast<double>(e.successes);
+    rec.rollouts += e.rollouts;
+  }
+
+  const auto t1 = Clock::now();
+  rec.wall_s = std::chrono::duration<double>(t1 - t0).count();
+  rec.budget_hit = options_.decision_budget_s > 0.0 && (skipped.load() || t1 >= deadline);
+  if (skipped.load()) {
+    rec.fell_back = true;
+    rec.chosen = fallback_.pick(context.decision, n);
+  } else {
+    std::size_t best = 0;  // strict improvement only: ties go to the lowest index
+    for (std::size_t c = 1; c < n; ++c) {
+      if (better(rec.estimates[c], rec.estimates[best], options_.utility)) best = c;
+    }
+    rec.chosen = best;
+  }
+
+  ++stats_.decisions;
+  stats_.rollouts += rec.rollouts;
+  stats_.planning_time_s += rec.wall_s;
+  if (rec.cap_hit) ++stats_.cap_hits;
+  if (rec.budget_hit) ++stats_.budget_hits;
+  if (rec.fell_back) ++stats_.fallbacks;
+  if (on_decision_) on_decision_(rec);
+  const std::size_t chosen = rec.chosen;
+  if (options_.keep_records) records_.push_back(std::move(rec));
+  return chosen;
+}
+
+}  // namespace raekit::planning
