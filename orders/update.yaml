@@ -1,4 +1,4 @@
-# raekit challenge: an order update. order_0 wants two gears on agv1; at 40 s its update wants
+# raekit challenge: an order update. order_0 wants two gears on agv1; at 55 s its update wants
 # one of the gears and a piston rod instead, on any AGV: rework the tray (keep the gear in place,
 # remove the unwanted one, add the piston rod).
 time_limit: 500
@@ -19,7 +19,7 @@ orders:
         pose: {xyz: [-0.1, -0.2, 0], rpy: [0, 0, 0]}
   order_0_update_0:
     announcement_condition: time
-    announcement_condition_value: 40.0
+    announcement_condition_value: 55.0
     shipment_count: 1
     destinations: [any]
     products:

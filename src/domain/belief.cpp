@@ -158,7 +158,10 @@ void Belief::mark_held(int arm, int id) {
   ArmBelief& a = arms_.at(arm - 1);
   a.held = id;
   a.releasing = false;
+  a.offset_seen = false;
+  a.held_offset.setZero();
   if (BeliefPart* p = find(id)) {
+    a.held_yaw = p->pose.rpy.z();
     p->where = Where::Held;
     p->arm = arm;
     p->bin = p->agv = 0;
@@ -236,6 +239,20 @@ void Belief::observe_camera(const sim::SensorReport& r) {
   std::vector<bool> matched(parts_.size(), false);
   for (const auto& d : r.detections) {
     const Pose w = sim::to_world(r, d);
+    // The part a gripping arm holds, seen in the air: where it sits under the cup.
+    bool held_seen = false;
+    for (auto& a : arms_) {
+      const BeliefPart* h = a.held ? find(a.held) : nullptr;
+      if (!a.gripping || !h || h->type != d.type) continue;
+      const Eigen::Vector3d rel = w.xyz - a.tcp;
+      if (rel.head<2>().norm() > 0.1 || rel.z() > 0.0 || rel.z() < -0.1) continue;
+      const double c = std::cos(-a.grip_yaw), s = std::sin(-a.grip_yaw);
+      a.held_offset = Eigen::Vector2d(c * rel.x() - s * rel.y(), s * rel.x() + c * rel.y());
+      a.held_yaw = w.rpy.z();
+      a.offset_seen = true;
+      held_seen = true;
+    }
+    if (held_seen) continue;
     int idx = 0;
     const Where where = locate(w.xyz, &idx);
     if (where == Where::Unknown) continue;  // in the air, on the floor: not pickable

@@ -24,7 +24,7 @@ using acting::Values;
 
 void MethodOptions::validate() const {
   for (double v : {pregrasp, approach_extra, lift, place_above, place_gap, wait_for_part,
-                   blackout_wait, time_reserve, belt_lead, belt_descend}) {
+                   blackout_wait, time_reserve, belt_lead, belt_descend, belt_hover}) {
     if (!(v > 0.0) || !std::isfinite(v))
       throw std::invalid_argument("MethodOptions: every distance and time must be > 0");
   }
@@ -229,7 +229,7 @@ std::vector<Stmt> pick_steps(std::function<int(const Context&)> arm_of,
     return Values{arm_of(c), x.x(), x.y(), x.z() + top_of(p.type) + dz, wrap_angle(p.pose.rpy.z())};
   };
   s.push_back(cmdf("move_above", [=](const Context& c) {
-    return above(c, belt ? 0.05 : o.pregrasp);
+    return above(c, belt ? o.belt_hover : o.pregrasp);
   }));
   s.push_back(cmdf("suction", [=](const Context& c) { return Values{arm_of(c), 1}; }));
   if (belt) {
@@ -244,7 +244,7 @@ std::vector<Stmt> pick_steps(std::function<int(const Context&)> arm_of,
       return Command{"wait", {dt}};
     }));
     s.push_back(cmdf("approach", [=](const Context& c) {
-      return Values{arm_of(c), 0.05 + o.approach_extra};
+      return Values{arm_of(c), o.belt_hover + o.approach_extra};
     }));
   } else {
     s.push_back(cmdf("approach", [=](const Context& c) {
@@ -257,12 +257,38 @@ std::vector<Stmt> pick_steps(std::function<int(const Context&)> arm_of,
                    cmdf("retreat", [=](const Context& c) { return Values{arm_of(c), o.lift}; }),
                    fail("no grip")}));
   s.push_back(assign("held := part", [=](State& st, const Context& c) {
-    W(st).mark_held(arm_of(c), part_of(c));
+    Belief& b = W(st);
+    const BeliefPart* p = b.find(part_of(c));
+    const double cup_yaw = p ? wrap_angle(p->pose.rpy.z()) : 0.0;
+    b.mark_held(arm_of(c), part_of(c));
+    b.arm(arm_of(c)).grip_yaw = cup_yaw;
   }));
   s.push_back(cmdf("retreat", [=](const Context& c) { return Values{arm_of(c), o.lift}; }));
   s.push_back(if_([=](const Context& c) { return !B(c).arm(arm_of(c)).gripping; },
                   {fail("dropped while lifting")}));
+  if (belt) {
+    // A belt grasp is rarely centred: show the part to the belt camera to see where it sits.
+    s.push_back(cmdf("move_above", [=](const Context& c) {
+      return Values{arm_of(c), L::kBeltX - 0.1, 2.9, L::kBeltTopZ + 0.25,
+                    B(c).arm(arm_of(c)).grip_yaw};
+    }));
+    s.push_back(cmd("sense", {"logical_camera_belt"}));
+    s.push_back(cmd("sense", {"logical_camera_belt"}));
+  }
   return s;
+}
+
+/// Cup pose that puts the held part (offset under the cup as last seen) at `target`.
+Pose cup_for(const ArmBelief& a, const Pose& target) {
+  if (!a.offset_seen) return target;
+  Pose cup = target;
+  const double psi = wrap_angle(target.rpy.z() - a.held_yaw + a.grip_yaw);
+  const double c = std::cos(psi), s = std::sin(psi);
+  const Eigen::Vector2d o(c * a.held_offset.x() - s * a.held_offset.y(),
+                          s * a.held_offset.x() + c * a.held_offset.y());
+  cup.xyz.head<2>() -= o;
+  cup.rpy.z() = psi;
+  return cup;
 }
 
 /// Release the held part at `target` (world origin of the part) with cup yaw `yaw`.
@@ -277,7 +303,7 @@ std::vector<Stmt> release_steps(std::function<int(const Context&)> arm_of,
   };
   s.push_back(clear_other_arm(arm_of, [=](const Context& c) { return target_of(c).xyz.y(); }));
   s.push_back(cmdf("move_above", [=](const Context& c) {
-    const Pose t = target_of(c);
+    const Pose t = cup_for(B(c).arm(arm_of(c)), target_of(c));
     return Values{arm_of(c), t.xyz.x(), t.xyz.y(), t.xyz.z() + top_of(held_type(c)) + o.place_above,
                   wrap_angle(t.rpy.z())};
   }));
@@ -999,6 +1025,34 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
                          }),
               })))});
 
+  // clear_hands() alternative: an arm gripping over a bin lets go right there (the part falls
+  // back into the bin, where the cameras find it again); the other arm as in m_clear.
+  lib.add(MethodTemplate{
+      .name = "m_release_here",
+      .task = "clear_hands",
+      .applicable =
+          [](const Task&, const Values&, const State& s) {
+            const Belief& b = state_as<Belief>(s);
+            bool any = false;
+            for (int a : {1, 2}) {
+              if (!b.arm(a).gripping) continue;
+              any = true;
+              Eigen::Vector3d p = b.arm(a).tcp;
+              p.z() = L::kBinFloorZ;
+              if (Belief::locate(p, nullptr) != Where::Bin) return false;
+            }
+            return any;
+          },
+      .body = program({
+          if_([](const Context& c) { return B(c).arm(1).gripping; },
+              {assign("releasing", [](State& s, const Context&) { W(s).arm(1).releasing = true; }),
+               cmd("suction", {1, 0}),
+               assign("dropped", [](State& s, const Context&) { W(s).mark_discarded(1); })}),
+          if_([](const Context& c) { return B(c).arm(2).gripping; },
+              {assign("releasing", [](State& s, const Context&) { W(s).arm(2).releasing = true; }),
+               cmd("suction", {2, 0}),
+               assign("dropped", [](State& s, const Context&) { W(s).mark_discarded(2); })}),
+      })});
   // ---- clear_hands(): throw away whatever an arm still holds (after an abort) ----
   lib.add(MethodTemplate{
       .name = "m_clear",

@@ -63,6 +63,12 @@ struct ArmBelief {
   std::array<double, 7> q{};
   int drops = 0;           ///< grips lost unexpectedly
   Eigen::Vector3d drop_at = Eigen::Vector3d::Zero();  ///< cup position at the last drop
+  /// Where the held part sits under the cup, in the cup's yaw frame (xy), and its world yaw, as
+  /// last seen by a camera while held; `offset_seen` false until then (then assumed centred).
+  Eigen::Vector2d held_offset = Eigen::Vector2d::Zero();
+  double held_yaw = 0.0;
+  double grip_yaw = 0.0;   ///< the cup yaw when it gripped (our own command)
+  bool offset_seen = false;
   /// Our own planned target point: the belt intercept, or the relay's hand-off spot.
   Eigen::Vector3d belt_target = Eigen::Vector3d::Zero();
 };

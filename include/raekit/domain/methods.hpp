@@ -31,7 +31,7 @@ namespace raekit::domain {
 struct MethodOptions {
   double pregrasp = 0.10;        ///< m above a part's top before the approach
   double approach_extra = 0.015;  ///< m the approach may go below the believed top face
-  double lift = 0.15;            ///< m of retreat after a grasp or a release
+  double lift = 0.2;             ///< m of retreat after a grasp or a release (bin walls)
   double place_above = 0.12;     ///< m above the target before descending
   double place_gap = 0.006;      ///< m between the held part's bottom and the tray at release
   int max_attempts = 4;          ///< transfers per slot before giving up
@@ -39,7 +39,8 @@ struct MethodOptions {
   double blackout_wait = 20.0;   ///< s build_kit waits for sensors before delivering unchecked
   double time_reserve = 45.0;    ///< s before the time limit: stop filling and deliver
   double belt_lead = 6.0;        ///< s ahead of a belt part where the arm waits for it
-  double belt_descend = 0.6;     ///< s from starting the approach to touching a belt part
+  double belt_descend = 0.45;    ///< s from starting the approach to touching a belt part
+  double belt_hover = 0.015;     ///< m above a belt part's top where the cup waits for it
   /// Throws std::invalid_argument for non-positive values.
   void validate() const;
 };
