@@ -1,14 +1,22 @@
 // Off-screen rendering throughput (frames/s) with OSMesa, on the render test scene and, when it
-// exists, on the cell scene (scenes/cell.xml). Run: ./build-render/bench_render
+// exists, on the cell scene (scenes/cell.xml); and the RunRecorder on the real cell (build_cell
+// on orders/default.yaml): frames/s and the slow-down of World stepping with a recorder at
+// 10 fps. Run: ./build-render/bench_render
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "../tests/render/scene.hpp"
+#include "raekit/orders/parse.hpp"
 #include "raekit/render/image.hpp"
+#include "raekit/render/recorder.hpp"
 #include "raekit/render/renderer.hpp"
 #include "raekit/sim/mujoco.hpp"
+#include "raekit/sim/scene.hpp"
+#include "raekit/sim/world.hpp"
 
 namespace {
 
@@ -115,6 +123,113 @@ void BM_EncodePng640x480(benchmark::State& state) {
   state.counters["png_kB"] = static_cast<double>(bytes) / 1024.0;
 }
 BENCHMARK(BM_EncodePng640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// ---- RunRecorder on the real cell ----
+
+struct RealCell {
+  raekit::orders::Trial trial;
+  raekit::sim::Cell cell;
+};
+const RealCell& real_cell() {
+  static const RealCell c = [] {
+    RealCell r;
+    r.trial = raekit::orders::load_trial(std::string(RAEKIT_SOURCE_DIR) + "/orders/default.yaml");
+    r.cell = raekit::sim::build_cell(r.trial, 1);
+    return r;
+  }();
+  return c;
+}
+
+/// A fresh directory under /tmp for the frames, removed at the end.
+struct BenchDir {
+  std::filesystem::path path = std::filesystem::temp_directory_path() / "raekit_bench_recorder";
+  BenchDir() { std::filesystem::remove_all(path); }
+  ~BenchDir() { std::filesystem::remove_all(path); }
+};
+
+/// One recorded frame per iteration (render + overlay + PNG), 640x480, the recorder's defaults
+/// (camera "overview", no shadows, no multisampling). Counter fps = frames per wall second.
+void BM_RecorderCellFrame640x480Png(benchmark::State& state) {
+  const RealCell& c = real_cell();
+  raekit::sim::World w(c.cell.model, c.cell.parts, c.trial);
+  BenchDir dir;
+  raekit::render::RecorderOptions o;
+  o.frames_dir = dir.path.string();
+  raekit::render::RunRecorder rec(w.model(), o);
+  double t = 0;
+  (void)rec.on_tick(w.data(), t, {.arm1 = "pick(gear_part)", .arm2 = "idle", .score = "0/8"});
+  for (auto _ : state) {
+    t += 1.0 / o.fps;  // every call is a frame
+    (void)rec.on_tick(w.data(), t, {.arm1 = "pick(gear_part)", .arm2 = "idle", .score = "0/8"});
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                             benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RecorderCellFrame640x480Png)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// Same, streaming to an H.264 video instead of PNGs.
+void BM_RecorderCellFrame640x480Video(benchmark::State& state) {
+  const RealCell& c = real_cell();
+  raekit::sim::World w(c.cell.model, c.cell.parts, c.trial);
+  BenchDir dir;
+  std::filesystem::create_directories(dir.path);
+  raekit::render::RecorderOptions o;
+  o.video_path = (dir.path / "bench.mp4").string();
+  raekit::render::RunRecorder rec(w.model(), o);
+  double t = 0;
+  (void)rec.on_tick(w.data(), t);
+  for (auto _ : state) {
+    t += 1.0 / o.fps;
+    (void)rec.on_tick(w.data(), t, {.status = "fulfil_order(order_0)"});
+  }
+  (void)rec.finish();
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                             benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RecorderCellFrame640x480Video)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// Wall seconds to step the cell World `sim_seconds`, with a recorder at `fps` (0 = none).
+double step_cell(double sim_seconds, double fps, long* frames) {
+  const RealCell& c = real_cell();
+  raekit::sim::World w(c.cell.model, c.cell.parts, c.trial);
+  BenchDir dir;
+  std::unique_ptr<raekit::render::RunRecorder> rec;
+  if (fps > 0) {
+    raekit::render::RecorderOptions o;
+    o.frames_dir = dir.path.string();
+    o.fps = fps;
+    rec = std::make_unique<raekit::render::RunRecorder>(w.model(), o);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  while (w.time() < sim_seconds - 1e-9) {
+    (void)w.step();
+    if (rec) (void)rec->on_tick(w, {.status = "bench"});
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (rec) *frames = rec->finish().frames;
+  return wall;
+}
+
+/// 2 s of simulated time stepped with and without a recorder (640x480 PNGs at 10 fps).
+/// Counters: slowdown = wall(with) / wall(without); realtime_* = sim seconds per wall second.
+void BM_RecorderCellSteppingSlowdown10fps(benchmark::State& state) {
+  const double sim = 2.0;
+  double with = 0, without = 0;
+  long frames = 0;
+  for (auto _ : state) {
+    without += step_cell(sim, 0, nullptr);
+    with += step_cell(sim, 10, &frames);
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["slowdown"] = with / without;
+  state.counters["realtime_without"] = sim * n / without;
+  state.counters["realtime_with"] = sim * n / with;
+  state.counters["frames"] = static_cast<double>(frames);
+}
+BENCHMARK(BM_RecorderCellSteppingSlowdown10fps)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
 
 }  // namespace
 
