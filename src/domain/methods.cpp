@@ -23,7 +23,7 @@ using acting::Value;
 using acting::Values;
 
 void MethodOptions::validate() const {
-  for (double v : {pregrasp, approach_extra, lift, place_above, place_gap, wait_for_part,
+  for (double v : {pregrasp, approach_extra, lift, tray_lift, place_above, place_gap, wait_for_part,
                    blackout_wait, time_reserve, belt_lead, belt_descend, belt_hover}) {
     if (!(v > 0.0) || !std::isfinite(v))
       throw std::invalid_argument("MethodOptions: every distance and time must be > 0");
@@ -168,6 +168,11 @@ SlotRef task_slot(const Task& t, std::size_t first = 0) {
   return {t.args.at(first).as_string(), I(t.args.at(first + 1)), I(t.args.at(first + 2))};
 }
 
+/// Retreat distance: less near the trays, which are at the edge of the arms' reach.
+double lift_at(const Belief& b, int arm, const MethodOptions& o) {
+  return std::abs(b.arm(arm).tcp.y()) > 2.7 ? o.tray_lift : o.lift;
+}
+
 /// A command whose arguments are computed from the belief when it is reached.
 Stmt cmdf(std::string name, std::function<Values(const Context&)> args) {
   return acting::step([name = std::move(name), args = std::move(args)](const Context& c) -> Step {
@@ -254,7 +259,7 @@ std::vector<Stmt> pick_steps(std::function<int(const Context&)> arm_of,
   s.push_back(cmdf("suction", [=](const Context& c) { return Values{arm_of(c), 1}; }));
   s.push_back(if_([](const Context& c) { return !last_true(c); },
                   {cmdf("suction", [=](const Context& c) { return Values{arm_of(c), 0}; }),
-                   cmdf("retreat", [=](const Context& c) { return Values{arm_of(c), o.lift}; }),
+                   cmdf("retreat", [=](const Context& c) { return Values{arm_of(c), lift_at(B(c), arm_of(c), o)}; }),
                    fail("no grip")}));
   s.push_back(assign("held := part", [=](State& st, const Context& c) {
     Belief& b = W(st);
@@ -263,17 +268,20 @@ std::vector<Stmt> pick_steps(std::function<int(const Context&)> arm_of,
     b.mark_held(arm_of(c), part_of(c));
     b.arm(arm_of(c)).grip_yaw = cup_yaw;
   }));
-  s.push_back(cmdf("retreat", [=](const Context& c) { return Values{arm_of(c), o.lift}; }));
+  s.push_back(cmdf("retreat", [=](const Context& c) { return Values{arm_of(c), lift_at(B(c), arm_of(c), o)}; }));
   s.push_back(if_([=](const Context& c) { return !B(c).arm(arm_of(c)).gripping; },
                   {fail("dropped while lifting")}));
   if (belt) {
-    // A belt grasp is rarely centred: show the part to the belt camera to see where it sits.
-    s.push_back(cmdf("move_above", [=](const Context& c) {
-      return Values{arm_of(c), L::kBeltX - 0.1, 2.9, L::kBeltTopZ + 0.25,
-                    B(c).arm(arm_of(c)).grip_yaw};
-    }));
-    s.push_back(cmd("sense", {"logical_camera_belt"}));
-    s.push_back(cmd("sense", {"logical_camera_belt"}));
+    // A belt grasp is rarely centred: show the part to the belt camera to see where it sits
+    // (arm1 only: the camera is beyond arm2's reach).
+    const Eigen::Vector3d show(L::kBeltX - 0.1, 2.9, L::kBeltTopZ + 0.25);
+    s.push_back(if_([=](const Context& c) { return can_reach(arm_of(c), show, 0.0); },
+                    {cmdf("move_above",
+                          [=](const Context& c) {
+                            return Values{arm_of(c), show.x(), show.y(), show.z(),
+                                          B(c).arm(arm_of(c)).grip_yaw};
+                          }),
+                     cmd("sense", {"logical_camera_belt"}), cmd("sense", {"logical_camera_belt"})}));
   }
   return s;
 }
@@ -320,7 +328,7 @@ std::vector<Stmt> release_steps(std::function<int(const Context&)> arm_of,
   s.push_back(assign("part := released", [=](State& st, const Context& c) {
     W(st).mark_released(arm_of(c), target_of(c));
   }));
-  s.push_back(cmdf("retreat", [=](const Context& c) { return Values{arm_of(c), o.lift}; }));
+  s.push_back(cmdf("retreat", [=](const Context& c) { return Values{arm_of(c), lift_at(B(c), arm_of(c), o)}; }));
   return s;
 }
 
@@ -1025,23 +1033,15 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
                          }),
               })))});
 
-  // clear_hands() alternative: an arm gripping over a bin lets go right there (the part falls
-  // back into the bin, where the cameras find it again); the other arm as in m_clear.
+  // clear_hands() alternative, needing no motion (so it works when no plan can start): let go
+  // right there. Over a bin the part is found again; on a tray it is removed by the rework.
   lib.add(MethodTemplate{
       .name = "m_release_here",
       .task = "clear_hands",
       .applicable =
           [](const Task&, const Values&, const State& s) {
             const Belief& b = state_as<Belief>(s);
-            bool any = false;
-            for (int a : {1, 2}) {
-              if (!b.arm(a).gripping) continue;
-              any = true;
-              Eigen::Vector3d p = b.arm(a).tcp;
-              p.z() = L::kBinFloorZ;
-              if (Belief::locate(p, nullptr) != Where::Bin) return false;
-            }
-            return any;
+            return b.arm(1).gripping || b.arm(2).gripping;
           },
       .body = program({
           if_([](const Context& c) { return B(c).arm(1).gripping; },

@@ -52,11 +52,15 @@ bool lost_mentions(const metrics::RunResult& r, const std::string& needle) {
 
 class DomainFinal01Slow : public ::testing::TestWithParam<int> {};
 
-TEST_P(DomainFinal01Slow, FullScore) {
+// Full score is out of reach in this cell: only the near half of each tray is reachable
+// (reach.hpp; Methods tests), and each AGV has one product of final_01 on its far half (the gear
+// at tray y = +0.20 on agv1, the piston rod at y = -0.18 on agv2). The best achievable is then
+// 4 of 9 points per shipment (2 of 3 present, 2 poses, no bonus): 8 of 18.
+TEST_P(DomainFinal01Slow, BestAchievableScore) {
   const auto r = run(ariac("ariac2019_final_01.yaml"), GetParam());
-  EXPECT_TRUE(r.success) << describe(r);
-  EXPECT_EQ(r.score, r.max_score) << describe(r);
-  EXPECT_GT(r.max_score, 0);
+  EXPECT_EQ(r.max_score, 18);
+  EXPECT_EQ(r.score, 8) << describe(r);
+  EXPECT_TRUE(lost_mentions(r, "out of every arm's reach")) << describe(r);
 }
 INSTANTIATE_TEST_SUITE_P(Seeds, DomainFinal01Slow, ::testing::Values(1, 2, 3, 4, 5));
 

@@ -32,6 +32,7 @@ struct MethodOptions {
   double pregrasp = 0.10;        ///< m above a part's top before the approach
   double approach_extra = 0.015;  ///< m the approach may go below the believed top face
   double lift = 0.2;             ///< m of retreat after a grasp or a release (bin walls)
+  double tray_lift = 0.1;        ///< m of retreat at a tray (the edge of the arms' reach)
   double place_above = 0.12;     ///< m above the target before descending
   double place_gap = 0.006;      ///< m between the held part's bottom and the tray at release
   int max_attempts = 4;          ///< transfers per slot before giving up

@@ -1,0 +1,46 @@
+#pragma once
+/// RAE-Plan rollouts for kitting: each rollout builds a belief world (sim/belief_world.hpp) from
+/// the cloned Belief (never from ground truth), runs the candidate method to its end (or the
+/// horizon) through an exec::CellPlatform and a nested acting::Engine with the domain's
+/// MethodLibrary (nested choices: ArbitrarySelector(rollout seed)), and returns success and cost.
+#include <memory>
+
+#include "raekit/acting/method.hpp"
+#include "raekit/domain/belief.hpp"
+#include "raekit/exec/platform.hpp"
+#include "raekit/orders/trial.hpp"
+#include "raekit/planning/engine_rollout.hpp"
+#include "raekit/planning/rae_plan.hpp"
+#include "raekit/sim/belief_world.hpp"
+#include "raekit/sim/scene.hpp"
+
+namespace raekit::domain {
+
+/// Options of the kitting rollouts.
+struct KittingRolloutOptions {
+  sim::BeliefWorldOptions world = {};      ///< seed replaced by the rollout's
+  exec::PlatformOptions platform = {};     ///< seed replaced by the rollout's
+  planning::EngineRolloutOptions engine = {};
+  /// Simulated seconds a rollout may run when RaePlanOptions::horizon_s is 0.
+  double max_sim_s = 180.0;
+
+  /// Throws std::invalid_argument for invalid nested options or a non-positive max_sim_s.
+  void validate() const;
+};
+
+/// The belief as the belief world needs it: believed parts (belt parts predicted to now; held
+/// parts under their arm; QC-reported faulty parts as known faulty, the others unknown), the
+/// arms' measured configurations.
+[[nodiscard]] sim::BeliefSnapshot snapshot_of(const Belief& belief);
+
+/// A RolloutFn for RaePlanSelector over the kitting cell. `model` and `registry` are the shared
+/// cell (sim::Cell), `trial` the public trial; `library` must outlive the function. The state of
+/// each request must be a Belief. Thread-safe: each call builds its own World and platform.
+/// Throws std::invalid_argument for invalid options.
+[[nodiscard]] planning::RolloutFn make_kitting_rollout(sim::ModelPtr model,
+                                                       sim::PartRegistry registry,
+                                                       orders::Trial trial,
+                                                       const acting::MethodLibrary& library,
+                                                       KittingRolloutOptions options = {});
+
+}  // namespace raekit::domain

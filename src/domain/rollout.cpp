@@ -1,0 +1,109 @@
+#include "raekit/domain/rollout.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "raekit/exec/run_loop.hpp"
+
+namespace raekit::domain {
+
+void KittingRolloutOptions::validate() const {
+  world.validate();
+  platform.validate();
+  engine.validate();
+  if (!std::isfinite(max_sim_s) || max_sim_s <= 0.0) {
+    throw std::invalid_argument("KittingRolloutOptions: max_sim_s must be finite and > 0");
+  }
+}
+
+sim::BeliefSnapshot snapshot_of(const Belief& belief) {
+  sim::BeliefSnapshot s;
+  for (const BeliefPart& p : belief.parts()) {
+    sim::BelievedPart b;
+    b.type = p.type;
+    b.pose = p.pose;
+    b.pose.xyz = belief.predicted(p);
+    if (p.where == Where::Held && p.arm >= 1 && p.arm <= 2) b.held_by = p.arm - 1;
+    b.faulty_known = p.faulty;  // a QC report; unreported parts are sampled from the prior
+    b.faulty = p.faulty;
+    s.parts.push_back(b);
+  }
+  for (int a = 0; a < 2; ++a) {
+    s.arms[a] = belief.arm(a + 1).q;
+    s.arms_known[a] = true;
+  }
+  return s;
+}
+
+namespace {
+
+/// One rollout's cell: the belief world, its platform and run loop, destroyed in that reverse
+/// order.
+struct Cell {
+  std::unique_ptr<sim::World> world;
+  std::unique_ptr<exec::CellPlatform> platform;
+  std::unique_ptr<exec::RunLoop> loop;
+};
+
+/// The nested engine's platform: forwards to the cell's CellPlatform and owns the cell.
+class Forwarding final : public acting::Platform {
+ public:
+  explicit Forwarding(std::shared_ptr<Cell> cell) : cell_(std::move(cell)) {}
+  acting::CommandId start(const acting::Command& c) override { return cell_->platform->start(c); }
+  acting::CommandStatus status(acting::CommandId id) override {
+    return cell_->platform->status(id);
+  }
+  void cancel(acting::CommandId id) override { cell_->platform->cancel(id); }
+
+ private:
+  std::shared_ptr<Cell> cell_;
+};
+
+}  // namespace
+
+planning::RolloutFn make_kitting_rollout(sim::ModelPtr model, sim::PartRegistry registry,
+                                         orders::Trial trial,
+                                         const acting::MethodLibrary& library,
+                                         KittingRolloutOptions options) {
+  options.validate();
+  auto factory = [model = std::move(model), registry = std::move(registry),
+                  trial = std::move(trial), options](acting::State& state,
+                                                     const planning::RolloutRequest& request) {
+    Belief& belief = acting::state_as<Belief>(state);
+    sim::BeliefWorldOptions wo = options.world;
+    wo.seed = request.seed;
+    auto cell = std::make_shared<Cell>();
+    cell->world = sim::make_belief_world(model, registry, trial, snapshot_of(belief), wo);
+    exec::PlatformOptions po = options.platform;
+    po.seed = request.seed;
+    cell->platform = std::make_unique<exec::CellPlatform>(*cell->world, po);
+    cell->loop = std::make_unique<exec::RunLoop>(*cell->world, *cell->platform);
+    const double t0 = belief.time();
+    const double w0 = cell->world->time();
+    sim::World* w = cell->world.get();
+    planning::SimulatedPlatform sim;
+    sim.platform = std::make_unique<Forwarding>(cell);
+    sim.sim_time = [w, w0] { return w->time() - w0; };
+    // One engine step per control period, as in run_order; the rollout's belief gets
+    // proprioception and time, not camera reports (open loop: see docs/rae_plan.md).
+    sim.advance = [cell_raw = cell.get(), &belief, t0, w0] {
+      (void)cell_raw->loop->step();
+      sim::World& world = *cell_raw->world;
+      belief.set_time(t0 + world.time() - w0);
+      belief.set_blackout(false);
+      for (int a = 0; a < 2; ++a) {
+        const sim::ArmState st = world.arm_state(a);
+        belief.set_arm(a + 1, world.gripping(a), st.q, world.tcp_pose(a).xyz);
+      }
+    };
+    sim.keep_alive = cell;
+    return sim;
+  };
+  planning::EngineRolloutOptions eo = options.engine;
+  const double period = options.world.world.control_period;
+  eo.max_steps = std::min<std::size_t>(
+      eo.max_steps, static_cast<std::size_t>(std::ceil(options.max_sim_s / period)) + 1);
+  return planning::make_engine_rollout(library, std::move(factory), eo);
+}
+
+}  // namespace raekit::domain
