@@ -1,0 +1,77 @@
+#pragma once
+/// A World built from what the agent believes, not from ground truth: the clone a RAE-Plan
+/// rollout simulates in. Parts are placed at their believed poses (each matched to an unused
+/// registry body of the same type), every registry part not believed is parked at its staging
+/// spot, hidden faulty flags are sampled from a prior with the rollout's seed, and grip slips come
+/// from the World's own seeded PRNG. Only World's public API is used (see docs/rae_plan.md for
+/// what it lacks).
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "raekit/common/pose.hpp"
+#include "raekit/orders/trial.hpp"
+#include "raekit/sim/mujoco.hpp"
+#include "raekit/sim/scene.hpp"
+#include "raekit/sim/world.hpp"
+
+namespace raekit::sim {
+
+/// One believed part.
+struct BelievedPart {
+  std::string type;
+  Pose pose;               ///< believed world pose now (belt parts: predicted to now)
+  int held_by = -1;        ///< arm 0..1 whose cup holds it, -1 = none
+  bool faulty_known = false;  ///< a QC sensor reported it (then `faulty` is its flag)
+  bool faulty = false;
+};
+
+/// The agent's belief as the belief world needs it.
+struct BeliefSnapshot {
+  std::vector<BelievedPart> parts;
+  std::array<ArmVector, 2> arms{};       ///< measured joint configurations
+  std::array<bool, 2> arms_known{false, false};  ///< false: the arm starts at home
+};
+
+/// Options of make_belief_world.
+struct BeliefWorldOptions {
+  std::uint64_t seed = 1;       ///< faulty sampling, the World's PRNG and sensor noise
+  /// Prior probability that a part not checked by QC is faulty; < 0: the trial's
+  /// raekit.faulty_fraction.
+  double faulty_prior = -1.0;
+  /// Simulated seconds the arm trackers get to reach the measured configurations (0: none).
+  double settle_s = 0.4;
+  bool sensors = false;         ///< run the SensorSuite (the rollout's agent does not use it)
+  WorldOptions world = {};      ///< the rest of the World's options (seed/sensors overridden)
+
+  /// Throws std::invalid_argument for a prior above 1, a negative or non-finite settle_s, or
+  /// invalid world options.
+  void validate() const;
+};
+
+/// What make_belief_world did.
+struct BeliefWorldInfo {
+  std::vector<int> matched;      ///< registry index per believed part, -1: no free body of its type
+  std::vector<bool> faulty;      ///< the sampled (or known) flag per registry part
+  int parked = 0;                ///< registry parts not believed (parked)
+  std::array<bool, 2> gripping{false, false};  ///< held parts the cup really grips after settling
+  double build_s = 0.0;          ///< wall seconds of the World constructor
+  double setup_s = 0.0;          ///< wall seconds of placing, settling and gripping
+};
+
+/// The trial as a rollout sees it: no announcements, drop regions, blackout or time limit
+/// (hidden or irrelevant to a rollout); the raekit settings (belt speed, slips, noise) kept.
+[[nodiscard]] orders::Trial rollout_trial(const orders::Trial& trial);
+
+/// Builds the belief world over the shared `model` (built for `registry`). Throws
+/// std::invalid_argument for invalid options.
+[[nodiscard]] std::unique_ptr<World> make_belief_world(ModelPtr model,
+                                                       const PartRegistry& registry,
+                                                       const orders::Trial& trial,
+                                                       const BeliefSnapshot& snapshot,
+                                                       const BeliefWorldOptions& options,
+                                                       BeliefWorldInfo* info = nullptr);
+
+}  // namespace raekit::sim

@@ -1,0 +1,139 @@
+#include "raekit/sim/belief_world.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace raekit::sim {
+
+namespace {
+
+std::uint64_t mix(std::uint64_t x) {  // splitmix64 (sim does not depend on planning)
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+double uniform(std::uint64_t seed, std::uint64_t i) {
+  return static_cast<double>(mix(mix(seed ^ 0x62656c6965665721ULL) ^ i) >> 11) * 0x1.0p-53;
+}
+
+}  // namespace
+
+void BeliefWorldOptions::validate() const {
+  if (!(faulty_prior <= 1.0)) throw std::invalid_argument("BeliefWorldOptions: faulty_prior > 1");
+  if (!std::isfinite(settle_s) || settle_s < 0.0) {
+    throw std::invalid_argument("BeliefWorldOptions: settle_s must be finite and >= 0");
+  }
+  world.validate();
+}
+
+orders::Trial rollout_trial(const orders::Trial& trial) {
+  orders::Trial t = trial;
+  t.orders.clear();
+  t.drops.clear();
+  t.blackout.reset();
+  t.time_limit = -1.0;
+  return t;
+}
+
+std::unique_ptr<World> make_belief_world(ModelPtr model, const PartRegistry& registry,
+                                         const orders::Trial& trial,
+                                         const BeliefSnapshot& snapshot,
+                                         const BeliefWorldOptions& options,
+                                         BeliefWorldInfo* info) {
+  using Clock = std::chrono::steady_clock;
+  options.validate();
+  BeliefWorldInfo local;
+  BeliefWorldInfo& out = info ? *info : local;
+  out = {};
+  const double prior =
+      options.faulty_prior >= 0.0 ? options.faulty_prior : trial.raekit.faulty_fraction;
+
+  // Match believed parts to registry bodies of the same type: the nearest unused spawn pose
+  // (ties: the lowest index), in belief order.
+  const std::size_t n = registry.parts.size();
+  std::vector<int> believed_of(n, -1);
+  out.matched.assign(snapshot.parts.size(), -1);
+  for (std::size_t b = 0; b < snapshot.parts.size(); ++b) {
+    const BelievedPart& bp = snapshot.parts[b];
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i) {
+      const PartEntry& e = registry.parts[i];
+      if (e.type != bp.type || believed_of[i] >= 0) continue;
+      const double d = (e.spawn_pose.xyz - bp.pose.xyz).norm();
+      if (d < best) {
+        best = d;
+        out.matched[b] = static_cast<int>(i);
+      }
+    }
+    if (out.matched[b] >= 0) believed_of[out.matched[b]] = static_cast<int>(b);
+  }
+
+  // Hidden flags from the prior (or what QC told us); nothing spawns later (future belt
+  // arrivals are unknown to the agent).
+  PartRegistry reg = registry;
+  out.faulty.assign(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    PartEntry& e = reg.parts[i];
+    const int b = believed_of[i];
+    if (b >= 0 && snapshot.parts[b].faulty_known) {
+      e.faulty = snapshot.parts[b].faulty;
+    } else {
+      e.faulty = prior > 0.0 && uniform(options.seed, i) < prior;
+    }
+    out.faulty[i] = e.faulty;
+    e.spawn_time = std::numeric_limits<double>::infinity();
+    e.starts_parked = b < 0;
+  }
+
+  WorldOptions wo = options.world;
+  wo.seed = options.seed;
+  wo.sensors = options.sensors;
+  const auto t0 = Clock::now();
+  auto world = std::make_unique<World>(std::move(model), reg, rollout_trial(trial), wo);
+  const auto t1 = Clock::now();
+  out.build_s = std::chrono::duration<double>(t1 - t0).count();
+
+  // Arms first (the parts are placed once they are where the agent measured them).
+  const ArmVector zero{};
+  bool moved = false;
+  for (int a = 0; a < 2; ++a) {
+    if (!snapshot.arms_known[a]) continue;
+    world->set_arm_reference(a, snapshot.arms[a], zero, zero);
+    moved = true;
+  }
+  if (moved && options.settle_s > 0.0) (void)world->run_for(options.settle_s);
+  for (std::size_t i = 0; i < n; ++i) {
+    const PartEntry& e = reg.parts[i];
+    const int b = believed_of[i];
+    if (b < 0) {
+      world->debug_place_part(e.name, e.park_pose);
+      ++out.parked;
+      continue;
+    }
+    const BelievedPart& bp = snapshot.parts[b];
+    Pose p = bp.pose;
+    if (bp.held_by >= 0) {
+      // Under the cup (the part's origin is its bottom centre; the belief's pose of a held part
+      // is where the camera last saw it, so keep its xy offset and height below the cup).
+      p.xyz.z() = std::min(p.xyz.z(), world->tcp_pose(bp.held_by).xyz.z() - 0.005);
+    }
+    world->debug_place_part(e.name, p);
+  }
+  bool grip = false;
+  for (const BelievedPart& bp : snapshot.parts) {
+    if (bp.held_by >= 0) {
+      world->set_suction(bp.held_by, true);
+      grip = true;
+    }
+  }
+  if (grip) (void)world->run_for(0.2);
+  for (int a = 0; a < 2; ++a) out.gripping[a] = world->gripping(a);
+  out.setup_s = std::chrono::duration<double>(Clock::now() - t1).count();
+  return world;
+}
+
+}  // namespace raekit::sim
