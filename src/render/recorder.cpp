@@ -103,6 +103,20 @@ void RecorderOptions::validate() const {
   }
 }
 
+void preflight(const RecorderOptions& o) {
+  o.validate();
+  if (o.video_path.empty()) return;
+  const fs::path p(o.video_path);
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  const bool in_frames = !o.frames_dir.empty() &&
+                         dir.lexically_normal() == fs::path(o.frames_dir).lexically_normal();
+  if (!in_frames && !fs::is_directory(dir))
+    throw InputError("--video", 0,
+                     fmt::format("the directory '{}' of '{}' does not exist", dir.string(),
+                                 o.video_path));
+  check_ffmpeg(o.video.ffmpeg);  // std::runtime_error naming the Debian package
+}
+
 Overlay make_overlay(double sim_time, const OverlayInfo& info) {
   Overlay ov;
   ov.top_left = {{"time", fmt::format("{:.2f} s", sim_time)}};
@@ -127,7 +141,7 @@ RunRecorder::RunRecorder(const mjModel* m, RecorderOptions options)
   if (!m_) throw std::invalid_argument("RunRecorder: null model");
   if (!opt_.enabled())
     throw std::invalid_argument("RunRecorder: neither frames_dir nor video_path is set");
-  opt_.validate();
+  preflight(opt_);
 
   // The camera(s).
   const std::vector<std::string> names = camera_names(m_);
@@ -149,19 +163,6 @@ RunRecorder::RunRecorder(const mjModel* m, RecorderOptions options)
                                  "(raise <visual><global offwidth=\"..\" offheight=\"..\"/> or "
                                  "record smaller)",
                                  opt_.width, opt_.height, offw, offh));
-
-  // The video: its directory and ffmpeg.
-  if (!opt_.video_path.empty()) {
-    const fs::path p(opt_.video_path);
-    const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
-    const bool in_frames = !opt_.frames_dir.empty() &&
-                           dir.lexically_normal() == fs::path(opt_.frames_dir).lexically_normal();
-    if (!in_frames && !fs::is_directory(dir))
-      throw InputError("--video", 0,
-                       fmt::format("the directory '{}' of '{}' does not exist", dir.string(),
-                                   opt_.video_path));
-    check_ffmpeg(opt_.video.ffmpeg);  // std::runtime_error naming the Debian package
-  }
 
   // Everything checked: now create things.
   for (const auto& cam : cameras_) {

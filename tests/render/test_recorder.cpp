@@ -335,6 +335,10 @@ TEST(Recorder, MissingFfmpegIsAnErrorNamingThePackageBeforeAnythingIsWritten) {
         << e.what();
   }
   EXPECT_TRUE(entries(dir.path()).empty()) << "neither the frames dir nor a video";
+  EXPECT_THROW(preflight(o), std::runtime_error);  // the model-free check says the same
+  o.video.ffmpeg = "ffmpeg";
+  EXPECT_NO_THROW(preflight(o));
+  EXPECT_TRUE(entries(dir.path()).empty()) << "preflight writes nothing";
 }
 
 TEST(Recorder, UncreatableFramesDirAndMissingVideoDirAreInputErrors) {

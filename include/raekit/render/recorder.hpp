@@ -80,6 +80,11 @@ struct RecorderOptions {
   void validate() const;
 };
 
+/// The checks that need no model, for a CLI to run before it builds the cell: validate(), the
+/// video's directory (InputError) and ffmpeg when a video is requested (std::runtime_error
+/// naming the Debian package). Writes nothing. RunRecorder's constructor runs them too.
+void preflight(const RecorderOptions& options);
+
 /// What the overlay shows besides the sim time (top-left). Empty fields are not drawn.
 struct OverlayInfo {
   std::string arm1{};    ///< current task/method of arm1 (top-right)
