@@ -353,7 +353,7 @@ void Belief::announce(const orders::Order& order) {
     }
     // Delivered shipments of the replaced order stay delivered.
     for (const auto& d : deliveries)
-      if (d.root == root && d.shipment == s) k.delivered = true;
+      if (d.root == root && d.shipment == s) k.delivered = k.finished = true;
     kits.push_back(std::move(k));
   }
 }
