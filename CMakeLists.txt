@@ -101,7 +101,7 @@ foreach(m common orders sim render metrics motion acting planning exec domain)
   raekit_tests(${m} DEPS raekit_${m})
 endforeach()
 # The CLI tests run the binary itself.
-raekit_tests(cli DEPS raekit_common)
+raekit_tests(cli DEPS raekit_common raekit_render nlohmann_json::nlohmann_json)
 if(TARGET test_cli)
   add_dependencies(test_cli raekit)
 endif()

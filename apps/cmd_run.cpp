@@ -1,10 +1,13 @@
 // `raekit run ORDER [--engine rae] [--seed N] [--out result.json] [--trace trace.jsonl] [--quiet]
-// [--max-time S]`: one run of RAE on the simulated cell; prints a short summary and writes the
-// result JSON. Exit 0 when the run completed (succeeded or not), 2 for bad input, 1 for an
-// internal failure (main() maps the exceptions).
+// [--max-time S] [--frames DIR] [--video out.mp4] [--fps N] [--camera NAME|all] [--size WxH]`:
+// one run of RAE on the simulated cell; prints a short summary and writes the result JSON.
+// Exit 0 when the run completed (succeeded or not), 2 for bad input, 1 for an internal failure
+// (main() maps the exceptions). Rendering only reads the simulation: metrics are the same with
+// or without frames.
 #include <iostream>
 #include <memory>
 #include <string>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -12,13 +15,42 @@
 #include "raekit/domain/engines.hpp"
 #include "raekit/domain/run.hpp"
 #include "raekit/metrics/result.hpp"
+#include "raekit/render/recorder.hpp"
 
 namespace {
 
 struct RunArgs {
   raekit::domain::RunOptions opts;
   std::string out;
+  raekit::render::RecorderOptions rec;
+  std::string size = "640x480";
 };
+
+int run(RunArgs& a) {
+  raekit::domain::RunHooks hooks;
+  std::unique_ptr<raekit::render::RunRecorder> recorder;
+  if (a.rec.enabled()) {
+    std::tie(a.rec.width, a.rec.height) = raekit::render::parse_size(a.size);
+    raekit::render::preflight(a.rec);  // options, video dir, ffmpeg: before the cell is built
+    hooks.on_tick = [&](const raekit::sim::World& w, const std::string& status) {
+      if (!recorder)  // camera and size checks need the model: first tick, before any frame
+        recorder = std::make_unique<raekit::render::RunRecorder>(w.model(), a.rec);
+      const auto sp = status.find(' ');  // "t=12.3 <task>": the overlay shows the time itself
+      (void)recorder->on_tick(
+          w, {.status = sp == std::string::npos ? status : status.substr(sp + 1)});
+    };
+  }
+  const raekit::metrics::RunResult r = raekit::domain::run_order(a.opts, hooks);
+  if (recorder) std::cerr << recorder->finish().describe() << "\n";
+  if (!a.out.empty()) raekit::metrics::write_result_atomic(a.out, r);
+  std::cout << fmt::format(
+      "{}: score {}/{} {} | sim {:.1f} s, wall {:.1f} s | cost {:.1f} | retries {}, "
+      "failed commands {}\n",
+      r.order, r.score, r.max_score, r.success ? "SUCCESS" : "incomplete", r.sim_time,
+      r.wall_time, r.cost, r.retries, r.failed_commands);
+  for (const auto& l : r.lost) std::cout << "  lost: " << l << "\n";
+  return 0;
+}
 
 }  // namespace
 
@@ -37,15 +69,13 @@ RAEKIT_COMMAND(
       sub.add_option("--max-time", a->opts.max_time,
                      "Maximum simulated seconds (0: the time limit + 5 s, or 1500 s)")
           ->capture_default_str();
-      return [a] {
-        const raekit::metrics::RunResult r = raekit::domain::run_order(a->opts);
-        if (!a->out.empty()) raekit::metrics::write_result_atomic(a->out, r);
-        std::cout << fmt::format(
-            "{}: score {}/{} {} | sim {:.1f} s, wall {:.1f} s | cost {:.1f} | retries {}, "
-            "failed commands {}\n",
-            r.order, r.score, r.max_score, r.success ? "SUCCESS" : "incomplete", r.sim_time,
-            r.wall_time, r.cost, r.retries, r.failed_commands);
-        for (const auto& l : r.lost) std::cout << "  lost: " << l << "\n";
-        return 0;
-      };
+      sub.add_option("--frames", a->rec.frames_dir, "Write numbered PNG frames to this directory");
+      sub.add_option("--video", a->rec.video_path, "Write an H.264 MP4 of the run (needs ffmpeg)");
+      sub.add_option("--fps", a->rec.fps, "Frames per simulated second")->capture_default_str();
+      sub.add_option("--camera", a->rec.camera,
+                     "Camera for frames/video (overview, bins_1_3, belt, tray1, arm1, "
+                     "free:overview, ...) or 'all'")
+          ->capture_default_str();
+      sub.add_option("--size", a->size, "Frame size WxH")->capture_default_str();
+      return [a] { return run(*a); };
     });
