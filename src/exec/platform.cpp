@@ -278,7 +278,18 @@ std::optional<std::string> CellPlatform::plan_transit(Process& p, const ArmConfi
     po.seed = next_seed();
     motion::PlanRequest req;
     req.arm = arm;
+    // The measured start may overshoot a joint limit by tracking error (e.g. a rail commanded to
+    // exactly its end stop): pull it back inside when the overshoot is small.
     req.start = start;
+    {
+      const auto& lim = collision_->kinematics(arm).limits();
+      for (int j = 0; j < motion::kDof; ++j) {
+        if (req.start[j] < lim.lower[j] && req.start[j] > lim.lower[j] - 0.02)
+          req.start[j] = lim.lower[j];
+        if (req.start[j] > lim.upper[j] && req.start[j] < lim.upper[j] + 0.02)
+          req.start[j] = lim.upper[j];
+      }
+    }
     req.goal = goals[k];
     req.world = world;
     const auto t0 = std::chrono::steady_clock::now();
