@@ -1,6 +1,5 @@
 // The picture-making subcommands through the binary: scene export, snapshot, run rendering.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -8,28 +7,15 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli/shell.hpp"
 #include "raekit/render/image.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Out {
-  int code = -1;
-  std::string text;
-};
-
-Out sh(const std::string& cmd) {
-  Out o;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return o;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) o.text.append(buf, n);
-  const int st = pclose(p);
-  o.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return o;
-}
+/// Run a command with stderr folded into the captured output.
+raekit::test::Outcome sh(const std::string& cmd) { return raekit::test::run(cmd + " 2>&1"); }
 
 fs::path scratch(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("raekit_cli_pictures_" + name);
@@ -38,7 +24,7 @@ fs::path scratch(const std::string& name) {
   return d;
 }
 
-const std::string kBin = RAEKIT_BINARY;
+using raekit::test::kBin;
 const std::string kOrder = RAEKIT_SOURCE_DIR "/orders/default.yaml";
 const std::string kFinal01 = RAEKIT_ARIAC_DIR "/ariac2019_final_01.yaml";
 
@@ -60,28 +46,28 @@ nlohmann::json read_json(const fs::path& p) {
 
 TEST(CliScene, ExportedCellCompilesWithMujocoTools) {
   const fs::path d = scratch("scene");
-  const Out o = sh(kBin + " scene " + kFinal01 + " -o " + (d / "cell.xml").string());
-  ASSERT_EQ(o.code, 0) << o.text;
-  EXPECT_NE(o.text.find("24 parts"), std::string::npos) << o.text;
-  const Out c = sh("mujoco-compile " + (d / "cell.xml").string() + " " + (d / "cell.mjb").string());
-  EXPECT_EQ(c.code, 0) << c.text;
+  const auto o = sh(kBin + " scene " + kFinal01 + " -o " + (d / "cell.xml").string());
+  ASSERT_EQ(o.rc, 0) << o.output;
+  EXPECT_NE(o.output.find("24 parts"), std::string::npos) << o.output;
+  const auto c = sh("mujoco-compile " + (d / "cell.xml").string() + " " + (d / "cell.mjb").string());
+  EXPECT_EQ(c.rc, 0) << c.output;
   EXPECT_GT(fs::file_size(d / "cell.mjb"), 10000u);
 }
 
 TEST(CliScene, BadOrderExitsTwoAndWritesNothing) {
   const fs::path d = scratch("scene_bad");
-  const Out o = sh(kBin + " scene " + RAEKIT_SOURCE_DIR "/tests/data/orders/bad/unknown_part_type.yaml -o " +
+  const auto o = sh(kBin + " scene " + RAEKIT_SOURCE_DIR "/tests/data/orders/bad/unknown_part_type.yaml -o " +
                    (d / "cell.xml").string());
-  EXPECT_EQ(o.code, 2) << o.text;
-  EXPECT_NE(o.text.find("unknown_part_type.yaml:"), std::string::npos) << o.text;
+  EXPECT_EQ(o.rc, 2) << o.output;
+  EXPECT_NE(o.output.find("unknown_part_type.yaml:"), std::string::npos) << o.output;
   EXPECT_FALSE(fs::exists(d / "cell.xml"));
 }
 
 TEST(CliSnapshotSlow, WritesANonBlankPngOfTheRequestedSize) {
   const fs::path d = scratch("snapshot");
-  const Out o = sh(kBin + " snapshot " + kOrder + " -o " + (d / "tray.png").string() +
+  const auto o = sh(kBin + " snapshot " + kOrder + " -o " + (d / "tray.png").string() +
                    " --camera bins_4_6 --size 320x240");
-  ASSERT_EQ(o.code, 0) << o.text;
+  ASSERT_EQ(o.rc, 0) << o.output;
   const auto img = raekit::render::read_png((d / "tray.png").string());
   EXPECT_EQ(img.width, 320);
   EXPECT_EQ(img.height, 240);
@@ -90,11 +76,11 @@ TEST(CliSnapshotSlow, WritesANonBlankPngOfTheRequestedSize) {
 
 TEST(CliSnapshotSlow, BadCameraOrSizeIsBadInput) {
   const fs::path d = scratch("snapshot_bad");
-  Out o = sh(kBin + " snapshot " + kOrder + " -o " + (d / "x.png").string() + " --camera nope");
-  EXPECT_EQ(o.code, 2) << o.text;
-  EXPECT_NE(o.text.find("available: overview"), std::string::npos) << o.text;
+  auto o = sh(kBin + " snapshot " + kOrder + " -o " + (d / "x.png").string() + " --camera nope");
+  EXPECT_EQ(o.rc, 2) << o.output;
+  EXPECT_NE(o.output.find("available: overview"), std::string::npos) << o.output;
   o = sh(kBin + " snapshot " + kOrder + " -o " + (d / "x.png").string() + " --size 12xfoo");
-  EXPECT_EQ(o.code, 2) << o.text;
+  EXPECT_EQ(o.rc, 2) << o.output;
   EXPECT_FALSE(fs::exists(d / "x.png"));
 }
 
@@ -102,12 +88,12 @@ TEST(CliSnapshotSlow, BadCameraOrSizeIsBadInput) {
 TEST(CliRunRenderSlow, FramesAndVideoDoNotChangeMetrics) {
   const fs::path d = scratch("run_render");
   const std::string common = kBin + " run " + kOrder + " --seed 3 --max-time 4 -q";
-  Out o = sh(common + " --out " + (d / "plain.json").string());
-  ASSERT_EQ(o.code, 0) << o.text;
+  auto o = sh(common + " --out " + (d / "plain.json").string());
+  ASSERT_EQ(o.rc, 0) << o.output;
   o = sh(common + " --out " + (d / "framed.json").string() + " --frames " +
          (d / "frames").string() + " --fps 2 --size 160x120 --video " +
          (d / "run.mp4").string());
-  ASSERT_EQ(o.code, 0) << o.text;
+  ASSERT_EQ(o.rc, 0) << o.output;
   const auto a = read_json(d / "plain.json"), b = read_json(d / "framed.json");
   for (const char* k : {"score", "max_score", "sim_time", "cost", "retries", "failed_commands"})
     EXPECT_EQ(a[k], b[k]) << k;
@@ -120,14 +106,14 @@ TEST(CliRunRenderSlow, FramesAndVideoDoNotChangeMetrics) {
   EXPECT_GT(colours(first), 30);
   o = sh("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
          "stream=nb_read_frames -of csv=p=0 " + (d / "run.mp4").string());
-  ASSERT_EQ(o.code, 0) << o.text;
-  EXPECT_EQ(std::stoi(o.text), pngs);
+  ASSERT_EQ(o.rc, 0) << o.output;
+  EXPECT_EQ(std::stoi(o.output), pngs);
 }
 
 TEST(CliRunSlow, MissingFfmpegOrBadCameraFailBeforeTheRun) {
   const fs::path d = scratch("run_bad");
-  const Out o = sh(kBin + " run " + kOrder + " --max-time 2 -q --frames " + (d / "f").string() +
+  const auto o = sh(kBin + " run " + kOrder + " --max-time 2 -q --frames " + (d / "f").string() +
                    " --camera nope --out " + (d / "r.json").string());
-  EXPECT_EQ(o.code, 2) << o.text;
+  EXPECT_EQ(o.rc, 2) << o.output;
   EXPECT_FALSE(fs::exists(d / "r.json"));
 }

@@ -20,30 +20,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/shell.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int rc = -1;
-  std::string output;
-};
-
-/// Run a shell command, capturing what it prints (the command chooses which streams).
-Outcome run(const std::string& cmd) {
-  Outcome r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string q(const std::string& s) { return "'" + s + "'"; }
-const std::string kBin = RAEKIT_BINARY;
+using raekit::test::kBin;
+using raekit::test::Outcome;
+using raekit::test::q;
+using raekit::test::run;
 const std::string kScripts = std::string(RAEKIT_SOURCE_DIR) + "/scripts";
 
 std::string slurp(const fs::path& p) {

@@ -6,30 +6,15 @@
 #include <cstdio>
 #include <string>
 
+#include "cli/shell.hpp"
 #include "orders/bad_cases.hpp"
 
 namespace {
 
-struct Outcome {
-  int rc = -1;
-  std::string output;
-};
-
-/// Run a shell command, capturing what it prints (the command chooses which streams).
-Outcome run(const std::string& cmd) {
-  Outcome r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string q(const std::string& s) { return "'" + s + "'"; }
-const std::string kBin = RAEKIT_BINARY;
+using raekit::test::kBin;
+using raekit::test::Outcome;
+using raekit::test::q;
+using raekit::test::run;
 std::string ariac(const char* n) {
   return std::string(RAEKIT_ARIAC_DIR) + "/ariac2019_" + n + ".yaml";
 }
