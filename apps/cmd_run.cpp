@@ -26,18 +26,37 @@ struct RunArgs {
   std::string size = "640x480";
 };
 
+/// The name of "name(args...)".
+std::string head(const std::string& call) { return call.substr(0, call.find('(')); }
+
+/// "get_part(1, gear_part) > m_from_bin > move_above", or "idle": short enough for a 640 px frame.
+std::string arm_line(const raekit::domain::ArmActivity& act) {
+  if (act.task.empty()) return "idle";
+  std::string s = fmt::format("{} > {} > {}", act.task, head(act.method), head(act.command));
+  if (s.size() > 60) s = s.substr(0, 57) + "...";
+  return s;
+}
+
+raekit::render::OverlayInfo overlay_of(const raekit::domain::RunStatus& st) {
+  raekit::render::OverlayInfo info;
+  info.arm1 = arm_line(st.arms[0]);
+  info.arm2 = arm_line(st.arms[1]);
+  info.score = fmt::format("{}/{} ({} deliver{})", st.score, st.max_score, st.deliveries,
+                           st.deliveries == 1 ? "y" : "ies");
+  info.status = st.order.empty() ? "idle" : st.order;
+  return info;
+}
+
 int run(RunArgs& a) {
   raekit::domain::RunHooks hooks;
   std::unique_ptr<raekit::render::RunRecorder> recorder;
   if (a.rec.enabled()) {
     std::tie(a.rec.width, a.rec.height) = raekit::render::parse_size(a.size);
     raekit::render::preflight(a.rec);  // options, video dir, ffmpeg: before the cell is built
-    hooks.on_tick = [&](const raekit::sim::World& w, const std::string& status) {
+    hooks.on_tick = [&](const raekit::sim::World& w, const raekit::domain::RunStatus& st) {
       if (!recorder)  // camera and size checks need the model: first tick, before any frame
         recorder = std::make_unique<raekit::render::RunRecorder>(w.model(), a.rec);
-      const auto sp = status.find(' ');  // "t=12.3 <task>": the overlay shows the time itself
-      (void)recorder->on_tick(
-          w, {.status = sp == std::string::npos ? status : status.substr(sp + 1)});
+      (void)recorder->on_tick(w, overlay_of(st));
     };
   }
   const raekit::metrics::RunResult r = raekit::domain::run_order(a.opts, hooks);

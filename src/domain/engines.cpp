@@ -33,6 +33,11 @@ void register_engine(const std::string& name, SelectorFactory factory) {
   registry()[name] = std::move(factory);
 }
 
+bool engine_known(const std::string& name) {
+  std::lock_guard<std::mutex> lock(registry_mutex());
+  return registry().count(name) > 0;
+}
+
 std::vector<std::string> engine_names() {
   std::lock_guard<std::mutex> lock(registry_mutex());
   std::vector<std::string> out;

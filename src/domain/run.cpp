@@ -28,6 +28,11 @@ void RunOptions::validate() const {
     throw InputError("run", 0, "max time must be >= 0");
   if (order_retries < 0) throw InputError("run", 0, "order retries must be >= 0");
   methods.validate();
+  try {
+    plan.validate();
+  } catch (const std::invalid_argument& e) {
+    throw InputError("run", 0, e.what());
+  }
 }
 
 namespace {
@@ -43,6 +48,66 @@ struct CostListener : acting::Listener {
 
 std::string root_of(const orders::Order& o) { return o.replaces.empty() ? o.id : o.replaces; }
 
+/// Scores the deliveries so far: the World's ground-truth trays matched, in order, to the
+/// agent's delivery records. The scorer's read of ground truth (and the overlay's), never the
+/// agent's. `announced` receives the announced orders; unmatched deliveries go to `warnings`.
+metrics::TrialScore score_deliveries(const sim::World& world, const Belief& belief,
+                                     std::vector<orders::Order>& announced,
+                                     std::vector<std::string>* warnings) {
+  announced.clear();
+  for (const auto& a : world.announcements()) announced.push_back(a.order);
+  const std::vector<orders::Order> active = metrics::apply_updates(announced);
+  std::vector<std::vector<metrics::Delivery>> per_order(active.size());
+  const sim::GroundTruth gt = world.ground_truth();
+  std::array<std::vector<const DeliveryRecord*>, 2> records;
+  for (const auto& d : belief.deliveries)
+    if (d.agv >= 1 && d.agv <= 2) records[d.agv - 1].push_back(&d);
+  std::array<std::size_t, 2> used{0, 0};
+  for (const auto& d : gt.deliveries) {
+    const int a = d.agv - 1;
+    if (a < 0 || a > 1 || used[a] >= records[a].size()) {
+      if (warnings)
+        warnings->push_back(
+            fmt::format("delivery on agv{} at {:.1f} s matches no order", d.agv, d.time));
+      continue;
+    }
+    const DeliveryRecord& r = *records[a][used[a]++];
+    metrics::Delivery md;
+    md.agv = d.agv;
+    md.time = d.time;
+    md.shipment = r.shipment;
+    for (const auto& p : d.parts) md.parts.push_back(metrics::TrayPart{p.type, p.pose, p.faulty});
+    for (std::size_t i = 0; i < active.size(); ++i)
+      if (root_of(active[i]) == r.root) per_order[i].push_back(md);
+  }
+  return metrics::score_trial(active, per_order, false);
+}
+
+/// Arm (1 or 2) a command drives, or 0 (deliver, sense, wait).
+int arm_of(const acting::Command& c) {
+  static const std::set<std::string> arm_commands = {
+      "move_above", "move_home", "rail", "approach", "descend_to", "retreat", "suction"};
+  if (!arm_commands.count(c.name) || c.args.empty()) return 0;
+  const acting::Value& v = c.args.front();
+  if (!v.is_int()) return 0;
+  const auto a = v.as_int();
+  return a == 1 || a == 2 ? static_cast<int>(a) : 0;
+}
+
+/// Per-arm activity from the agenda: the top element of each stack running an arm command.
+std::array<ArmActivity, 2> arm_activity(const acting::Engine& engine) {
+  std::array<ArmActivity, 2> out;
+  for (const auto& st : engine.agenda()) {
+    if (st.elements.empty()) continue;
+    const acting::StackElement& top = st.elements.back();
+    if (!top.command) continue;
+    const int a = arm_of(*top.command);
+    if (a == 0) continue;
+    out[a - 1] = {top.task.to_string(), top.method.to_string(), top.command->to_string()};
+  }
+  return out;
+}
+
 }  // namespace
 
 metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
@@ -50,10 +115,10 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   const auto wall0 = std::chrono::steady_clock::now();
   const orders::Trial trial = orders::load_trial(opt.order);
   const acting::MethodLibrary library = make_library(opt.methods);
-  SelectorContext sctx{opt.seed, &library, trial.time_limit};
-  EngineSelector selector = make_selector(opt.engine, sctx);  // unknown engine: InputError
+  if (!engine_known(opt.engine))  // before the (slow) cell is built
+    (void)make_selector(opt.engine, SelectorContext{});  // throws InputError naming the engines
 
-  sim::Cell cell = sim::build_cell(trial, opt.seed);
+  const sim::Cell cell = sim::build_cell(trial, opt.seed);
   sim::WorldOptions wopt;
   wopt.seed = opt.seed;
   sim::World world(cell.model, cell.parts, trial, wopt);
@@ -66,8 +131,21 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   bopt.belt_speed = trial.raekit.belt_speed;
   Belief belief(bopt);
   belief.time_limit = trial.time_limit;
-  acting::Engine engine(library, platform, *selector.selector, belief);
   JsonlTrace trace(opt.trace, [&world] { return world.time(); });
+  SelectorContext sctx;
+  sctx.seed = opt.seed;
+  sctx.library = &library;
+  sctx.time_limit = trial.time_limit;
+  sctx.cell = &cell;
+  sctx.trial = &trial;
+  sctx.methods = &opt.methods;
+  sctx.plan = opt.plan;
+  if (trace.enabled())
+    sctx.trace = [&trace](const std::string& name, nlohmann::json fields) {
+      trace.event(name, std::move(fields));
+    };
+  EngineSelector selector = make_selector(opt.engine, sctx);
+  acting::Engine engine(library, platform, *selector.selector, belief);
   CostListener costs;
   engine.add_listener(trace);
   engine.add_listener(costs);
@@ -87,6 +165,8 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   std::vector<std::string> warnings;
   bool unstable = false;
   std::size_t deliveries_seen = 0;
+  std::size_t status_announced = 0, status_deliveries = 0;  // the overlay's score cache
+  std::array<int, 2> status_score{0, 0};
 
   auto sync_proprioception = [&] {
     belief.set_time(world.time());
@@ -176,9 +256,25 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
       trace.event("delivery", {{"order", d.order}, {"shipment", d.shipment}, {"agv", d.agv}});
     }
     if (hooks.on_tick) {
+      RunStatus rs;
+      rs.time = world.time();
+      rs.order = current;
       std::string s = current.empty() ? "idle" : current;
       if (!engine.agenda().empty()) s = acting::describe(engine.agenda().front());
-      hooks.on_tick(world, fmt::format("t={:.1f} {}", world.time(), s));
+      rs.summary = fmt::format("t={:.1f} {}", world.time(), s);
+      rs.arms = arm_activity(engine);
+      if (world.announcements().size() != status_announced ||
+          world.delivery_count() != status_deliveries) {  // re-score only when it can change
+        status_announced = world.announcements().size();
+        status_deliveries = world.delivery_count();
+        std::vector<orders::Order> seen;
+        const metrics::TrialScore so_far = score_deliveries(world, belief, seen, nullptr);
+        status_score = {so_far.total, so_far.max};
+      }
+      rs.score = status_score[0];
+      rs.max_score = status_score[1];
+      rs.deliveries = static_cast<int>(world.delivery_count());
+      hooks.on_tick(world, rs);
     }
     // The end.
     if (world.time_up()) {
@@ -199,31 +295,8 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
 
   // ---- scoring: the only ground-truth read ----
   std::vector<orders::Order> announced_orders;
-  for (const auto& a : world.announcements()) announced_orders.push_back(a.order);
-  const std::vector<orders::Order> active = metrics::apply_updates(announced_orders);
-  std::vector<std::vector<metrics::Delivery>> per_order(active.size());
-  const sim::GroundTruth gt = world.ground_truth();
-  std::array<std::vector<const DeliveryRecord*>, 2> records;
-  for (const auto& d : belief.deliveries)
-    if (d.agv >= 1 && d.agv <= 2) records[d.agv - 1].push_back(&d);
-  std::array<std::size_t, 2> used{0, 0};
-  for (const auto& d : gt.deliveries) {
-    const int a = d.agv - 1;
-    if (a < 0 || a > 1 || used[a] >= records[a].size()) {
-      warnings.push_back(fmt::format("delivery on agv{} at {:.1f} s matches no order", d.agv,
-                                     d.time));
-      continue;
-    }
-    const DeliveryRecord& r = *records[a][used[a]++];
-    metrics::Delivery md;
-    md.agv = d.agv;
-    md.time = d.time;
-    md.shipment = r.shipment;
-    for (const auto& p : d.parts) md.parts.push_back(metrics::TrayPart{p.type, p.pose, p.faulty});
-    for (std::size_t i = 0; i < active.size(); ++i)
-      if (root_of(active[i]) == r.root) per_order[i].push_back(md);
-  }
-  const metrics::TrialScore score = metrics::score_trial(active, per_order, false);
+  const metrics::TrialScore score =
+      score_deliveries(world, belief, announced_orders, &warnings);
 
   metrics::RunResult r;
   r.order = opt.order;

@@ -11,6 +11,12 @@
 #include "raekit/acting/method.hpp"
 #include "raekit/acting/selector.hpp"
 #include "raekit/domain/belief.hpp"
+#include "raekit/domain/methods.hpp"
+#include "raekit/orders/trial.hpp"
+#include "raekit/planning/rae_plan.hpp"
+#include "raekit/sim/scene.hpp"
+
+#include <nlohmann/json.hpp>
 
 namespace raekit::domain {
 
@@ -19,6 +25,14 @@ struct SelectorContext {
   std::uint64_t seed = 1;
   const acting::MethodLibrary* library = nullptr;  ///< the operational models
   double time_limit = -1.0;                        ///< the trial's (public) time limit
+  /// The shared, read-only cell (model and part registry) the run's World was built from; a
+  /// planner may build its own Worlds over it (never read the run's World: ground truth).
+  const sim::Cell* cell = nullptr;
+  const orders::Trial* trial = nullptr;    ///< the trial as loaded (public information only)
+  const MethodOptions* methods = nullptr;  ///< the tunables `library` was built with
+  planning::RaePlanOptions plan = {};      ///< look-ahead options (--threads, --samples, ...)
+  /// Writes a domain event to the run's trace ({"k":"event","event":name,...}); empty: no trace.
+  std::function<void(const std::string& name, nlohmann::json fields)> trace;
 };
 
 /// A built selector, with optional counters the run reports.
@@ -33,6 +47,8 @@ using SelectorFactory = std::function<EngineSelector(const SelectorContext&)>;
 /// Registers (or replaces) engine `name`. Call it from a static registrar
 /// (RAEKIT_REGISTER_ENGINE) in the engine's own translation unit, linked into the binary.
 void register_engine(const std::string& name, SelectorFactory factory);
+/// Is `name` a registered engine?
+[[nodiscard]] bool engine_known(const std::string& name);
 /// The registered engine names, sorted.
 [[nodiscard]] std::vector<std::string> engine_names();
 /// Builds engine `name`; throws InputError("engine", 0, "unknown engine ...") when unknown.

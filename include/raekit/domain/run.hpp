@@ -1,12 +1,14 @@
 #pragma once
 /// One run of an order file: build the cell, step the World, feed the Belief, post the announced
 /// orders to RAE, score the deliveries at the end (the ONLY ground-truth read, by the scorer).
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
 
 #include "raekit/domain/methods.hpp"
 #include "raekit/metrics/result.hpp"
+#include "raekit/planning/rae_plan.hpp"
 #include "raekit/sim/world.hpp"
 
 namespace raekit::domain {
@@ -21,14 +23,34 @@ struct RunOptions {
   double max_time = 0.0;      ///< max simulated seconds (0: time limit + 5 s, or 1500 s)
   int order_retries = 2;      ///< fulfil_order re-posted this many times after a failure
   MethodOptions methods;      ///< tunables of the operational models
-  /// Throws InputError for an empty order path, negative max_time or order_retries.
+  planning::RaePlanOptions plan;  ///< look-ahead options (engines that plan, e.g. "rae-plan")
+  /// Throws InputError for an empty order path, negative max_time or order_retries, or invalid
+  /// look-ahead options.
   void validate() const;
+};
+
+/// What one arm is doing, from the agenda: the refinement that runs a command on it.
+struct ArmActivity {
+  std::string task;     ///< "get_part(1, gear_part)" ("" = idle)
+  std::string method;   ///< the method instance refining it
+  std::string command;  ///< the running command, "move_above(1, ...)"
+};
+
+/// The run as a viewer sees it after a tick (for overlays; never fed back to the agent).
+struct RunStatus {
+  double time = 0.0;                ///< sim time (s)
+  std::string summary;              ///< one line: "t=12.3 fulfil_order(order_0) / ..."
+  std::string order;                ///< the order being fulfilled ("" = idle)
+  std::array<ArmActivity, 2> arms;  ///< arm 1, arm 2
+  int score = 0;       ///< score of the shipments delivered so far (scorer, ground truth)
+  int max_score = 0;   ///< the announced orders' maximum score so far
+  int deliveries = 0;  ///< shipments delivered so far
 };
 
 /// Callbacks for renderers and tools (they must not change results).
 struct RunHooks {
-  /// Called after every tick with the World and a one-line status.
-  std::function<void(const sim::World&, const std::string& status)> on_tick;
+  /// Called after every tick with the World and the run's status.
+  std::function<void(const sim::World&, const RunStatus& status)> on_tick;
 };
 
 /// Runs the order. Throws InputError for a bad order file or option (exit 2) and

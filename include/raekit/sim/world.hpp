@@ -110,6 +110,8 @@ class World {
   /// Send the AGV off with its tray; false (nothing happens) when it is not at its station.
   bool deliver(int agv);
   [[nodiscard]] AgvPhase agv_phase(int agv) const { return agvs_.at(agv - 1).phase; }
+  /// Trays that have arrived off-stage so far (their contents: ground_truth(), scorer only).
+  [[nodiscard]] std::size_t delivery_count() const { return deliveries_.size(); }
   /// The kit tray frame's current world pose.
   [[nodiscard]] Pose tray_pose(int agv) const;
 
