@@ -39,15 +39,20 @@ orders::Trial rollout_trial(const orders::Trial& trial) {
   return t;
 }
 
-std::unique_ptr<World> make_belief_world(ModelPtr model, const PartRegistry& registry,
-                                         const orders::Trial& trial,
-                                         const BeliefSnapshot& snapshot,
-                                         const BeliefWorldOptions& options,
-                                         BeliefWorldInfo* info) {
-  using Clock = std::chrono::steady_clock;
+namespace {
+
+/// The registry and World options of a belief world: believed parts matched to registry bodies,
+/// hidden faulty flags sampled, nothing spawning later, the arms at the measured configurations.
+struct Prepared {
+  PartRegistry reg;
+  std::vector<int> believed_of;  ///< registry index -> believed part or -1
+  WorldOptions wo;
+};
+
+Prepared prepare(const PartRegistry& registry, const orders::Trial& trial,
+                 const BeliefSnapshot& snapshot, const BeliefWorldOptions& options,
+                 BeliefWorldInfo& out) {
   options.validate();
-  BeliefWorldInfo local;
-  BeliefWorldInfo& out = info ? *info : local;
   out = {};
   const double prior =
       options.faulty_prior >= 0.0 ? options.faulty_prior : trial.raekit.faulty_fraction;
@@ -55,30 +60,31 @@ std::unique_ptr<World> make_belief_world(ModelPtr model, const PartRegistry& reg
   // Match believed parts to registry bodies of the same type: the nearest unused spawn pose
   // (ties: the lowest index), in belief order.
   const std::size_t n = registry.parts.size();
-  std::vector<int> believed_of(n, -1);
+  Prepared p;
+  p.believed_of.assign(n, -1);
   out.matched.assign(snapshot.parts.size(), -1);
   for (std::size_t b = 0; b < snapshot.parts.size(); ++b) {
     const BelievedPart& bp = snapshot.parts[b];
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < n; ++i) {
       const PartEntry& e = registry.parts[i];
-      if (e.type != bp.type || believed_of[i] >= 0) continue;
+      if (e.type != bp.type || p.believed_of[i] >= 0) continue;
       const double d = (e.spawn_pose.xyz - bp.pose.xyz).norm();
       if (d < best) {
         best = d;
         out.matched[b] = static_cast<int>(i);
       }
     }
-    if (out.matched[b] >= 0) believed_of[out.matched[b]] = static_cast<int>(b);
+    if (out.matched[b] >= 0) p.believed_of[out.matched[b]] = static_cast<int>(b);
   }
 
   // Hidden flags from the prior (or what QC told us); nothing spawns later (future belt
   // arrivals are unknown to the agent).
-  PartRegistry reg = registry;
+  p.reg = registry;
   out.faulty.assign(n, false);
   for (std::size_t i = 0; i < n; ++i) {
-    PartEntry& e = reg.parts[i];
-    const int b = believed_of[i];
+    PartEntry& e = p.reg.parts[i];
+    const int b = p.believed_of[i];
     if (b >= 0 && snapshot.parts[b].faulty_known) {
       e.faulty = snapshot.parts[b].faulty;
     } else {
@@ -89,51 +95,82 @@ std::unique_ptr<World> make_belief_world(ModelPtr model, const PartRegistry& reg
     e.starts_parked = b < 0;
   }
 
-  WorldOptions wo = options.world;
-  wo.seed = options.seed;
-  wo.sensors = options.sensors;
-  const auto t0 = Clock::now();
-  auto world = std::make_unique<World>(std::move(model), reg, rollout_trial(trial), wo);
-  const auto t1 = Clock::now();
-  out.build_s = std::chrono::duration<double>(t1 - t0).count();
+  p.wo = options.world;
+  p.wo.seed = options.seed;
+  p.wo.sensors = options.sensors;
+  // The arms start at rest where they were measured (an unknown arm at home).
+  std::array<ArmVector, 2> arms{p.wo.home, p.wo.home};
+  for (int a = 0; a < 2; ++a)
+    if (snapshot.arms_known[a]) arms[a] = snapshot.arms[a];
+  p.wo.initial_arms = arms;
+  return p;
+}
 
-  // Arms first (the parts are placed once they are where the agent measured them).
-  const ArmVector zero{};
-  bool moved = false;
-  for (int a = 0; a < 2; ++a) {
-    if (!snapshot.arms_known[a]) continue;
-    world->set_arm_reference(a, snapshot.arms[a], zero, zero);
-    moved = true;
-  }
-  if (moved && options.settle_s > 0.0) (void)world->run_for(options.settle_s);
-  for (std::size_t i = 0; i < n; ++i) {
-    const PartEntry& e = reg.parts[i];
-    const int b = believed_of[i];
+/// Parts at their believed poses (unbelieved ones parked), held parts gripped.
+void place(World& world, const Prepared& p, const BeliefSnapshot& snapshot,
+           const BeliefWorldOptions& options, BeliefWorldInfo& out) {
+  if (options.settle_s > 0.0) (void)world.run_for(options.settle_s);
+  for (std::size_t i = 0; i < p.reg.parts.size(); ++i) {
+    const PartEntry& e = p.reg.parts[i];
+    const int b = p.believed_of[i];
     if (b < 0) {
-      world->debug_place_part(e.name, e.park_pose);
+      world.debug_place_part(e.name, e.park_pose);
       ++out.parked;
       continue;
     }
     const BelievedPart& bp = snapshot.parts[b];
-    Pose p = bp.pose;
+    Pose pose = bp.pose;
     if (bp.held_by >= 0) {
       // Under the cup (the part's origin is its bottom centre; the belief's pose of a held part
       // is where the camera last saw it, so keep its xy offset and height below the cup).
-      p.xyz.z() = std::min(p.xyz.z(), world->tcp_pose(bp.held_by).xyz.z() - 0.005);
+      pose.xyz.z() = std::min(pose.xyz.z(), world.tcp_pose(bp.held_by).xyz.z() - 0.005);
     }
-    world->debug_place_part(e.name, p);
+    world.debug_place_part(e.name, pose);
   }
   bool grip = false;
   for (const BelievedPart& bp : snapshot.parts) {
     if (bp.held_by >= 0) {
-      world->set_suction(bp.held_by, true);
+      world.set_suction(bp.held_by, true);
       grip = true;
     }
   }
-  if (grip) (void)world->run_for(0.2);
-  for (int a = 0; a < 2; ++a) out.gripping[a] = world->gripping(a);
+  if (grip) (void)world.run_for(0.2);
+  for (int a = 0; a < 2; ++a) out.gripping[a] = world.gripping(a);
+}
+
+}  // namespace
+
+std::unique_ptr<World> make_belief_world(ModelPtr model, const PartRegistry& registry,
+                                         const orders::Trial& trial,
+                                         const BeliefSnapshot& snapshot,
+                                         const BeliefWorldOptions& options,
+                                         BeliefWorldInfo* info) {
+  using Clock = std::chrono::steady_clock;
+  BeliefWorldInfo local;
+  BeliefWorldInfo& out = info ? *info : local;
+  Prepared p = prepare(registry, trial, snapshot, options, out);
+  const auto t0 = Clock::now();
+  auto world = std::make_unique<World>(std::move(model), p.reg, rollout_trial(trial), p.wo);
+  const auto t1 = Clock::now();
+  out.build_s = std::chrono::duration<double>(t1 - t0).count();
+  place(*world, p, snapshot, options, out);
   out.setup_s = std::chrono::duration<double>(Clock::now() - t1).count();
   return world;
+}
+
+void reset_belief_world(World& world, const PartRegistry& registry, const orders::Trial& trial,
+                        const BeliefSnapshot& snapshot, const BeliefWorldOptions& options,
+                        BeliefWorldInfo* info) {
+  using Clock = std::chrono::steady_clock;
+  BeliefWorldInfo local;
+  BeliefWorldInfo& out = info ? *info : local;
+  Prepared p = prepare(registry, trial, snapshot, options, out);
+  const auto t0 = Clock::now();
+  world.reset(p.reg, rollout_trial(trial), p.wo);
+  const auto t1 = Clock::now();
+  out.build_s = std::chrono::duration<double>(t1 - t0).count();
+  place(world, p, snapshot, options, out);
+  out.setup_s = std::chrono::duration<double>(Clock::now() - t1).count();
 }
 
 }  // namespace raekit::sim

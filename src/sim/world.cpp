@@ -45,23 +45,11 @@ World::World(ModelPtr model, PartRegistry parts, const orders::Trial& trial, Wor
     : model_(std::move(model)),
       parts_(std::move(parts)),
       opts_(std::move(opts)),
-      rng_(opts_.seed),
-      announcer_(trial.orders),
-      blackout_(trial.blackout),
-      time_limit_(trial.time_limit),
-      drops_(trial.drops) {
+      announcer_(trial.orders) {
   opts_.validate();
   if (!model_) throw std::invalid_argument("World: null model");
   const mjModel* m = model_.get();
   d_ = make_data(m);
-  belt_speed_ = trial.raekit.belt_speed;
-  grip_slip_prob_ = trial.raekit.grip_slip_prob;
-  if (!(belt_speed_ >= 0)) throw std::invalid_argument("belt_speed must be >= 0");
-  nsub_ = static_cast<int>(std::lround(opts_.control_period / m->opt.timestep));
-  if (nsub_ < 1 || std::abs(nsub_ * m->opt.timestep - opts_.control_period) > 1e-9)
-    throw std::invalid_argument(fmt::format("control_period {} is not a multiple of timestep {}",
-                                            opts_.control_period, m->opt.timestep));
-  drop_done_.assign(drops_.size(), false);
   vec_.assign(m->nv, 0.0);
   res_.assign(m->nv, 0.0);
 
@@ -73,13 +61,11 @@ World::World(ModelPtr model, PartRegistry parts, const orders::Trial& trial, Wor
       A.qadr[j] = m->jnt_qposadr[jid];
       A.dadr[j] = m->jnt_dofadr[jid];
       A.act[j] = id_of(m, mjOBJ_ACTUATOR, n + "_" + layout::kJointSuffix[j] + "_motor");
-      d_->qpos[A.qadr[j]] = opts_.home[j];
     }
     A.suction_act = id_of(m, mjOBJ_ACTUATOR, n + "_suction");
     A.cup_body = id_of(m, mjOBJ_BODY, n + "_cup");
     A.cup_geom = id_of(m, mjOBJ_GEOM, n + "_cup");
     A.tcp_site = id_of(m, mjOBJ_SITE, n + "_tcp");
-    A.q_ref = opts_.home;
   }
   for (int g = 0; g < 2; ++g) {
     Agv& G = agvs_[g];
@@ -91,8 +77,8 @@ World::World(ModelPtr model, PartRegistry parts, const orders::Trial& trial, Wor
     G.dir = layout::kAgvY[g] > 0 ? 1.0 : -1.0;
   }
   belt_qadr_ = m->jnt_qposadr[id_of(m, mjOBJ_JOINT, "belt_drive")];
+  belt_dadr_ = m->jnt_dofadr[id_of(m, mjOBJ_JOINT, "belt_drive")];
   belt_act_ = id_of(m, mjOBJ_ACTUATOR, "belt_motor");
-  d_->qvel[m->jnt_dofadr[id_of(m, mjOBJ_JOINT, "belt_drive")]] = -belt_speed_;
 
   geom_part_.assign(m->ngeom, -1);
   part_.resize(parts_.parts.size());
@@ -111,11 +97,79 @@ World::World(ModelPtr model, PartRegistry parts, const orders::Trial& trial, Wor
         p.geoms.push_back(g);
         geom_part_[g] = static_cast<int>(i);
       }
-    p.parked = e.starts_parked;
-    p.spawned = !e.starts_parked;
   }
+  init_state(trial);
+}
+
+void World::reset(PartRegistry parts, const orders::Trial& trial, WorldOptions opts) {
+  opts.validate();
+  if (parts.parts.size() != parts_.parts.size())
+    throw std::invalid_argument(fmt::format("World::reset: {} parts, the World has {}",
+                                            parts.parts.size(), parts_.parts.size()));
+  for (std::size_t i = 0; i < parts.parts.size(); ++i)
+    if (parts.parts[i].name != parts_.parts[i].name)
+      throw std::invalid_argument(fmt::format("World::reset: part {} is '{}', the World's is '{}'",
+                                              i, parts.parts[i].name, parts_.parts[i].name));
+  const mjModel* m = model_.get();
+  if (!(trial.raekit.belt_speed >= 0)) throw std::invalid_argument("belt_speed must be >= 0");
+  const double nsub = opts.control_period / m->opt.timestep;
+  if (std::lround(nsub) < 1 || std::abs(std::lround(nsub) * m->opt.timestep - opts.control_period) > 1e-9)
+    throw std::invalid_argument(fmt::format("control_period {} is not a multiple of timestep {}",
+                                            opts.control_period, m->opt.timestep));
+  // The same two calls as make_data() (mj_makeData resets the data, then a forward), so the
+  // state below is built on the same bits.
+  mj_resetData(m, d_.get());
+  mj_forward(m, d_.get());
+  parts_ = std::move(parts);
+  opts_ = std::move(opts);
+  init_state(trial);
+}
+
+void World::init_state(const orders::Trial& trial) {
+  const mjModel* m = model_.get();
+  belt_speed_ = trial.raekit.belt_speed;
+  grip_slip_prob_ = trial.raekit.grip_slip_prob;
+  if (!(belt_speed_ >= 0)) throw std::invalid_argument("belt_speed must be >= 0");
+  nsub_ = static_cast<int>(std::lround(opts_.control_period / m->opt.timestep));
+  if (nsub_ < 1 || std::abs(nsub_ * m->opt.timestep - opts_.control_period) > 1e-9)
+    throw std::invalid_argument(fmt::format("control_period {} is not a multiple of timestep {}",
+                                            opts_.control_period, m->opt.timestep));
+  rng_.seed(opts_.seed);
+  announcer_ = OrderAnnouncer(trial.orders);
+  blackout_ = BlackoutTimer(trial.blackout);
+  time_limit_ = TimeLimit(trial.time_limit);
+  drops_ = trial.drops;
+  drop_done_.assign(drops_.size(), false);
+  for (int a = 0; a < 2; ++a) {
+    Arm& A = arms_[a];
+    const ArmVector& q0 = opts_.initial_arms ? (*opts_.initial_arms)[a] : opts_.home;
+    for (int j = 0; j < 7; ++j) d_->qpos[A.qadr[j]] = q0[j];
+    A.q_ref = q0;
+    A.qd_ref = {};
+    A.qdd_ref = {};
+    A.ref_time = 0.0;
+    A.suction = false;
+    A.blocked = false;
+    A.held = -1;
+    A.slip_at.reset();
+    A.lost_since.reset();
+  }
+  for (Agv& G : agvs_) {
+    G.phase = AgvPhase::AtStation;
+    G.phase_start = 0.0;
+  }
+  d_->qvel[belt_dadr_] = -belt_speed_;
+  for (std::size_t i = 0; i < parts_.parts.size(); ++i) {
+    part_[i].parked = parts_.parts[i].starts_parked;
+    part_[i].spawned = !parts_.parts[i].starts_parked;
+  }
+  sensors_.reset();
   if (opts_.sensors)
     sensors_.emplace(SensorSuiteOptions::from_settings(trial.raekit, opts_.seed));
+  reports_.clear();
+  deliveries_.clear();
+  warnings_.clear();
+  unstable_ = false;
   mj_forward(m, d_.get());
 }
 

@@ -88,10 +88,11 @@ TEST(BeliefWorldSlow, ArmsStartAtTheMeasuredConfiguration) {
   s.arms_known = {true, false};
   s.arms[0] = {0.3, 0.2, -1.4, 1.5, -1.6, -1.5708, 0.1};
   BeliefWorldOptions o;
-  o.settle_s = 0.8;
   auto w = make_belief_world(f.cell.model, f.cell.parts, f.trial, s, o);
   const ArmState a = w->arm_state(0);
-  for (int j = 0; j < 7; ++j) EXPECT_NEAR(a.q[j], s.arms[0][j], 0.02) << j;
+  for (int j = 0; j < 7; ++j) EXPECT_EQ(a.q[j], s.arms[0][j]) << j;  // written, not tracked
+  (void)w->run_for(0.5);  // and held there
+  for (int j = 0; j < 7; ++j) EXPECT_NEAR(w->arm_state(0).q[j], s.arms[0][j], 0.01) << j;
   EXPECT_NEAR(w->arm_state(1).q[2], -1.5708, 0.02);
 }
 

@@ -3,8 +3,9 @@
 /// rollout simulates in. Parts are placed at their believed poses (each matched to an unused
 /// registry body of the same type), every registry part not believed is parked at its staging
 /// spot, hidden faulty flags are sampled from a prior with the rollout's seed, and grip slips come
-/// from the World's own seeded PRNG. Only World's public API is used (see docs/rae_plan.md for
-/// what it lacks).
+/// from the World's own seeded PRNG. The arms start at rest at the measured configurations. A
+/// World can be reused across rollouts (reset_belief_world: World::reset instead of a new
+/// mjData).
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -41,8 +42,9 @@ struct BeliefWorldOptions {
   /// Prior probability that a part not checked by QC is faulty; < 0: the trial's
   /// raekit.faulty_fraction.
   double faulty_prior = -1.0;
-  /// Simulated seconds the arm trackers get to reach the measured configurations (0: none).
-  double settle_s = 0.4;
+  /// Simulated seconds of physics before the parts are placed (0: none). The arms start at the
+  /// measured configurations (WorldOptions::initial_arms), so nothing needs to settle.
+  double settle_s = 0.0;
   bool sensors = false;         ///< run the SensorSuite (the rollout's agent does not use it)
   WorldOptions world = {};      ///< the rest of the World's options (seed/sensors overridden)
 
@@ -57,7 +59,7 @@ struct BeliefWorldInfo {
   std::vector<bool> faulty;      ///< the sampled (or known) flag per registry part
   int parked = 0;                ///< registry parts not believed (parked)
   std::array<bool, 2> gripping{false, false};  ///< held parts the cup really grips after settling
-  double build_s = 0.0;          ///< wall seconds of the World constructor
+  double build_s = 0.0;          ///< wall seconds of the World constructor (or reset)
   double setup_s = 0.0;          ///< wall seconds of placing, settling and gripping
 };
 
@@ -73,5 +75,13 @@ struct BeliefWorldInfo {
                                                        const BeliefSnapshot& snapshot,
                                                        const BeliefWorldOptions& options,
                                                        BeliefWorldInfo* info = nullptr);
+
+/// The same belief world in an existing `world` (built over the same model and `registry`, e.g.
+/// one per rollout worker), by World::reset: bit-identical to make_belief_world with the same
+/// arguments, without the cost of a new mjData. Throws std::invalid_argument for invalid
+/// options or a World of another registry.
+void reset_belief_world(World& world, const PartRegistry& registry, const orders::Trial& trial,
+                        const BeliefSnapshot& snapshot, const BeliefWorldOptions& options,
+                        BeliefWorldInfo* info = nullptr);
 
 }  // namespace raekit::sim

@@ -35,6 +35,9 @@ struct WorldOptions {
   double kd = 80.0;              ///< computed-torque velocity gain (1/s)
   /// Initial (and default reference) configuration of both arms.
   ArmVector home = {0.0, 0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0};
+  /// When set, the arms start here (qpos and tracker reference) instead of at `home`, at rest:
+  /// a belief world starts from the measured configurations without settling time.
+  std::optional<std::array<ArmVector, 2>> initial_arms;
   bool sensors = true;           ///< run the SensorSuite each step
   /// Vacuum pull on a held part as a multiple of its weight (the adhesion actuator's ctrl is
   /// scaled per part: a soft contact pulled much harder than needed sinks the part into the cup).
@@ -85,6 +88,14 @@ class World {
   World(ModelPtr model, PartRegistry parts, const orders::Trial& trial, WorldOptions opts = {});
   World(const World&) = delete;
   World& operator=(const World&) = delete;
+
+  /// Back to the state a freshly built World(model, parts, trial, opts) has, reusing this
+  /// World's mjData (mj_resetData instead of mj_makeData, which page-faults in a buffer of
+  /// hundreds of MB): afterwards every step gives bit-identical results to the fresh World's.
+  /// `parts` must name the same bodies in the same order as the registry this World was built
+  /// with (flags, spawn times and poses may differ). Throws std::invalid_argument otherwise or
+  /// when `opts` is invalid; the World is then unchanged.
+  void reset(PartRegistry parts, const orders::Trial& trial, WorldOptions opts);
 
   /// Advance one control period.
   StepStatus step();
@@ -164,6 +175,8 @@ class World {
     bool parked = false, spawned = false;
   };
 
+  /// Everything but the model lookups: the state a fresh World starts in (ctor and reset).
+  void init_state(const orders::Trial& trial);
   void substep_control();
   void update_suction(int arm);
   [[nodiscard]] double suction_ctrl(int part) const;
@@ -188,7 +201,7 @@ class World {
   std::array<Agv, 2> agvs_{};
   std::vector<Part> part_;
   std::vector<int> geom_part_;  ///< geom id -> part index or -1
-  int belt_qadr_ = -1, belt_act_ = -1;
+  int belt_qadr_ = -1, belt_dadr_ = -1, belt_act_ = -1;
   std::vector<double> vec_, res_;
   std::mt19937_64 rng_;
   OrderAnnouncer announcer_;
