@@ -1,6 +1,8 @@
-// `raekit run ORDER [--engine rae] [--seed N] [--out result.json] [--trace trace.jsonl] [--quiet]
-// [--max-time S] [--frames DIR] [--video out.mp4] [--fps N] [--camera NAME|all] [--size WxH]`:
-// one run of RAE on the simulated cell; prints a short summary and writes the result JSON.
+// `raekit run ORDER [--engine rae|rae-plan] [--seed N] [--out result.json] [--trace trace.jsonl]
+// [--quiet] [--max-time S] [--frames DIR] [--video out.mp4] [--fps N] [--camera NAME|all]
+// [--size WxH] [--threads N --samples K --breadth B --horizon S --depth D --budget S
+// --strict-budget --max-rollouts N --utility U]`: one run of RAE (or RAE-Plan) on the simulated
+// cell; prints a short summary and writes the result JSON.
 // Exit 0 when the run completed (succeeded or not), 2 for bad input, 1 for an internal failure
 // (main() maps the exceptions). Rendering only reads the simulation: metrics are the same with
 // or without frames.
@@ -64,9 +66,12 @@ int run(RunArgs& a) {
   if (!a.out.empty()) raekit::metrics::write_result_atomic(a.out, r);
   std::cout << fmt::format(
       "{}: score {}/{} {} | sim {:.1f} s, wall {:.1f} s | cost {:.1f} | retries {}, "
-      "failed commands {}\n",
+      "failed commands {}{}\n",
       r.order, r.score, r.max_score, r.success ? "SUCCESS" : "incomplete", r.sim_time,
-      r.wall_time, r.cost, r.retries, r.failed_commands);
+      r.wall_time, r.cost, r.retries, r.failed_commands,
+      r.rollouts > 0 ? fmt::format(" | planning {:.1f} s, {} rollouts", r.planning_time,
+                                   r.rollouts)
+                     : std::string());
   for (const auto& l : r.lost) std::cout << "  lost: " << l << "\n";
   return 0;
 }
@@ -78,7 +83,7 @@ RAEKIT_COMMAND(
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<RunArgs>();
       sub.add_option("ORDER", a->opts.order, "Order file (ARIAC trial YAML)")->required();
-      sub.add_option("--engine", a->opts.engine, "Method selector (rae, ...)")
+      sub.add_option("--engine", a->opts.engine, "Method selector (rae, rae-plan)")
           ->capture_default_str();
       sub.add_option("--seed", a->opts.seed, "Seed of the world, sensors, planner and selector")
           ->capture_default_str();
@@ -96,5 +101,42 @@ RAEKIT_COMMAND(
                      "free:overview, ...) or 'all'")
           ->capture_default_str();
       sub.add_option("--size", a->size, "Frame size WxH")->capture_default_str();
+      // Look-ahead options of planning engines (rae-plan); other engines ignore them.
+      auto& p = a->opts.plan;
+      sub.add_option("--threads", p.threads, "rae-plan: rollout worker threads (default: cores)")
+          ->check(CLI::PositiveNumber);
+      sub.add_option("--samples", p.samples, "rae-plan: rollouts per candidate method (k)")
+          ->capture_default_str()
+          ->check(CLI::PositiveNumber);
+      sub.add_option("--breadth", p.breadth,
+                     "rae-plan: candidates evaluated per decision, in method order (b; 0 = all)")
+          ->capture_default_str();
+      sub.add_option("--horizon", p.horizon_s,
+                     "rae-plan: simulated seconds per rollout (0 = to the method's end)")
+          ->capture_default_str()
+          ->check(CLI::NonNegativeNumber);
+      sub.add_option("--depth", p.depth, "rae-plan: refinement depth limit of a rollout")
+          ->capture_default_str()
+          ->check(CLI::PositiveNumber);
+      sub.add_option("--budget", p.decision_budget_s,
+                     "rae-plan: wall seconds per decision (0 = none; reported unless "
+                     "--strict-budget)")
+          ->capture_default_str()
+          ->check(CLI::NonNegativeNumber);
+      sub.add_flag("--strict-budget", p.strict_budget,
+                   "rae-plan: past the budget, take RAE's choice (results then depend on load)");
+      sub.add_option("--max-rollouts", p.max_rollouts,
+                     "rae-plan: deterministic cap on rollouts per decision (0 = none)")
+          ->capture_default_str();
+      sub.add_option_function<std::string>(
+             "--utility",
+             [a](const std::string& u) {
+               try {
+                 a->opts.plan.utility = raekit::planning::utility_from_string(u);
+               } catch (const std::invalid_argument& e) {
+                 throw CLI::ValidationError("--utility", e.what());
+               }
+             },
+             "rae-plan: success_then_efficiency (default) or expected_efficiency");
       return [a] { return run(*a); };
     });

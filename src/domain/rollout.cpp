@@ -1,6 +1,8 @@
 #include "raekit/domain/rollout.hpp"
 
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 #include "raekit/exec/run_loop.hpp"
@@ -37,10 +39,11 @@ sim::BeliefSnapshot snapshot_of(const Belief& belief) {
 
 namespace {
 
-/// One rollout's cell: the belief world, its platform and run loop, destroyed in that reverse
-/// order.
+/// One rollout's cell: the belief world (owned, or a pool worker's reused one), its platform and
+/// run loop, destroyed in reverse order.
 struct Cell {
-  std::unique_ptr<sim::World> world;
+  std::unique_ptr<sim::World> owned;
+  sim::World* world = nullptr;
   std::unique_ptr<exec::CellPlatform> platform;
   std::unique_ptr<exec::RunLoop> loop;
 };
@@ -59,6 +62,27 @@ class Forwarding final : public acting::Platform {
   std::shared_ptr<Cell> cell_;
 };
 
+/// One World per pool worker, built on the worker's first rollout and reset for every later one
+/// (a World's mjData costs seconds to allocate; a reset a fraction of that). Only worker w ever
+/// touches slot w; the mutex guards the map itself.
+class WorkerWorlds {
+ public:
+  sim::World* slot(std::size_t worker, bool* fresh) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto& w = worlds_[worker];
+    *fresh = !w;
+    return w.get();
+  }
+  void put(std::size_t worker, std::unique_ptr<sim::World> world) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    worlds_[worker] = std::move(world);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::size_t, std::unique_ptr<sim::World>> worlds_;
+};
+
 }  // namespace
 
 planning::RolloutFn make_kitting_rollout(sim::ModelPtr model, sim::PartRegistry registry,
@@ -66,21 +90,34 @@ planning::RolloutFn make_kitting_rollout(sim::ModelPtr model, sim::PartRegistry 
                                          const acting::MethodLibrary& library,
                                          KittingRolloutOptions options) {
   options.validate();
+  auto worlds = std::make_shared<WorkerWorlds>();
   auto factory = [model = std::move(model), registry = std::move(registry),
-                  trial = std::move(trial), options](acting::State& state,
-                                                     const planning::RolloutRequest& request) {
+                  trial = std::move(trial), options,
+                  worlds](acting::State& state, const planning::RolloutRequest& request) {
     Belief& belief = acting::state_as<Belief>(state);
     sim::BeliefWorldOptions wo = options.world;
     wo.seed = request.seed;
     auto cell = std::make_shared<Cell>();
-    cell->world = sim::make_belief_world(model, registry, trial, snapshot_of(belief), wo);
+    // The belief world: from the cloned belief only (snapshot_of), never from the run's World.
+    const sim::BeliefSnapshot snap = snapshot_of(belief);
+    bool fresh = true;
+    sim::World* reused = options.reuse_worlds ? worlds->slot(request.worker, &fresh) : nullptr;
+    if (reused) {
+      sim::reset_belief_world(*reused, registry, trial, snap, wo);
+      cell->world = reused;
+    } else {
+      auto w = sim::make_belief_world(model, registry, trial, snap, wo);
+      cell->world = w.get();
+      if (options.reuse_worlds) worlds->put(request.worker, std::move(w));
+      else cell->owned = std::move(w);
+    }
     exec::PlatformOptions po = options.platform;
     po.seed = request.seed;
     cell->platform = std::make_unique<exec::CellPlatform>(*cell->world, po);
     cell->loop = std::make_unique<exec::RunLoop>(*cell->world, *cell->platform);
     const double t0 = belief.time();
     const double w0 = cell->world->time();
-    sim::World* w = cell->world.get();
+    sim::World* w = cell->world;
     planning::SimulatedPlatform sim;
     sim.platform = std::make_unique<Forwarding>(cell);
     sim.sim_time = [w, w0] { return w->time() - w0; };

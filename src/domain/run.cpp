@@ -149,6 +149,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   CostListener costs;
   engine.add_listener(trace);
   engine.add_listener(costs);
+  if (selector.attach) selector.attach(engine);  // e.g. rae-plan's decision outcomes
   loop.subscribe([&belief](const std::vector<sim::SensorReport>& r) { belief.observe(r); });
 
   const double max_time =

@@ -39,6 +39,12 @@ class ForcedFirstSelector final : public acting::MethodSelector {
   }
 
   [[nodiscard]] bool stop() const { return not_applicable_ || candidate_failed_; }
+  [[nodiscard]] bool not_applicable() const { return not_applicable_; }
+  [[nodiscard]] const std::string& failure() const { return failure_; }
+  /// Records why the candidate failed (the engine's on_retry, before the root Retry's choice).
+  void set_failure(std::string reason) {
+    if (failure_.empty()) failure_ = std::move(reason);
+  }
 
  private:
   const acting::MethodInstance& candidate_;
@@ -47,6 +53,20 @@ class ForcedFirstSelector final : public acting::MethodSelector {
   bool forced_ = false;
   bool not_applicable_ = false;
   bool candidate_failed_ = false;
+  std::string failure_;
+};
+
+/// Keeps the reason of the first failed method instance of a rollout.
+class FailureListener final : public acting::Listener {
+ public:
+  explicit FailureListener(ForcedFirstSelector& s) : s_(s) {}
+  void on_retry(acting::StackId, const acting::Task& task, const acting::MethodInstance& m,
+                const std::string& reason) override {
+    s_.set_failure(m.to_string() + " for " + task.to_string() + ": " + reason);
+  }
+
+ private:
+  ForcedFirstSelector& s_;
 };
 
 }  // namespace
@@ -63,6 +83,8 @@ RolloutFn make_engine_rollout(const acting::MethodLibrary& library, PlatformFact
     acting::EngineOptions eo;
     eo.max_depth = request.depth;
     acting::Engine engine(library, *sim.platform, selector, state, eo);
+    FailureListener failures(selector);
+    engine.add_listener(failures);
     const acting::StackId id = engine.post_task(request.task);
 
     RolloutOutcome out;
@@ -83,7 +105,12 @@ RolloutFn make_engine_rollout(const acting::MethodLibrary& library, PlatformFact
     if (const auto o = engine.outcome(id); o && !selector.stop()) {
       out.success = o->success;
       out.cost = o->cost;
+      if (!o->success) out.reason = o->reason;
     } else {
+      out.reason = selector.stop() ? (selector.not_applicable() ? "candidate not applicable"
+                                                                : selector.failure())
+                   : out.truncated ? "truncated at the horizon"
+                                   : "unfinished";
       for (const auto& s : engine.agenda()) {
         if (s.id == id) out.cost = s.cost;
       }

@@ -156,6 +156,10 @@ std::size_t RaePlanSelector::choose(const acting::Task& task,
     ++stats_.trivial_decisions;
     return 0;
   }
+  if (options_.plan_task && !options_.plan_task(task)) {
+    ++stats_.unplanned;
+    return fallback_.pick(context.decision, candidates.size());
+  }
   const auto t0 = Clock::now();
   DecisionRecord rec;
   rec.decision = context.decision;
@@ -233,6 +237,8 @@ std::size_t RaePlanSelector::choose(const acting::Task& task,
       ++e.rollouts;
       sim_sum += out->sim_time;
       if (out->truncated) ++e.truncated;
+      if (!out->success && e.failure.empty())
+        e.failure = out->reason.empty() ? "failed" : out->reason;
       if (out->success) {
         ++e.successes;
         cost_sum += out->cost;

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "raekit/sim/layout.hpp"
+
 namespace raekit::sim {
 
 namespace {
@@ -121,9 +123,13 @@ void place(World& world, const Prepared& p, const BeliefSnapshot& snapshot,
     const BelievedPart& bp = snapshot.parts[b];
     Pose pose = bp.pose;
     if (bp.held_by >= 0) {
-      // Under the cup (the part's origin is its bottom centre; the belief's pose of a held part
-      // is where the camera last saw it, so keep its xy offset and height below the cup).
-      pose.xyz.z() = std::min(pose.xyz.z(), world.tcp_pose(bp.held_by).xyz.z() - 0.005);
+      // Under the cup, its top face within the cup's contact margin (the part's origin is its
+      // bottom centre), where a held part hangs: the suction engages. An overlap makes the
+      // contact push it away (a drop in every rollout). The belief's xy offset is kept when it
+      // is plausible (the camera saw it under the cup).
+      const Eigen::Vector3d cup = world.tcp_pose(bp.held_by).xyz;
+      if ((pose.xyz - cup).head<2>().norm() > 0.05) pose.xyz.head<2>() = cup.head<2>();
+      pose.xyz.z() = cup.z() - layout::part_height(bp.type) - (layout::kCupMargin - 0.0005);
     }
     world.debug_place_part(e.name, pose);
   }

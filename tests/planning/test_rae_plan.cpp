@@ -98,6 +98,8 @@ RaePlanOptions opts(std::size_t threads, std::size_t samples = 8) {
   RaePlanOptions o;
   o.threads = threads;
   o.samples = samples;
+  o.breadth = 0;       // all (the tests do not depend on the library's defaults)
+  o.max_rollouts = 0;  // no cap
   return o;
 }
 
@@ -562,4 +564,34 @@ TEST(RaePlan, OptionsAreValidated) {
             planning::Utility::expected_efficiency);
   EXPECT_THROW((void)planning::utility_from_string("best"), std::invalid_argument);
   EXPECT_GE(RaePlanOptions{}.threads, 1u);
+}
+
+// plan_task: a task left out is RAE's own choice (no rollout), counted as unplanned.
+TEST(RaePlan, UnplannedTasksTakeTheArbitraryChoice) {
+  MethodLibrary lib;
+  lib.add(method("m_bad", "t", {cmd("bad")}));
+  lib.add(method("m_good", "t", {cmd("good")}));
+  lib.add(method("m_good2", "t", {cmd("good")}));
+  ToyModel model;
+  model.always_fail = {"bad"};
+  int calls = 0;
+  auto counting = [&, inner = planning::make_engine_rollout(lib, model.factory())](
+                      const RolloutRequest& r) {
+    ++calls;
+    return inner(r);
+  };
+  RaePlanOptions o = opts(1, 2);
+  o.plan_task = [](const Task& t) { return t.name != "t"; };
+  RaePlanSelector plan(counting, o, 3);
+  Toy state;
+  const auto cands = lib.instances({"t", {}}, state);
+  for (std::uint64_t d = 0; d < 5; ++d) {
+    ChoiceContext ctx;
+    ctx.decision = d;
+    EXPECT_EQ(plan.choose({"t", {}}, cands, state, ctx), planning::ArbitrarySelector(3).pick(d, 3));
+  }
+  EXPECT_EQ(calls, 0);
+  EXPECT_EQ(plan.stats().unplanned, 5u);
+  EXPECT_EQ(plan.stats().decisions, 0u);
+  EXPECT_TRUE(plan.records().empty());
 }

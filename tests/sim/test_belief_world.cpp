@@ -110,3 +110,29 @@ TEST(BeliefWorld, OptionsAndRolloutTrial) {
   EXPECT_LT(r.time_limit, 0);
   EXPECT_EQ(r.bins.size(), t.bins.size());
 }
+
+// A believed held part is put under the cup so that it is gripped (and stays gripped), whatever
+// its height: an overlap with the cup would push it away (a drop in every rollout).
+TEST(BeliefWorldSlow, HeldPartsAreGripped) {
+  Fixture f;
+  std::unique_ptr<World> w;
+  for (const char* type : {"gear_part", "piston_rod_part", "gasket_part"}) {
+    BeliefSnapshot s;
+    BelievedPart b;
+    b.type = type;
+    b.pose.xyz = Eigen::Vector3d(0.0, 0.0, 0.0);  // stale (e.g. where it was picked): replaced
+    b.pose.rpy = Eigen::Vector3d::Zero();
+    b.held_by = 0;
+    s.parts.push_back(b);
+    BeliefWorldInfo info;
+    if (!w) {
+      w = make_belief_world(f.cell.model, f.cell.parts, f.trial, s, {}, &info);
+    } else {
+      reset_belief_world(*w, f.cell.parts, f.trial, s, {}, &info);
+    }
+    EXPECT_TRUE(info.gripping[0]) << type;
+    EXPECT_FALSE(info.gripping[1]) << type;
+    (void)w->run_for(1.0);
+    EXPECT_TRUE(w->gripping(0)) << type;
+  }
+}

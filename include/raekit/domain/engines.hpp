@@ -1,13 +1,15 @@
 #pragma once
 /// The method selectors `raekit run --engine NAME` can use, by name: a small registry so that
 /// another engine (e.g. "rae-plan") is added without touching the domain's code. "rae" (RAE's
-/// arbitrary choice, planning::ArbitrarySelector(seed)) is built in.
+/// arbitrary choice, planning::ArbitrarySelector(seed)) and "rae-plan" (planning::RaePlanSelector
+/// over domain::make_kitting_rollout, options from SelectorContext::plan) are built in.
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "raekit/acting/engine.hpp"
 #include "raekit/acting/method.hpp"
 #include "raekit/acting/selector.hpp"
 #include "raekit/domain/belief.hpp"
@@ -40,6 +42,9 @@ struct EngineSelector {
   std::unique_ptr<acting::MethodSelector> selector;
   std::function<double()> planning_time;  ///< wall s spent planning (empty: 0)
   std::function<long()> rollouts;         ///< simulated rollouts (empty: 0)
+  /// Called once with the run's engine before its first step (empty: nothing), e.g. to add a
+  /// listener that traces what became of the planned decisions.
+  std::function<void(acting::Engine&)> attach;
 };
 
 using SelectorFactory = std::function<EngineSelector(const SelectorContext&)>;

@@ -1,5 +1,5 @@
 #pragma once
-/// RAE-Plan rollouts for kitting: each rollout builds a belief world (sim/belief_world.hpp) from
+/// RAE-Plan rollouts for kitting: each rollout sets up a belief world (sim/belief_world.hpp) from
 /// the cloned Belief (never from ground truth), runs the candidate method to its end (or the
 /// horizon) through an exec::CellPlatform and a nested acting::Engine with the domain's
 /// MethodLibrary (nested choices: ArbitrarySelector(rollout seed)), and returns success and cost.
@@ -21,8 +21,11 @@ struct KittingRolloutOptions {
   sim::BeliefWorldOptions world = {};      ///< seed replaced by the rollout's
   exec::PlatformOptions platform = {};     ///< seed replaced by the rollout's
   planning::EngineRolloutOptions engine = {};
-  /// Simulated seconds a rollout may run when RaePlanOptions::horizon_s is 0.
-  double max_sim_s = 180.0;
+  /// Simulated seconds a rollout may run at most (also when RaePlanOptions::horizon_s is 0).
+  double max_sim_s = 90.0;
+  /// One belief World per pool worker, built once and reset per rollout (World::reset), instead
+  /// of a new World per rollout. Same results either way (tested); much cheaper.
+  bool reuse_worlds = true;
 
   /// Throws std::invalid_argument for invalid nested options or a non-positive max_sim_s.
   void validate() const;
@@ -35,7 +38,8 @@ struct KittingRolloutOptions {
 
 /// A RolloutFn for RaePlanSelector over the kitting cell. `model` and `registry` are the shared
 /// cell (sim::Cell), `trial` the public trial; `library` must outlive the function. The state of
-/// each request must be a Belief. Thread-safe: each call builds its own World and platform.
+/// each request must be a Belief. Thread-safe: each pool worker has its own World (reset per
+/// rollout, or built per rollout without reuse_worlds) and each rollout its own platform.
 /// Throws std::invalid_argument for invalid options.
 [[nodiscard]] planning::RolloutFn make_kitting_rollout(sim::ModelPtr model,
                                                        sim::PartRegistry registry,

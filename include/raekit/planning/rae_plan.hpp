@@ -54,6 +54,7 @@ struct RolloutOutcome {
   double cost = 0.0;      ///< cost spent (e.g. simulated seconds of commands), >= 0
   double sim_time = 0.0;  ///< simulated seconds the rollout covered
   bool truncated = false; ///< stopped at the depth/horizon before the method ended
+  std::string reason;     ///< why it failed ("" on success), for traces and debugging
 };
 
 /// A rollout: must be callable concurrently from several threads (one request per call).
@@ -74,8 +75,9 @@ enum class Utility {
 
 /// RAE-Plan's options.
 struct RaePlanOptions {
-  /// Rollouts per evaluated candidate (k).
-  std::size_t samples = 8;
+  /// Rollouts per evaluated candidate (k). 2: a kitting rollout costs seconds of wall time
+  /// (docs/rae_plan.md, "Costs").
+  std::size_t samples = 2;
   /// Candidates evaluated per decision (b): the first b in candidate (registration) order;
   /// 0 = all. Candidates beyond b are never chosen when b < candidates.
   std::size_t breadth = 0;
@@ -94,13 +96,18 @@ struct RaePlanOptions {
   bool strict_budget = false;
   /// Deterministic cap on rollouts per decision (0 = breadth x samples). When breadth x samples
   /// exceeds it, each evaluated candidate gets max(1, cap / evaluated) samples (a "cap hit").
-  std::size_t max_rollouts = 0;
+  /// 8: a choice among many parts gets one rollout per part instead of `samples`.
+  std::size_t max_rollouts = 8;
   /// Candidate comparison.
   Utility utility = Utility::success_then_efficiency;
   /// Costs below this count as this in 1/cost (a free success would be infinitely efficient).
   double min_cost = 1e-6;
   /// Keep a DecisionRecord per planned decision (records()).
   bool keep_records = true;
+  /// Which tasks are planned (empty: all). A choice for another task is RAE's own
+  /// (ArbitrarySelector(seed) at that decision) and counted in PlanningStats::unplanned, e.g.
+  /// for tasks whose rollouts would not end within any affordable horizon.
+  std::function<bool(const acting::Task&)> plan_task;
 
   /// Throws std::invalid_argument when samples or threads is 0, or a number is negative/not
   /// finite, or min_cost is not positive.
@@ -119,6 +126,7 @@ struct CandidateEstimate {
   double mean_cost = 0.0;      ///< mean cost of the successful rollouts (0 when none)
   double efficiency = 0.0;     ///< mean over rollouts of 1/cost (failure: 0)
   double mean_sim_time = 0.0;  ///< mean simulated seconds per rollout
+  std::string failure;         ///< reason of its first failed rollout ("" = none failed)
 };
 
 /// One planned decision (a choice point with more than one candidate).
@@ -141,6 +149,7 @@ struct DecisionRecord {
 struct PlanningStats {
   std::uint64_t decisions = 0;          ///< planned decisions (more than one candidate)
   std::uint64_t trivial_decisions = 0;  ///< choices with a single candidate (no rollout)
+  std::uint64_t unplanned = 0;          ///< choices left to RAE's selector (plan_task)
   std::uint64_t rollouts = 0;
   double planning_time_s = 0.0;         ///< wall seconds spent in planned decisions
   std::uint64_t cap_hits = 0;
