@@ -80,8 +80,8 @@
     <camera name="bins_4_6" pos="1.3 1.15 2.7" xyaxes="0 1 0 -0.7778 0 0.6285" fovy="55"/>
     <camera name="belt" pos="2.9 1.8 2.3" xyaxes="-0.7270 0.6866 0 -0.3361 -0.3559 0.8720"
             fovy="50"/>
-    <camera name="tray1" pos="1.3 3.3 2" xyaxes="0 1 0 -0.7809 0 0.6247" fovy="45"/>
-    <camera name="tray2" pos="1.3 -3.3 2" xyaxes="0 1 0 -0.7809 0 0.6247" fovy="45"/>
+    <camera name="tray1" pos="1.3 3.0 2" xyaxes="0 1 0 -0.7809 0 0.6247" fovy="45"/>
+    <camera name="tray2" pos="1.3 -3.0 2" xyaxes="0 1 0 -0.7809 0 0.6247" fovy="45"/>
     <camera name="arm1" pos="2.2 2.6 2.3" xyaxes="-0.6624 0.7491 0 -0.3417 -0.3022 0.8899"
             fovy="50"/>
     <camera name="arm2" pos="2.2 -2.6 2.3" xyaxes="0.6624 0.7491 0 -0.3417 0.3022 0.8899"
@@ -200,9 +200,10 @@
     </body>
     <site name="belt_origin" pos="1.2 4 0.91" size="0.01" rgba="1 1 0 0.5" group="3"/>
 
-    <!-- AGVs with kit trays (0.5 x 0.7, surface at z 0.75): slide joints along y, driven by
-         velocity actuators agvN_motor; they drive away from the cell (agv1 +y, agv2 -y). -->
-    <body name="agv1" pos="0.3 3.3 0">
+    <!-- AGVs with kit trays (0.5 x 0.7, surface at z 0.75) at y +-3.0 (layout.hpp: 0.3 m nearer
+         the rails than ARIAC's +-3.3, so each arm reaches its whole tray): slide joints along y,
+         driven by velocity actuators agvN_motor; they drive away from the cell (agv1 +y, agv2 -y). -->
+    <body name="agv1" pos="0.3 3.0 0">
       <joint name="agv1_drive" type="slide" axis="0 1 0" damping="0"/>
       <geom name="agv1_chassis" class="visual" type="box" pos="0 0 0.35" size="0.3 0.4 0.3"
             material="agv" mass="200"/>
@@ -226,7 +227,7 @@
             mass="0.5"/>
       <site name="kit_tray_1" pos="0 0 0.75" size="0.01" rgba="0 1 0 0.5" group="3"/>
     </body>
-    <body name="agv2" pos="0.3 -3.3 0">
+    <body name="agv2" pos="0.3 -3.0 0">
       <joint name="agv2_drive" type="slide" axis="0 1 0" damping="0"/>
       <geom name="agv2_chassis" class="visual" type="box" pos="0 0 0.35" size="0.3 0.4 0.3"
             material="agv" mass="200"/>
@@ -274,16 +275,16 @@
     <body name="logical_camera_belt" pos="1.2 3.0 1.91" euler="0 1.5708 0">
       <geom class="sensor"/><site name="logical_camera_belt" size="0.01" group="3"/>
     </body>
-    <body name="logical_camera_agv1" pos="0.3 3.3 1.75" euler="0 1.5708 0">
+    <body name="logical_camera_agv1" pos="0.3 3.0 1.75" euler="0 1.5708 0">
       <geom class="sensor"/><site name="logical_camera_agv1" size="0.01" group="3"/>
     </body>
-    <body name="logical_camera_agv2" pos="0.3 -3.3 1.75" euler="0 1.5708 0">
+    <body name="logical_camera_agv2" pos="0.3 -3.0 1.75" euler="0 1.5708 0">
       <geom class="sensor"/><site name="logical_camera_agv2" size="0.01" group="3"/>
     </body>
-    <body name="quality_control_sensor_1" pos="0.3 3.3 1.65" euler="0 1.5708 0">
+    <body name="quality_control_sensor_1" pos="0.3 3.0 1.65" euler="0 1.5708 0">
       <geom class="sensor" rgba="0.5 0.1 0.1 1"/><site name="quality_control_sensor_1" size="0.01" group="3"/>
     </body>
-    <body name="quality_control_sensor_2" pos="0.3 -3.3 1.65" euler="0 1.5708 0">
+    <body name="quality_control_sensor_2" pos="0.3 -3.0 1.65" euler="0 1.5708 0">
       <geom class="sensor" rgba="0.5 0.1 0.1 1"/><site name="quality_control_sensor_2" size="0.01" group="3"/>
     </body>
     <body name="break_beam" pos="0.84 2.4 0.95">

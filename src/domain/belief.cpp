@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "raekit/motion/kinematics.hpp"
 #include "raekit/sim/events.hpp"
 #include "raekit/sim/layout.hpp"
 
@@ -241,14 +242,24 @@ void Belief::observe_camera(const sim::SensorReport& r) {
     const Pose w = sim::to_world(r, d);
     // The part a gripping arm holds, seen in the air: where it sits under the cup.
     bool held_seen = false;
-    for (auto& a : arms_) {
+    for (std::size_t i = 0; i < arms_.size(); ++i) {
+      ArmBelief& a = arms_[i];
       const BeliefPart* h = a.held ? find(a.held) : nullptr;
       if (!a.gripping || !h || h->type != d.type) continue;
       const Eigen::Vector3d rel = w.xyz - a.tcp;
       if (rel.head<2>().norm() > 0.1 || rel.z() > 0.0 || rel.z() < -0.1) continue;
-      const double c = std::cos(-a.grip_yaw), s = std::sin(-a.grip_yaw);
+      // The cup turns during transits (joint-space paths, move_home): the part is seen in the
+      // cup's yaw now (forward kinematics of the measured joints), not the grasp's yaw.
+      static const motion::ArmKinematics kin[2] = {motion::ArmKinematics(0),
+                                                   motion::ArmKinematics(1)};
+      const Eigen::Matrix3d R =
+          kin[i].tcp_pose(Eigen::Map<const motion::ArmConfig>(a.q.data())).linear();
+      if (R(2, 2) > -0.995) continue;  // cup tilted (> ~0.1 rad): the xy offset is ill-defined
+      const double cup_yaw = std::atan2(R(1, 0), R(0, 0));
+      const double c = std::cos(-cup_yaw), s = std::sin(-cup_yaw);
       a.held_offset = Eigen::Vector2d(c * rel.x() - s * rel.y(), s * rel.x() + c * rel.y());
-      a.held_yaw = w.rpy.z();
+      // The part's yaw as if the cup were at grip_yaw (what the place's cup_for expects).
+      a.held_yaw = wrap_angle(w.rpy.z() - cup_yaw + a.grip_yaw);
       a.offset_seen = true;
       held_seen = true;
     }

@@ -43,9 +43,18 @@ std::vector<std::string> lost_points(const ShipmentScore& s) {
   if (s.unwanted > 0)
     out.push_back(fmt::format("{}: {} unwanted part(s) ({}); no all-products bonus", who,
                               s.unwanted, by_type(s.unwanted_by_type)));
-  if (s.misplaced > 0)
-    out.push_back(fmt::format("{}: {} part(s) outside the pose tolerance (-{})", who, s.misplaced,
-                              s.misplaced));
+  if (s.misplaced > 0) {
+    // Which part and by how much (the scorer's nearest unmatched part of the target's type).
+    std::string detail;
+    for (const auto& m : s.pose_misses)
+      detail += fmt::format(
+          "; {} target ({:.3f}, {:.3f}): part at ({:.3f}, {:.3f}), off by "
+          "{:.3f} m, yaw {:+.3f} rad, tilt {:.3f} rad",
+          m.type, m.target.x(), m.target.y(), m.part.x(), m.part.y(), m.xy_error, m.yaw_error,
+          m.tilt_error);
+    out.push_back(fmt::format("{}: {} part(s) outside the pose tolerance (-{}){}", who, s.misplaced,
+                              s.misplaced, detail));
+  }
   return out;
 }
 

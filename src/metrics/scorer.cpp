@@ -50,6 +50,9 @@ class BipartiteMatcher {
     return matched;
   }
 
+  /// After solve(): the left vertex matched to each right vertex (-1: none).
+  [[nodiscard]] const std::vector<int>& match_right() const { return match_right_; }
+
  private:
   bool augment(int l) {
     for (int r : adj_[static_cast<size_t>(l)]) {
@@ -100,28 +103,70 @@ bool TrialScore::complete() const {
   return true;
 }
 
-bool pose_matches(const Pose& target, const Pose& part, const ScoreOptions& opt) {
-  const Eigen::Vector2d dxy = (part.xyz - target.xyz).head<2>();
-  if (!(dxy.norm() <= opt.xy_tolerance)) return false;
+PoseMiss pose_error(const Pose& target, const Pose& part) {
+  PoseMiss m;
+  m.target = target.xyz;
+  m.part = part.xyz;
+  m.xy_error = (part.xyz - target.xyz).head<2>().norm();
   const Eigen::Matrix3d Rt = target.rotation();
   const Eigen::Matrix3d Rp = part.rotation();
   // Tilt: the angle between the z axes (a flipped target needs a flipped part, and vice versa).
-  const double cz = std::clamp(Rt.col(2).dot(Rp.col(2)), -1.0, 1.0);
-  if (!(std::acos(cz) <= opt.tilt_tolerance)) return false;
+  m.tilt_error = std::acos(std::clamp(Rt.col(2).dot(Rp.col(2)), -1.0, 1.0));
   // Yaw: the twist of the relative rotation (target frame) about the target's z axis.
   const Eigen::Quaterniond q(Rt.transpose() * Rp);
-  const double twist = wrap_angle(2.0 * std::atan2(q.z(), q.w()));
-  return std::abs(twist) <= opt.yaw_tolerance;
+  m.yaw_error = wrap_angle(2.0 * std::atan2(q.z(), q.w()));
+  return m;
 }
 
-int max_pose_matches(const std::vector<orders::Product>& targets,
-                     const std::vector<TrayPart>& parts, const ScoreOptions& opt) {
+bool pose_matches(const Pose& target, const Pose& part, const ScoreOptions& opt) {
+  const PoseMiss e = pose_error(target, part);
+  return e.xy_error <= opt.xy_tolerance && e.tilt_error <= opt.tilt_tolerance &&
+         std::abs(e.yaw_error) <= opt.yaw_tolerance;
+}
+
+namespace {
+
+/// The maximum matching of targets to parts; `misses` gets the unmatched targets' nearest
+/// unmatched part of their type, when there is one.
+int match_poses(const std::vector<orders::Product>& targets, const std::vector<TrayPart>& parts,
+                const ScoreOptions& opt, std::vector<PoseMiss>* misses) {
   std::vector<std::vector<int>> adj(targets.size());
   for (size_t t = 0; t < targets.size(); ++t)
     for (size_t p = 0; p < parts.size(); ++p)
       if (parts[p].type == targets[t].type && pose_matches(targets[t].pose, parts[p].pose, opt))
         adj[t].push_back(static_cast<int>(p));
-  return BipartiteMatcher(adj, static_cast<int>(parts.size())).solve();
+  BipartiteMatcher m(adj, static_cast<int>(parts.size()));
+  const int n = m.solve();
+  if (misses) {
+    std::vector<bool> target_matched(targets.size(), false);
+    for (int t : m.match_right())
+      if (t >= 0) target_matched[static_cast<size_t>(t)] = true;
+    std::vector<bool> part_taken(parts.size(), false);
+    for (size_t p = 0; p < parts.size(); ++p) part_taken[p] = m.match_right()[p] >= 0;
+    for (size_t t = 0; t < targets.size(); ++t) {
+      if (target_matched[t]) continue;
+      int best = -1;
+      double best_d = 0.0;
+      for (size_t p = 0; p < parts.size(); ++p) {
+        if (part_taken[p] || parts[p].type != targets[t].type) continue;
+        const double d = (parts[p].pose.xyz - targets[t].pose.xyz).head<2>().norm();
+        if (best < 0 || d < best_d) best = static_cast<int>(p), best_d = d;
+      }
+      if (best < 0) continue;  // missing, not misplaced
+      part_taken[static_cast<size_t>(best)] = true;
+      PoseMiss e = pose_error(targets[t].pose, parts[static_cast<size_t>(best)].pose);
+      e.type = targets[t].type;
+      misses->push_back(std::move(e));
+    }
+  }
+  return n;
+}
+
+}  // namespace
+
+int max_pose_matches(const std::vector<orders::Product>& targets,
+                     const std::vector<TrayPart>& parts, const ScoreOptions& opt) {
+  return match_poses(targets, parts, opt, nullptr);
 }
 
 ShipmentScore undelivered_shipment(const orders::Order& order, int shipment_index) {
@@ -179,7 +224,7 @@ ShipmentScore score_shipment(const orders::Order& order, int shipment_index,
       s.unwanted_by_type[type] = h - w;
     }
   }
-  const int pose = max_pose_matches(order.products, good, opt);
+  const int pose = match_poses(order.products, good, opt, &s.pose_misses);
   s.misplaced = presence - pose;
 
   s.wrong_agv = (s.destination == "agv1" && delivery.agv != 1) ||
@@ -285,6 +330,14 @@ TrialScore score_trial(const std::vector<orders::Order>& active_orders,
 }
 
 nlohmann::json to_json(const ShipmentScore& s) {
+  nlohmann::json misses = nlohmann::json::array();
+  for (const auto& m : s.pose_misses)
+    misses.push_back({{"type", m.type},
+                      {"target", {m.target.x(), m.target.y(), m.target.z()}},
+                      {"part", {m.part.x(), m.part.y(), m.part.z()}},
+                      {"xy_error", m.xy_error},
+                      {"yaw_error", m.yaw_error},
+                      {"tilt_error", m.tilt_error}});
   return nlohmann::json{
       {"order_id", s.order_id},
       {"shipment_index", s.shipment_index},
@@ -303,6 +356,7 @@ nlohmann::json to_json(const ShipmentScore& s) {
       {"missing", s.missing},
       {"unwanted", s.unwanted},
       {"misplaced", s.misplaced},
+      {"pose_misses", misses},
       {"missing_by_type", s.missing_by_type},
       {"unwanted_by_type", s.unwanted_by_type},
       {"faulty_by_type", s.faulty_by_type},

@@ -52,18 +52,16 @@ bool lost_mentions(const metrics::RunResult& r, const std::string& needle) {
 
 class DomainFinal01Slow : public ::testing::TestWithParam<int> {};
 
-// Full score is out of reach in this cell: only the near half of each tray is reachable
-// (reach.hpp; Methods tests), and each AGV has one product of final_01 on its far half (the gear
-// at tray y = +0.20 on agv1, the piston rod at y = -0.18 on agv2). The best achievable is then
-// 4 of 9 points per shipment (2 of 3 present, 2 poses, no bonus): 8 of 18.
-TEST_P(DomainFinal01Slow, BestAchievableScore) {
+// The requirement: final_01 succeeds with full score for seeds 1..5. Each arm reaches
+// its whole tray (the AGV stations at y = +-3.0, layout.hpp; Reach tests), and a held part's
+// offset is measured against the cup's yaw of the moment (the former pose miss on seeds 2, 3, 5:
+// BeliefHeld tests).
+TEST_P(DomainFinal01Slow, FullScore) {
   const auto r = run(ariac("ariac2019_final_01.yaml"), GetParam());
   EXPECT_EQ(r.max_score, 18);
-  // 8 is reached on seeds 1 and 4; on seeds 2, 3 and 5 one placed part ends outside the pose
-  // tolerance (an open defect, not yet understood), so the floor is 7 until it is fixed.
-  EXPECT_GE(r.score, 7) << describe(r);
-  EXPECT_LE(r.score, 8) << describe(r);
-  EXPECT_TRUE(lost_mentions(r, "out of every arm's reach")) << describe(r);
+  EXPECT_EQ(r.score, 18) << describe(r);
+  EXPECT_TRUE(r.success) << describe(r);
+  EXPECT_TRUE(r.lost.empty()) << describe(r);
 }
 INSTANTIATE_TEST_SUITE_P(Seeds, DomainFinal01Slow, ::testing::Values(1, 2, 3, 4, 5));
 

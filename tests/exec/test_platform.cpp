@@ -55,7 +55,7 @@ TEST(CellPlatform, UnreachableTargetFailsWithReason) {
   Cell c;
   const double t0 = c.world->time();
   // arm1 cannot reach agv2's tray at the far end of the other rail.
-  const auto id = c.platform->start({"move_above", {1, 0.3, -3.3, 0.9, 0.0}});
+  const auto id = c.platform->start({"move_above", {1, L::kAgvX, L::kAgvY[1], 0.9, 0.0}});
   const auto s = c.platform->status(id);
   EXPECT_EQ(s.state, CommandState::failed);
   EXPECT_TRUE(contains(s.reason, "unreachable")) << s.reason;

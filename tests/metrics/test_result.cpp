@@ -85,6 +85,19 @@ TEST(Result, UndeliveredIsExplained) {
   EXPECT_NE(r.lost[0].find("never delivered"), std::string::npos);
 }
 
+TEST(Result, MisplacedSaysWhichPartAndByHowMuch) {
+  RunResult r;
+  const auto o = three_part_order("order_0");
+  Delivery d = perfect_delivery(o);
+  d.parts[0].pose.rpy.z() += 0.5;
+  apply_score(r, score_trial({o}, {{d}}, false));
+  ASSERT_EQ(r.lost.size(), 1u);
+  const std::string& l = r.lost[0];
+  EXPECT_NE(l.find("outside the pose tolerance"), std::string::npos) << l;
+  EXPECT_NE(l.find(d.parts[0].type), std::string::npos) << l;
+  EXPECT_NE(l.find("yaw +0.500 rad"), std::string::npos) << l;
+}
+
 TEST(Result, JsonRoundTrip) {
   const RunResult r = sample();
   const nlohmann::json j = to_json(r);

@@ -126,3 +126,26 @@ TEST(ScorerPose, TypeMustMatchForPosePoints) {
   o.products = {product("gear_part", pose_xy_yaw(0.0, 0.0, 0.0))};
   EXPECT_EQ(max_pose_matches(o.products, {on_tray("disk_part", pose_xy_yaw(0, 0, 0))}), 0);
 }
+
+TEST(ScorerPose, PoseMissesSayWhichPartAndHowFar) {
+  const Pose t = pose_xy_yaw(0.1, -0.05, 0.0);
+  const auto o = one_gear(t);
+  Delivery d;
+  d.parts = {on_tray("gear_part", pose_xy_yaw(0.11, -0.05, 0.7))};  // 1 cm off, turned 0.7 rad
+  const ShipmentScore s = score_shipment(o, 0, d);
+  EXPECT_EQ(s.misplaced, 1);
+  ASSERT_EQ(s.pose_misses.size(), 1u);
+  const PoseMiss& m = s.pose_misses[0];
+  EXPECT_EQ(m.type, "gear_part");
+  EXPECT_NEAR(m.xy_error, 0.01, 1e-9);
+  EXPECT_NEAR(m.yaw_error, 0.7, 1e-9);
+  EXPECT_NEAR(m.tilt_error, 0.0, 1e-6);
+  EXPECT_NEAR(m.target.x(), 0.1, 1e-12);
+  EXPECT_NEAR(m.part.x(), 0.11, 1e-12);
+  // A matched part is no miss, and a missing part is not misplaced.
+  d.parts = {on_tray("gear_part", t)};
+  EXPECT_TRUE(score_shipment(o, 0, d).pose_misses.empty());
+  d.parts = {};
+  EXPECT_TRUE(score_shipment(o, 0, d).pose_misses.empty());
+  EXPECT_EQ(to_json(s).at("pose_misses").size(), 1u);
+}

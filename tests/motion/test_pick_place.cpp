@@ -42,7 +42,7 @@ TEST(PickPlace, PickFromABinThenPlaceOnTheTray) {
   EXPECT_LT(pose_error(kin.tcp_pose(pick.end), offset_world(grasp, {0, 0, 0.1})), 1e-6);
   expect_continuous(pick, home);
   EXPECT_GT(pick.duration(), 0.5);
-  // Holding a 6 cm cube, place it 2 cm above the tray (near half of agv1's tray).
+  // Holding a 6 cm cube, place it 2 cm above agv1's tray, 0.2 m towards the rails.
   w.held = HeldObject{Shape::box({0.03, 0.03, 0.03}),
                       Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.03))};
   const Eigen::Vector3d tray = L::tray_origin(1);
@@ -55,8 +55,8 @@ TEST(PickPlace, PickFromABinThenPlaceOnTheTray) {
   const auto bad = plan_place(planner, 0, pick.end, offset_world(drop, {0, 0, -0.1}), w);
   EXPECT_FALSE(bad.ok());
   EXPECT_TRUE(bad.segments.empty());
-  // Out of reach.
-  EXPECT_EQ(plan_pick(planner, 0, home, top_down_tcp_pose({0.3, -3.3, 0.9}), {}).status,
-            PlanStatus::Unreachable);
+  // Out of reach: arm1 at agv2's tray.
+  const auto far = top_down_tcp_pose(L::tray_origin(2) + Eigen::Vector3d(0, 0, 0.15));
+  EXPECT_EQ(plan_pick(planner, 0, home, far, {}).status, PlanStatus::Unreachable);
   EXPECT_THROW((void)plan_pick(planner, 0, home, grasp, w), std::invalid_argument);  // holding
 }

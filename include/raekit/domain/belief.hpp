@@ -63,8 +63,9 @@ struct ArmBelief {
   std::array<double, 7> q{};
   int drops = 0;           ///< grips lost unexpectedly
   Eigen::Vector3d drop_at = Eigen::Vector3d::Zero();  ///< cup position at the last drop
-  /// Where the held part sits under the cup, in the cup's yaw frame (xy), and its world yaw, as
-  /// last seen by a camera while held; `offset_seen` false until then (then assumed centred).
+  /// Where the held part sits under the cup, in the cup's yaw frame (xy), and its world yaw with
+  /// the cup at `grip_yaw`, as last seen by a camera while held (measured against the cup's yaw at
+  /// that instant); `offset_seen` false until then (then assumed centred).
   Eigen::Vector2d held_offset = Eigen::Vector2d::Zero();
   double held_yaw = 0.0;
   double grip_yaw = 0.0;   ///< the cup yaw when it gripped (our own command)

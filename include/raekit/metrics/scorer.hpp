@@ -64,6 +64,17 @@ struct ScoreOptions {
   void validate() const;
 };
 
+/// A target left unmatched by the pose matching while a part of its type was on the tray: the
+/// nearest such part (in the tray xy plane) that no other target took, and how far off it is.
+struct PoseMiss {
+  std::string type;                                  ///< the target's part type
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  ///< target position (tray frame)
+  Eigen::Vector3d part = Eigen::Vector3d::Zero();    ///< the nearest part's position (tray frame)
+  double xy_error = 0.0;    ///< m, distance in the tray xy plane
+  double yaw_error = 0.0;   ///< rad, twist about the target's z axis (wrapped, signed)
+  double tilt_error = 0.0;  ///< rad, angle between the z axes
+};
+
 /// The score of one shipment (raw, before the order weight).
 struct ShipmentScore {
   std::string order_id;
@@ -81,6 +92,7 @@ struct ShipmentScore {
   int unwanted = 0;          ///< non-faulty parts on the tray beyond what was wanted
   std::map<std::string, int> missing_by_type, unwanted_by_type, faulty_by_type;
   int misplaced = 0;         ///< parts of a wanted type present but not matched to a pose
+  std::vector<PoseMiss> pose_misses;  ///< what each unmatched target's nearest part got wrong
   [[nodiscard]] int total() const { return presence + bonus + pose; }
   [[nodiscard]] int max() const { return presence_max + bonus_max + pose_max; }
   /// Delivered and every point earned.
@@ -114,6 +126,10 @@ struct TrialScore {
 [[nodiscard]] int max_pose_matches(const std::vector<orders::Product>& targets,
                                    const std::vector<TrayPart>& parts,
                                    const ScoreOptions& opt = {});
+
+/// The errors of `part` against `target` (type ignored): xy distance, signed wrapped yaw twist and
+/// tilt, as pose_matches() measures them.
+[[nodiscard]] PoseMiss pose_error(const Pose& target, const Pose& part);
 
 /// Does `part` sit on `target` (type ignored) within the tolerances of `opt`?
 [[nodiscard]] bool pose_matches(const Pose& target, const Pose& part, const ScoreOptions& opt = {});

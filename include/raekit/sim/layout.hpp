@@ -42,10 +42,15 @@ inline constexpr double kBeltSpeed = 0.2;                     ///< m/s toward -y
 /// Belt frame (belt_models' poses): origin on the belt top at (kBeltX, kBeltYStart), world-aligned.
 [[nodiscard]] inline Eigen::Vector3d belt_origin() { return {kBeltX, kBeltYStart, kBeltTopZ}; }
 
-// ---- AGVs with kit trays: agv1 at (0.3, +3.3), agv2 at (0.3, -3.3); tray 0.5 x 0.7 at z 0.75 ----
+// ---- AGVs with kit trays: agv1 at (0.3, +3.0), agv2 at (0.3, -3.0); tray 0.5 x 0.7 at z 0.75 ----
 inline constexpr int kNumAgvs = 2;
 inline constexpr double kAgvX = 0.3;
-inline constexpr std::array<double, 2> kAgvY = {3.3, -3.3};
+/// The AGV stations sit 0.3 m nearer the rails than ARIAC 2019's (y = +-3.3): the rails end at
+/// y = +-2.10 and a UR10 with its cup pointing down reaches about 1.28 m along the rail axis at
+/// tray height, so at +-3.3 only the near half of a tray was reachable. At +-3.0 the whole tray
+/// (y 2.65..3.35) is reachable by the arm on its side, and only by it; the gap between bins
+/// 1/6 (|y| <= 2.22) and the trays stays free for the discard throws (domain).
+inline constexpr std::array<double, 2> kAgvY = {3.0, -3.0};
 inline constexpr double kTrayZ = 0.75, kTraySizeX = 0.5, kTraySizeY = 0.7;
 inline constexpr double kAgvDriveOff = 8.0, kAgvReturn = 10.0;  ///< seconds
 /// Kit tray frame (product poses, "agvN::kit_tray_N"): tray centre on its surface, world-aligned.
