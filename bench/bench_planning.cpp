@@ -1,6 +1,10 @@
 // RAE-Plan: rollouts per second on a toy domain (a nested acting::Engine over a cloned state and
 // an in-memory platform), and the speed-up of one decision from 1 to 2 threads with a CPU-bound
-// rollout (a fixed amount of arithmetic standing in for a simulation).
+// rollout (a fixed amount of arithmetic standing in for a simulation). Then the real thing:
+// kitting rollouts (get_part in a reset belief world of orders/default.yaml: MuJoCo, motion
+// planning, the nested engine) per second, and one kitting decision on 1 and 2 threads (the
+// speed-up is the ratio of their times). The kitting setup (cell, worker Worlds) is built once,
+// outside the timings.
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -9,6 +13,13 @@
 #include <vector>
 
 #include "raekit/acting/engine.hpp"
+#include "raekit/domain/belief.hpp"
+#include "raekit/domain/methods.hpp"
+#include "raekit/domain/rollout.hpp"
+#include "raekit/exec/platform.hpp"
+#include "raekit/exec/run_loop.hpp"
+#include "raekit/orders/parse.hpp"
+#include "raekit/sim/scene.hpp"
 #include "raekit/acting/program.hpp"
 #include "raekit/planning/engine_rollout.hpp"
 #include "raekit/planning/rae_plan.hpp"
@@ -108,6 +119,78 @@ void BM_BusyDecision(benchmark::State& st) {
       benchmark::Counter(static_cast<double>(sel.stats().rollouts), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_BusyDecision)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+/// default.yaml watched for 1 s by the agent: the belief a first get_part decision sees.
+struct Kitting {
+  orders::Trial trial = orders::load_trial(RAEKIT_SOURCE_DIR "/orders/default.yaml");
+  sim::Cell cell = sim::build_cell(trial, 1);
+  acting::MethodLibrary lib = domain::make_library();
+  domain::Belief belief;
+  acting::Task task{"get_part", {1, std::string("gear_part")}};
+  std::vector<acting::MethodInstance> cands;
+  Kitting() {
+    sim::World world(cell.model, cell.parts, trial);
+    exec::CellPlatform platform(world);
+    exec::RunLoop loop(world, platform);
+    loop.subscribe([this](const std::vector<sim::SensorReport>& r) { belief.observe(r); });
+    for (int i = 0; i < 100; ++i) (void)loop.step();
+    belief.set_time(world.time());
+    for (int a = 0; a < 2; ++a)
+      belief.set_arm(a + 1, world.gripping(a), world.arm_state(a).q, world.tcp_pose(a).xyz);
+    cands = lib.instances(task, belief);
+  }
+  static Kitting& get() {
+    static Kitting k;
+    return k;
+  }
+};
+
+void BM_KittingRollout(benchmark::State& st) {
+  Kitting& k = Kitting::get();
+  const planning::RolloutFn fn =
+      domain::make_kitting_rollout(k.cell.model, k.cell.parts, k.trial, k.lib);
+  auto request = [&](std::uint64_t seed) {
+    planning::RolloutRequest r;
+    r.task = k.task;
+    r.method = k.cands.at(0);
+    r.state = k.belief.clone();
+    r.seed = seed;
+    r.depth = 16;
+    return r;
+  };
+  (void)fn(request(0));  // builds the worker's World (seconds): not a rollout's cost
+  double sim = 0.0;
+  std::uint64_t seed = 1;
+  for (auto _ : st) sim += fn(request(seed++)).sim_time;
+  st.counters["rollouts/s"] =
+      benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["sim_s/rollout"] = sim / static_cast<double>(st.iterations());
+}
+BENCHMARK(BM_KittingRollout)->Iterations(6)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+/// One get_part decision (4 candidate gears x 2 samples = 8 rollouts) on 1 or 2 threads.
+void BM_KittingDecision(benchmark::State& st) {
+  Kitting& k = Kitting::get();
+  planning::RaePlanOptions o;
+  o.samples = 2;
+  o.threads = static_cast<std::size_t>(st.range(0));
+  planning::RaePlanSelector sel(
+      domain::make_kitting_rollout(k.cell.model, k.cell.parts, k.trial, k.lib), o, 1);
+  acting::ChoiceContext warm;
+  warm.decision = 1000;
+  (void)sel.choose(k.task, k.cands, k.belief, warm);  // builds the workers' Worlds
+  const auto before = sel.stats().rollouts;
+  std::uint64_t d = 0;
+  for (auto _ : st) {
+    ChoiceContext ctx;
+    ctx.decision = d++ % 2;  // the same decisions on 1 and 2 threads
+    benchmark::DoNotOptimize(sel.choose(k.task, k.cands, k.belief, ctx));
+  }
+  st.counters["rollouts/s"] = benchmark::Counter(
+      static_cast<double>(sel.stats().rollouts - before), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_KittingDecision)->Arg(1)->Arg(2)->Iterations(2)->UseRealTime()->Unit(
+    benchmark::kMillisecond);
 
 }  // namespace
 
