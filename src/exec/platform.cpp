@@ -337,8 +337,11 @@ CommandId CellPlatform::start(const Command& c) {
       fail = plan_transit(*p, ArmConfig::Zero(), &tcp);
     } else if (n == "move_home") {
       arm_of(1);
-      ArmConfig goal = collision_->kinematics(p->arm).home();
-      goal[0] = hold_[p->arm][0];
+      const auto& kin = collision_->kinematics(p->arm);
+      ArmConfig goal = kin.home();
+      // Home where the rail is, pulled inside its range: a held (measured) rail at its end stop
+      // can overshoot it, and a goal out of limits failed every move_home there.
+      goal[0] = std::clamp(hold_[p->arm][0], kin.limits().lower[0], kin.limits().upper[0]);
       fail = plan_transit(*p, goal, nullptr);
     } else if (n == "rail") {
       arm_of(2);
