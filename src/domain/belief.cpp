@@ -159,6 +159,7 @@ void Belief::mark_held(int arm, int id) {
   ArmBelief& a = arms_.at(arm - 1);
   a.held = id;
   a.releasing = false;
+  a.throw_state = ArmBelief::Throw::None;  // a stale discard must never throw a new part
   a.offset_seen = false;
   a.held_offset.setZero();
   if (BeliefPart* p = find(id)) {
@@ -215,6 +216,8 @@ bool Belief::set_arm(int arm, bool gripping, const std::array<double, 7>& q,
   if (lost) {
     ++a.drops;
     a.drop_at = tcp;
+    const BeliefPart* held = find(a.held);
+    a.drop_type = held ? held->type : std::string();
     remove_part(a.held);  // it fell somewhere: the cameras will tell where
     a.held = 0;
   }
@@ -377,6 +380,15 @@ Kit* Belief::kit(const std::string& order, int shipment) {
 
 const Kit* Belief::kit(const std::string& order, int shipment) const {
   return const_cast<Belief*>(this)->kit(order, shipment);
+}
+
+bool Belief::pausing(const std::string& order) const {
+  for (const auto& p : paused) {
+    if (p == order) return true;
+    for (const auto& k : kits)
+      if (k.order == order && k.root == p) return true;
+  }
+  return false;
 }
 
 std::string Belief::describe() const {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -44,10 +45,34 @@ namespace {
 
 double top_of(const std::string& type) { return L::part_height(type); }
 
-/// Where arm `arm` throws parts away: the floor between the bins and its AGV, off every tray.
-Eigen::Vector3d throw_spot(int arm) { return {-0.2, arm == 1 ? 2.6 : -2.6, 1.2}; }
+/// The y gap between the bins and arm `arm`'s AGV tray (absolute values; from the layout).
+std::pair<double, double> discard_gap(int arm) {
+  double bins = 0.0;
+  for (double y : L::kBinY) bins = std::max(bins, std::abs(y) + L::kBinSize / 2);
+  return {bins, std::abs(L::kAgvY[arm - 1]) - L::kTraySizeY / 2};
+}
+
+/// Where arm `arm` throws parts away when it has to stop first (clear_hands): over the middle
+/// of the discard area.
+Eigen::Vector3d throw_spot(int arm) {
+  const auto [lo, hi] = discard_gap(arm);
+  return {L::kBinX + 0.1, (arm == 1 ? 1 : -1) * (lo + hi) / 2, 1.2};
+}
 
 }  // namespace
+
+Eigen::Vector3d discard_transit_end(int arm) {
+  const auto [lo, hi] = discard_gap(arm);
+  return {L::kBinX - 0.1, (arm == 1 ? 1 : -1) * (lo + hi) / 2, 1.2};
+}
+
+bool over_discard_area(int arm, const Eigen::Vector3d& tcp) {
+  const auto [lo, hi] = discard_gap(arm);
+  const double y = (arm == 1 ? 1 : -1) * tcp.y();
+  // Margins: the part keeps some of the arm's speed while it falls.
+  return y > lo + 0.15 && y < hi - 0.15 && tcp.x() > L::kBinX - L::kBinSize / 2 &&
+         tcp.x() < L::kBinX + L::kBinSize / 2 && tcp.z() > L::kTrayZ + 0.2;
+}
 
 bool arm_reaches_part(const Belief& b, int arm, const BeliefPart& p, const MethodOptions& o) {
   Eigen::Vector3d x = b.predicted(p);
@@ -183,6 +208,8 @@ Stmt cmdf(std::string name, std::function<Values(const Context&)> args) {
 bool last_true(const Context& c) {
   return c.last && !c.last->result.empty() && c.last->result[0].as_double() > 0.5;
 }
+/// The order of the task (its first argument) was asked to pause for a higher-priority order.
+bool paused(const Context& c) { return B(c).pausing(c.arg(0).as_string()); }
 bool out_of_time(const Belief& b, const MethodOptions& o) {
   return b.time_limit > 0 && b.time() > b.time_limit - o.time_reserve;
 }
@@ -206,7 +233,7 @@ Stmt clear_other_arm(std::function<int(const Context&)> arm_of,
 /// intercept point until the part is due.
 std::vector<Stmt> pick_steps(std::function<int(const Context&)> arm_of,
                              std::function<int(const Context&)> part_of, bool belt,
-                             const MethodOptions& o) {
+                             const MethodOptions& o, bool recover = true) {
   using namespace acting;
   std::vector<Stmt> s;
   s.push_back(assign("reserve part", [=](State& st, const Context& c) {
@@ -269,8 +296,21 @@ std::vector<Stmt> pick_steps(std::function<int(const Context&)> arm_of,
     b.arm(arm_of(c)).grip_yaw = cup_yaw;
   }));
   s.push_back(cmdf("retreat", [=](const Context& c) { return Values{arm_of(c), lift_at(B(c), arm_of(c), o)}; }));
-  s.push_back(if_([=](const Context& c) { return !B(c).arm(arm_of(c)).gripping; },
-                  {fail("dropped while lifting")}));
+  // Dropped while lifting (a grip slip): suction off (the vacuum grips again only after it was
+  // switched off), then the dropped-part recovery, or fail (a discard's pick).
+  std::vector<Stmt> dropped = {
+      cmdf("suction", [=](const Context& c) { return Values{arm_of(c), 0}; })};
+  if (recover) {
+    dropped.push_back(cmd("wait", {1.0}));  // let it land and the cameras see where
+    dropped.push_back(step([=](const Context& c) -> Step {
+      const ArmBelief& a = B(c).arm(arm_of(c));
+      if (a.drop_type.empty()) return Fail{"dropped while lifting"};
+      return Subtask{Task{"recover_part", {arm_of(c), a.drop_type}}, {}};
+    }));
+  } else {
+    dropped.push_back(fail("dropped while lifting"));
+  }
+  s.push_back(if_([=](const Context& c) { return !B(c).arm(arm_of(c)).gripping; }, dropped));
   if (belt) {
     // A belt grasp is rarely centred: show the part to the belt camera to see where it sits
     // (arm1 only: the camera is beyond arm2's reach).
@@ -390,6 +430,7 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
           subtask("clear_hands"),
           while_(
               [](const Context& c) {
+                if (paused(c)) return false;
                 for (const auto& k : B(c).kits)
                   if (k.order == c.arg(0).as_string() && !k.cancelled && !k.finished) return true;
                 return false;
@@ -398,6 +439,7 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
                   // Wait for an allowed AGV (the other may be away delivering).
                   while_(
                       [](const Context& c) {
+                        if (paused(c)) return false;
                         for (const auto& k : B(c).kits) {
                           if (k.order != c.arg(0).as_string() || k.cancelled || k.finished)
                             continue;
@@ -409,21 +451,66 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
                         return false;
                       },
                       {cmd("wait", {1.0})}),
-                  step([](const Context& c) -> Step {
-                    for (const auto& k : B(c).kits)
-                      if (k.order == c.arg(0).as_string() && !k.cancelled && !k.finished)
-                        return Subtask{Task{"build_kit", {k.order, k.shipment}}, {}};
-                    return Done{};
-                  }),
+                  if_([](const Context& c) { return !paused(c); },
+                      {step([](const Context& c) -> Step {
+                        for (const auto& k : B(c).kits)
+                          if (k.order == c.arg(0).as_string() && !k.cancelled && !k.finished)
+                            return Subtask{Task{"build_kit", {k.order, k.shipment}}, {}};
+                        return Done{};
+                      })}),
               }),
-          assign("order completed", [](State& s, const Context& c) {
-            W(s).completed.push_back(c.arg(0).as_string());
-          }),
+          // Paused for a higher-priority order: end here; run.cpp resumes the order later.
+          if_([](const Context& c) { return !paused(c); },
+              {assign("order completed", [](State& s, const Context& c) {
+                W(s).completed.push_back(c.arg(0).as_string());
+              })}),
       })});
 
   // ---- build_kit(order, shipment): on an allowed, free AGV; rework; fill; check; deliver ----
   auto live_kit = [](const Context& c) -> const Kit& {
     return kit_of(B(c), c.arg(0).as_string(), I(c.arg(1)));
+  };
+  // The end of a kit (not when paused): the last check, the delivery, the notes.
+  const std::vector<Stmt> finish_kit = {
+      if_([=](const Context& c) {
+            const Kit& k = live_kit(c);
+            return first_unchecked(k) >= 0 && !B(c).blackout() && !out_of_time(B(c), o);
+          },
+          {step([=](const Context& c) -> Step {
+            const Kit& k = live_kit(c);
+            return Subtask{Task{"check_part", {c.arg(0), c.arg(1), first_unchecked(k)}}, {}};
+          })}),
+      if_(
+          [=](const Context& c) {
+            const Kit& k = live_kit(c);
+            return std::any_of(k.slots.begin(), k.slots.end(), [](const Slot& s) {
+              return s.state == SlotState::Placed;
+            });
+          },
+          {subtask("deliver_kit", {arg(0), arg(1)})},
+          {assign("nothing to deliver",
+                  [](State& s, const Context& c) {
+                    W(s).notes.push_back(fmt::format("{} shipment {}: nothing placed, not "
+                                                     "delivered",
+                                                     c.arg(0).as_string(), I(c.arg(1))));
+                  })}),
+      assign("kit finished",
+             [](State& s, const Context& c) {
+               Kit& k = kit_of(W(s), c.arg(0).as_string(), I(c.arg(1)));
+               k.finished = true;
+               for (std::size_t i = 0; i < k.slots.size(); ++i) {
+                 const Slot& sl = k.slots[i];
+                 if (sl.state == SlotState::Pending)
+                   W(s).notes.push_back(fmt::format("{} shipment {} {} ({}): out of time",
+                                                    k.order, k.shipment, sl.product.name,
+                                                    sl.product.type));
+                 if (sl.state == SlotState::Placed && !sl.checked)
+                   W(s).notes.push_back(fmt::format("{} shipment {} {} ({}): not quality-"
+                                                    "checked (sensor blackout)",
+                                                    k.order, k.shipment, sl.product.name,
+                                                    sl.product.type));
+               }
+             })
   };
   lib.add(MethodTemplate{
       .name = "m_on_agv",
@@ -443,9 +530,12 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
             const Kit* k = state_as<Belief>(s).kit(t.args.at(0).as_string(), I(t.args.at(1)));
             if (!k || k->finished || !agv_free(state_as<Belief>(s), I(p[0]), *k)) return false;
             if (k->agv) return true;
-            // Only the near half of a tray is in reach: prefer the AGV where most slots are.
+            // Only the near half of a tray is in reach: prefer the AGV where most slots are,
+            // among the free ones (an interrupted order may hold the other).
             int best = 0;
-            for (int a : allowed_agvs(k->destination)) best = std::max(best, reachable_slots(*k, a));
+            for (int a : allowed_agvs(k->destination))
+              if (agv_free(state_as<Belief>(s), a, *k))
+                best = std::max(best, reachable_slots(*k, a));
             return reachable_slots(*k, I(p[0])) == best;
           },
       .body = program({
@@ -482,7 +572,7 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
           while_(
               [=](const Context& c) {
                 const Kit& k = live_kit(c);
-                if (out_of_time(B(c), o)) return false;
+                if (out_of_time(B(c), o) || paused(c)) return false;
                 return !unwanted_on_tray(B(c), k).empty() || has_pending(k) ||
                        (first_unchecked(k) >= 0 && !B(c).blackout());
               },
@@ -506,48 +596,12 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
           while_(
               [=](const Context& c) {
                 const Kit& k = live_kit(c);
-                return B(c).blackout() && first_unchecked(k) >= 0 && !out_of_time(B(c), o);
+                return B(c).blackout() && first_unchecked(k) >= 0 && !out_of_time(B(c), o) &&
+                       !paused(c);
               },
               {cmd("wait", {1.0})}),
-          if_([=](const Context& c) {
-                const Kit& k = live_kit(c);
-                return first_unchecked(k) >= 0 && !B(c).blackout() && !out_of_time(B(c), o);
-              },
-              {step([=](const Context& c) -> Step {
-                const Kit& k = live_kit(c);
-                return Subtask{Task{"check_part", {c.arg(0), c.arg(1), first_unchecked(k)}}, {}};
-              })}),
-          if_(
-              [=](const Context& c) {
-                const Kit& k = live_kit(c);
-                return std::any_of(k.slots.begin(), k.slots.end(), [](const Slot& s) {
-                  return s.state == SlotState::Placed;
-                });
-              },
-              {subtask("deliver_kit", {arg(0), arg(1)})},
-              {assign("nothing to deliver",
-                      [](State& s, const Context& c) {
-                        W(s).notes.push_back(fmt::format("{} shipment {}: nothing placed, not "
-                                                         "delivered",
-                                                         c.arg(0).as_string(), I(c.arg(1))));
-                      })}),
-          assign("kit finished",
-                 [](State& s, const Context& c) {
-                   Kit& k = kit_of(W(s), c.arg(0).as_string(), I(c.arg(1)));
-                   k.finished = true;
-                   for (std::size_t i = 0; i < k.slots.size(); ++i) {
-                     const Slot& sl = k.slots[i];
-                     if (sl.state == SlotState::Pending)
-                       W(s).notes.push_back(fmt::format("{} shipment {} {} ({}): out of time",
-                                                        k.order, k.shipment, sl.product.name,
-                                                        sl.product.type));
-                     if (sl.state == SlotState::Placed && !sl.checked)
-                       W(s).notes.push_back(fmt::format("{} shipment {} {} ({}): not quality-"
-                                                        "checked (sensor blackout)",
-                                                        k.order, k.shipment, sl.product.name,
-                                                        sl.product.type));
-                   }
-                 }),
+          // Paused: leave the kit as it is (its AGV stays bound, its placed parts stay valid).
+          if_([](const Context& c) { return !paused(c); }, finish_kit),
       })});
 
   // ---- deliver_kit(order, shipment) ----
@@ -628,7 +682,7 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
       [=](const Context& c) {
         const Slot& sl = slot_of(B(c), slot_ref(c));
         return sl.state == SlotState::Pending && sl.attempts < o.max_attempts &&
-               any_fetchable(B(c), sl.product.type, o) && !out_of_time(B(c), o);
+               any_fetchable(B(c), sl.product.type, o) && !out_of_time(B(c), o) && !paused(c);
       },
       {assign("attempts += 1",
               [](State& s, const Context& c) { ++slot_of(W(s), slot_ref(c)).attempts; }),
@@ -681,15 +735,22 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
               [=](const Context& c) {
                 const Slot& sl = slot_of(B(c), slot_ref(c));
                 return !any_fetchable(B(c), sl.product.type, o) &&
-                       B(c).time() - sl.wait_since < o.wait_for_part && !out_of_time(B(c), o);
+                       B(c).time() - sl.wait_since < o.wait_for_part && !out_of_time(B(c), o) &&
+                       !paused(c);
               },
               {cmd("wait", {0.5})}),
-          if_(
-              [=](const Context& c) {
-                return !any_fetchable(B(c), slot_of(B(c), slot_ref(c)).product.type, o);
-              },
-              {fail("no part arrived")}),
-          transfer_loop,
+          if_(paused,
+              // Paused while waiting: wait again from scratch when the order resumes.
+              {assign("slot.waited := false",
+                      [](State& s, const Context& c) {
+                        slot_of(W(s), slot_ref(c)).waited = false;
+                      })},
+              {if_(
+                   [=](const Context& c) {
+                     return !any_fetchable(B(c), slot_of(B(c), slot_ref(c)).product.type, o);
+                   },
+                   {fail("no part arrived")}),
+               transfer_loop}),
       })});
   lib.add(MethodTemplate{
       .name = "m_give_up",
@@ -852,52 +913,36 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
       .body = program(pick_steps(arm0, [](const Context& c) { return I(c.arg(1)); }, false, o))});
 
   // ---- place_part(arm, order, shipment, slot) ----
-  lib.add(MethodTemplate{
-      .name = "m_place",
-      .task = "place_part",
-      .applicable =
-          [](const Task& t, const Values&, const State& s) {
-            return state_as<Belief>(s).arm(I(t.args.at(0))).held != 0;
-          },
-      .body = program(cat(
-          {assign("slot.part := held",
-                  [](State& s, const Context& c) {
-                    slot_of(W(s), slot_ref(c, 1)).part = W(s).arm(I(c.arg(0))).held;
-                  })},
-          cat(release_steps(arm0,
-                            [](const Context& c) { return slot_pose(B(c), slot_ref(c, 1)); }, o),
-              {assign("slot placed", [](State& s, const Context& c) {
-                Belief& b = W(s);
-                Slot& sl = slot_of(b, slot_ref(c, 1));
-                const BeliefPart* p = b.find(sl.part);
-                sl.checked = false;
-                sl.state = p && p->where == Where::Tray ? SlotState::Placed : SlotState::Pending;
-              })})))});
-
+  // m_place and m_place_again share their precondition and body; only the leading move_home
+  // differs.
+  auto place_method = [=](std::string name, std::vector<Stmt> first) {
+    std::vector<Stmt> body = std::move(first);
+    body.push_back(assign("slot.part := held", [](State& s, const Context& c) {
+      slot_of(W(s), slot_ref(c, 1)).part = W(s).arm(I(c.arg(0))).held;
+    }));
+    body = cat(std::move(body),
+               release_steps(arm0, [](const Context& c) { return slot_pose(B(c), slot_ref(c, 1)); },
+                             o));
+    body.push_back(assign("slot placed", [](State& s, const Context& c) {
+      Belief& b = W(s);
+      Slot& sl = slot_of(b, slot_ref(c, 1));
+      const BeliefPart* p = b.find(sl.part);
+      sl.checked = false;
+      sl.state = p && p->where == Where::Tray ? SlotState::Placed : SlotState::Pending;
+    }));
+    return MethodTemplate{.name = std::move(name),
+                          .task = "place_part",
+                          .applicable =
+                              [](const Task& t, const Values&, const State& s) {
+                                return state_as<Belief>(s).arm(I(t.args.at(0))).held != 0;
+                              },
+                          .body = program(std::move(body))};
+  };
+  lib.add(place_method("m_place", {}));
   // The place failed with the part still held (e.g. a tracking error near the reach limit):
   // up, then once more.
-  lib.add(MethodTemplate{
-      .name = "m_place_again",
-      .task = "place_part",
-      .applicable =
-          [](const Task& t, const Values&, const State& s) {
-            return state_as<Belief>(s).arm(I(t.args.at(0))).held != 0;
-          },
-      .body = program(cat(
-          {cmdf("move_home", [](const Context& c) { return Values{c.arg(0)}; }),
-           assign("slot.part := held",
-                  [](State& s, const Context& c) {
-                    slot_of(W(s), slot_ref(c, 1)).part = W(s).arm(I(c.arg(0))).held;
-                  })},
-          cat(release_steps(arm0,
-                            [](const Context& c) { return slot_pose(B(c), slot_ref(c, 1)); }, o),
-              {assign("slot placed", [](State& s, const Context& c) {
-                Belief& b = W(s);
-                Slot& sl = slot_of(b, slot_ref(c, 1));
-                const BeliefPart* p = b.find(sl.part);
-                sl.checked = false;
-                sl.state = p && p->where == Where::Tray ? SlotState::Placed : SlotState::Pending;
-              })})))});
+  lib.add(place_method("m_place_again",
+                       {cmdf("move_home", [](const Context& c) { return Values{c.arg(0)}; })}));
   // A drop on the way (grip slip, drop region): recover, then place again (a fresh place_part).
   lib.add(MethodTemplate{
       .name = "m_recover",
@@ -1005,19 +1050,35 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
             if (BeliefPart* p = W(s).find(I(c.arg(1)))) p->reserved = false;
           })},
           cat(pick_steps([](const Context& c) { return I(c.param(0)); },
-                         [](const Context& c) { return I(c.arg(1)); }, false, o),
+                         [](const Context& c) { return I(c.arg(1)); }, false, o, false),
               {
-                  // Away from the tray, then let go mid-way, off every tray.
+                  // Away from the tray across the discard area; the let-go event (run.cpp
+                  // posts it when the moving cup is over the area) switches the suction off
+                  // on the way, so the part falls there while the arm keeps moving.
+                  assign("throw armed",
+                         [](State& s, const Context& c) {
+                           W(s).arm(I(c.param(0))).throw_state = ArmBelief::Throw::Armed;
+                         }),
                   cmdf("move_above",
                        [](const Context& c) {
-                         const Eigen::Vector3d x = throw_spot(I(c.param(0)));
+                         const Eigen::Vector3d x = discard_transit_end(I(c.param(0)));
                          return Values{c.param(0), x.x(), x.y(), x.z(), 0.0};
                        }),
-                  assign("releasing",
-                         [](State& s, const Context& c) {
-                           W(s).arm(I(c.param(0))).releasing = true;
-                         }),
-                  cmdf("suction", [](const Context& c) { return Values{c.param(0), 0}; }),
+                  while_(
+                      [](const Context& c) {
+                        const ArmBelief& a = B(c).arm(I(c.param(0)));
+                        return a.throw_state == ArmBelief::Throw::Fired &&
+                               B(c).time() - a.throw_fired_at < 2.0;
+                      },
+                      {cmd("wait", {0.1})}),
+                  // No let-go on the way (e.g. a rollout without the run loop): let go here,
+                  // over the area's far side.
+                  if_([](const Context& c) { return B(c).arm(I(c.param(0))).held != 0; },
+                      {assign("releasing",
+                              [](State& s, const Context& c) {
+                                W(s).arm(I(c.param(0))).releasing = true;
+                              }),
+                       cmdf("suction", [](const Context& c) { return Values{c.param(0), 0}; })}),
                   assign("part thrown away",
                          [](State& s, const Context& c) {
                            Belief& b = W(s);
@@ -1030,8 +1091,26 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
                                  sl.checked = false;
                                }
                            b.mark_discarded(I(c.param(0)));
+                           b.arm(I(c.param(0))).throw_state = ArmBelief::Throw::None;
                          }),
               })))});
+
+  // let_go(arm): the event of a discard transit over the discard area (run.cpp): suction off
+  // while the transit goes on.
+  lib.add(MethodTemplate{
+      .name = "m_let_go",
+      .task = "let_go",
+      .body = program({
+          assign("releasing", [](State& s, const Context& c) {
+            W(s).arm(I(c.arg(0))).releasing = true;
+          }),
+          cmdf("suction", [](const Context& c) { return Values{c.arg(0), 0}; }),
+          assign("thrown away", [](State& s, const Context& c) {
+            ArmBelief& a = W(s).arm(I(c.arg(0)));
+            W(s).mark_discarded(I(c.arg(0)));
+            a.throw_state = ArmBelief::Throw::None;
+          }),
+      })});
 
   // clear_hands() alternative, needing no motion (so it works when no plan can start): let go
   // right there. Over a bin the part is found again; on a tray it is removed by the rework.

@@ -108,6 +108,37 @@ std::array<ArmActivity, 2> arm_activity(const acting::Engine& engine) {
   return out;
 }
 
+/// Where an order paused by `by` resumes in the queue: right after `by` (the front when `by`
+/// is not queued: it is running or done).
+std::size_t resume_position(const std::vector<std::string>& queue, const std::string& by) {
+  const auto it = std::find(queue.begin(), queue.end(), by);
+  return it == queue.end() ? 0 : static_cast<std::size_t>(it - queue.begin()) + 1;
+}
+
+/// Whether new order `id` may interrupt the one in progress: one of its shipments has an allowed
+/// AGV that no live kit of another order holds (otherwise it waits its turn, next in line).
+bool can_interrupt(const Belief& b, const std::string& id) {
+  for (const auto& k : b.kits) {
+    if (k.order != id || k.cancelled || k.finished) continue;
+    for (int a : allowed_agvs(k.destination))
+      if (agv_free(b, a, k)) return true;
+  }
+  return false;
+}
+
+/// Whether arm `arm` is in a discard transit now: a stack of m_throw_away runs a move_above on it.
+bool throw_transit_running(const acting::Engine& engine, acting::Platform& platform, int arm) {
+  for (const auto& st : engine.agenda()) {
+    if (st.elements.empty()) continue;
+    const acting::StackElement& top = st.elements.back();
+    if (!top.command || top.command->name != "move_above" || top.method.method != "m_throw_away" ||
+        arm_of(*top.command) != arm)
+      continue;
+    return platform.status(top.command_id).state == acting::CommandState::running;
+  }
+  return false;
+}
+
 }  // namespace
 
 metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
@@ -160,6 +191,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   std::map<std::string, acting::StackId> stack_of;  // order id -> its fulfil stack
   std::map<std::string, int> reposts;
   std::string current;                            // order being fulfilled
+  std::map<std::string, std::string> paused_by;   // paused order -> the order interrupting it
   std::size_t completed_seen = 0;
   bool blackout = false;
   std::array<int, 2> drops{0, 0};
@@ -203,18 +235,39 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
       const orders::Order& o = ann[announced].order;
       belief.announce(o);
       trace.event("announcement", {{"order", o.id}, {"replaces", o.replaces}});
+      auto of_root = [&](const std::string& id) {
+        return id == o.replaces || id.rfind(o.replaces + "_update_", 0) == 0;
+      };
       if (!o.replaces.empty()) {
-        // The update replaces the original: stop working on it, rework with the new order.
-        for (auto it = queue.begin(); it != queue.end();) {
-          it = (*it == o.replaces || it->rfind(o.replaces + "_update_", 0) == 0) ? queue.erase(it)
-                                                                                 : it + 1;
+        // The update replaces the original: stop working on it, rework with the new order,
+        // in the original's place (first, unless it was waiting behind an interruption).
+        std::size_t pos = 0;
+        for (std::size_t i = queue.size(); i-- > 0;) {
+          if (!of_root(queue[i])) continue;
+          queue.erase(queue.begin() + static_cast<std::ptrdiff_t>(i));
+          pos = i;  // ends at the first (front-most) entry of the replaced order
         }
-        if (!current.empty() &&
-            (current == o.replaces || current.rfind(o.replaces + "_update_", 0) == 0)) {
+        if (!current.empty() && of_root(current)) {
           engine.abort(stack_of[current], "replaced by " + o.id);
           belief.clear_reservations();
           for (int a = 1; a <= 2; ++a) belief.arm(a).releasing = false;
+          pos = 0;
+          if (paused_by.count(current)) {  // it was pausing: the update waits in its place
+            pos = resume_position(queue, paused_by[current]);
+            paused_by.erase(current);
+          }
+          std::erase(belief.paused, current);
           current.clear();
+        }
+        queue.insert(queue.begin() + static_cast<std::ptrdiff_t>(std::min(pos, queue.size())),
+                     o.id);
+      } else if (!current.empty() && can_interrupt(belief, o.id)) {
+        // A new order while another is in progress has priority (ARIAC 2019's order
+        // interruption): the current one pauses at its next safe point and resumes after it.
+        if (!belief.pausing(current)) {
+          belief.paused.push_back(current);
+          paused_by[current] = o.id;
+          trace.event("interruption", {{"order", current}, {"by", o.id}});
         }
         queue.insert(queue.begin(), o.id);
       } else {
@@ -226,7 +279,18 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
       if (auto out = engine.outcome(stack_of[current])) {
         const bool done = std::find(belief.completed.begin(), belief.completed.end(), current) !=
                           belief.completed.end();
-        if (!out->success && !done) {
+        const auto by = paused_by.find(current);
+        if (by != paused_by.end()) {
+          // Paused (or failed while pausing): resume after the interrupting order.
+          std::erase(belief.paused, current);
+          if (!done) {
+            queue.insert(queue.begin() + static_cast<std::ptrdiff_t>(
+                                             resume_position(queue, by->second)),
+                         current);
+            trace.event("paused", {{"order", current}, {"by", by->second}});
+          }
+          paused_by.erase(by);
+        } else if (!out->success && !done) {
           bool work_left = false;
           for (const auto& k : belief.kits)
             if (k.order == current && !k.cancelled && !k.finished) work_left = true;
@@ -245,6 +309,17 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
       current = queue.front();
       queue.erase(queue.begin());
       stack_of[current] = engine.post_task(acting::Task{"fulfil_order", {current}});
+    }
+    // A discard transit over the discard area: let go now, while the arm moves.
+    for (int a = 1; a <= 2; ++a) {
+      ArmBelief& ab = belief.arm(a);
+      if (ab.throw_state != ArmBelief::Throw::Armed || !ab.gripping || ab.held == 0 ||
+          !over_discard_area(a, ab.tcp) || !throw_transit_running(engine, platform, a))
+        continue;
+      ab.throw_state = ArmBelief::Throw::Fired;
+      ab.throw_fired_at = belief.time();
+      engine.post_event(acting::Task{"let_go", {a}});
+      trace.event("let_go", {{"arm", a}});
     }
     engine.step();
     for (; completed_seen < belief.completed.size(); ++completed_seen) {

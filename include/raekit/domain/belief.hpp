@@ -63,6 +63,7 @@ struct ArmBelief {
   std::array<double, 7> q{};
   int drops = 0;           ///< grips lost unexpectedly
   Eigen::Vector3d drop_at = Eigen::Vector3d::Zero();  ///< cup position at the last drop
+  std::string drop_type;   ///< type of the part lost at the last drop
   /// Where the held part sits under the cup, in the cup's yaw frame (xy), and its world yaw with
   /// the cup at `grip_yaw`, as last seen by a camera while held (measured against the cup's yaw at
   /// that instant); `offset_seen` false until then (then assumed centred).
@@ -72,6 +73,11 @@ struct ArmBelief {
   bool offset_seen = false;
   /// Our own planned target point: the belt intercept, or the relay's hand-off spot.
   Eigen::Vector3d belt_target = Eigen::Vector3d::Zero();
+  /// A discard throws the held part while the arm moves (docs/domain.md): Armed during the
+  /// transit over the discard area, Fired once the let-go (suction off) was posted.
+  enum class Throw { None, Armed, Fired };
+  Throw throw_state = Throw::None;
+  double throw_fired_at = 0.0;  ///< sim time the let-go was posted
 };
 
 /// One product slot of a kit.
@@ -170,10 +176,15 @@ class Belief : public acting::CloneableState<Belief> {
   std::vector<DeliveryRecord> deliveries;
   std::vector<std::string> completed;    ///< order ids whose fulfilment ended
   std::vector<std::string> notes;        ///< what was lost and why (for the result's `lost`)
+  /// Orders asked to pause for a higher-priority order (our own decision, run.cpp): their
+  /// methods stop at the next safe point (after the current transfer and its check).
+  std::vector<std::string> paused;
   double time_limit = -1.0;              ///< the trial's public time limit (-1: none)
   /// The kit for (order id or root id, shipment), not cancelled; nullptr when none.
   [[nodiscard]] Kit* kit(const std::string& order, int shipment);
   [[nodiscard]] const Kit* kit(const std::string& order, int shipment) const;
+  /// Whether order `order` (id or root id) was asked to pause.
+  [[nodiscard]] bool pausing(const std::string& order) const;
 
   [[nodiscard]] std::string describe() const override;
 

@@ -13,6 +13,7 @@
 ///   recover_part(arm, type)        m_repick_dropped(part) | m_fetch_another
 ///   check_part(order, s, k)        m_qc_sense | m_qc_deferred           (blackout)
 ///   discard(agv, part)             m_throw_away(arm)                    (faulty, unwanted)
+///   let_go(arm)                    m_let_go           (event: a discard transit over the area)
 ///   clear_hands()                  m_clear
 ///   deliver_kit(order, s)          m_deliver
 ///
@@ -69,6 +70,12 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& options =
 [[nodiscard]] std::vector<int> allowed_agvs(const std::string& destination);
 /// Whether AGV `agv` is free for `kit` (no other live kit bound to it).
 [[nodiscard]] bool agv_free(const Belief& b, int agv, const Kit& kit);
+/// Where a discard transit of arm 1..2 ends: beyond the discard area, the floor between the
+/// bins and the arm's AGV (from the layout).
+[[nodiscard]] Eigen::Vector3d discard_transit_end(int arm);
+/// Whether cup position `tcp` of arm 1..2 is over its discard area, where a part let go falls
+/// to the floor off every tray and bin.
+[[nodiscard]] bool over_discard_area(int arm, const Eigen::Vector3d& tcp);
 /// Tray parts of the kit's AGV that fill no placed slot of it, or are faulty (to remove).
 [[nodiscard]] std::vector<int> unwanted_on_tray(const Belief& b, const Kit& kit);
 

@@ -1,0 +1,126 @@
+// Pausing an order for a higher-priority one, and the discard area, without simulation.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include "domain/fake_platform.hpp"
+#include "domain/helpers.hpp"
+#include "raekit/acting/engine.hpp"
+#include "raekit/domain/methods.hpp"
+
+using namespace raekit;
+using namespace raekit::domain;
+using raekit::domain::testing::FakeCellPlatform;
+using raekit::domain::testing::in_bin;
+namespace L = raekit::sim::layout;
+
+namespace {
+
+orders::Order two_gears(const std::string& id) {
+  orders::Order o;
+  o.id = id;
+  o.destinations = {"agv1"};
+  for (int i = 0; i < 2; ++i) {
+    orders::Product p;
+    p.name = fmt::format("p{}", i);
+    p.type = "gear_part";
+    p.pose.xyz = Eigen::Vector3d(i == 0 ? 0.1 : -0.1, -0.1, 0);
+    o.products.push_back(p);
+  }
+  return o;
+}
+
+/// Runs fulfil_order(id) on the fake platform until idle; returns whether it succeeded.
+bool run(const acting::MethodLibrary& lib, Belief& b, FakeCellPlatform& platform,
+         const std::string& id) {
+  acting::FirstSelector first;
+  acting::Engine engine(lib, platform, first, b);
+  const auto stack = engine.post_task(acting::Task{"fulfil_order", {id}});
+  for (int i = 0; i < 5000 && engine.step(); ++i) b.set_time(b.time() + 0.1);
+  EXPECT_TRUE(engine.idle());
+  const auto out = engine.outcome(stack);
+  return out && out->success;
+}
+
+}  // namespace
+
+TEST(Interrupt, PausedOrderStopsAfterItsTransferAndResumesWithItsTray) {
+  const acting::MethodLibrary lib = make_library();
+  Belief b;
+  FakeCellPlatform platform{b};
+  b.announce(two_gears("o"));
+  b.add_part("gear_part", in_bin(5, -0.1), Where::Bin, 5);
+  b.add_part("gear_part", in_bin(5, 0.1), Where::Bin, 5);
+  // A higher-priority order arrives while the first gear is being placed.
+  bool asked = false;
+  platform.on_done = [&](const acting::Command& c) {
+    if (c.name == "descend_to" && !asked) {
+      asked = true;
+      b.paused.push_back("o");
+    }
+  };
+  EXPECT_TRUE(run(lib, b, platform, "o"));
+  ASSERT_TRUE(asked);
+  const Kit& k = b.kits[0];
+  EXPECT_FALSE(k.finished);
+  EXPECT_FALSE(k.delivered);
+  EXPECT_EQ(k.agv, 1);
+  EXPECT_EQ(k.slots[0].state, SlotState::Placed) << "the transfer under way is finished";
+  EXPECT_TRUE(k.slots[0].checked) << "and checked";
+  EXPECT_EQ(k.slots[1].state, SlotState::Pending);
+  EXPECT_EQ(b.arm(1).held, 0) << "nothing left in the gripper";
+  EXPECT_TRUE(b.completed.empty());
+  EXPECT_EQ(platform.deliveries, 0);
+
+  b.paused.clear();  // resumed
+  EXPECT_TRUE(run(lib, b, platform, "o"));
+  EXPECT_TRUE(b.kits[0].delivered);
+  EXPECT_EQ(b.kits[0].slots[0].attempts, 1) << "the gear placed before the pause is kept";
+  EXPECT_EQ(b.kits[0].slots[1].state, SlotState::Placed);
+  EXPECT_EQ(b.completed, std::vector<std::string>{"o"});
+}
+
+TEST(Interrupt, PausingFollowsUpdatesToTheirRoot) {
+  Belief b;
+  b.announce(two_gears("o"));
+  orders::Order u = two_gears("o_update_0");
+  u.replaces = "o";
+  b.announce(u);
+  b.paused.push_back("o");
+  EXPECT_TRUE(b.pausing("o"));
+  EXPECT_TRUE(b.pausing("o_update_0"));
+  EXPECT_FALSE(b.pausing("p"));
+}
+
+TEST(Interrupt, NewOrderTakesTheFreeAgvWhenTheOtherHoldsAPausedKit) {
+  const acting::MethodLibrary lib = make_library();
+  Belief b;
+  b.announce(two_gears("o"));
+  b.kits[0].agv = 1;  // paused, half built on agv1
+  orders::Order n = two_gears("n");
+  n.destinations = {"any"};
+  for (auto& p : n.products) p.pose.xyz.y() = 0.0;
+  b.announce(n);
+  std::vector<std::string> chosen;
+  for (const auto& m : lib.instances(acting::Task{"build_kit", {"n", 0}}, b))
+    chosen.push_back(m.to_string());
+  EXPECT_EQ(chosen, std::vector<std::string>{"m_on_agv(2)"});
+}
+
+TEST(Discard, TheDiscardAreaIsOffEveryTrayAndBin) {
+  for (int arm = 1; arm <= 2; ++arm) {
+    const Eigen::Vector3d end = discard_transit_end(arm);
+    EXPECT_TRUE(over_discard_area(arm, end)) << arm;
+    EXPECT_FALSE(over_discard_area(3 - arm, end)) << arm;
+    // Below every point of the area, a falling part lands on no resting surface.
+    for (double x = L::kBinX - L::kBinSize / 2; x <= L::kBinX + L::kBinSize / 2; x += 0.05)
+      for (double y = 0.0; y <= 4.0; y += 0.02) {
+        const Eigen::Vector3d p(x, arm == 1 ? y : -y, 1.2);
+        if (!over_discard_area(arm, p)) continue;
+        for (double z : {L::kBinFloorZ, L::kTrayZ, L::kBeltTopZ}) {
+          const Eigen::Vector3d below(p.x(), p.y(), z + 0.01);
+          EXPECT_EQ(Belief::locate(below, nullptr), Where::Unknown) << below.transpose();
+        }
+      }
+  }
+}
