@@ -1,0 +1,323 @@
+// RAE-Plan on the kitting cell: kitting rollouts in belief worlds (reused per worker, equal to
+// fresh ones), the planner never peeking at ground truth, decisions and their outcomes in the
+// trace, and results independent of the thread count. Slow: MuJoCo and motion planning.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "raekit/acting/engine.hpp"
+#include "raekit/common/error.hpp"
+#include "raekit/domain/belief.hpp"
+#include "raekit/domain/engines.hpp"
+#include "raekit/domain/methods.hpp"
+#include "raekit/domain/rollout.hpp"
+#include "raekit/domain/run.hpp"
+#include "raekit/exec/platform.hpp"
+#include "raekit/exec/run_loop.hpp"
+#include "raekit/orders/parse.hpp"
+#include "raekit/sim/belief_world.hpp"
+#include "raekit/sim/scene.hpp"
+
+using namespace raekit;
+using namespace raekit::domain;
+
+namespace {
+
+std::string order_path(const std::string& name) {
+  return std::string(RAEKIT_SOURCE_DIR) + "/orders/" + name;
+}
+
+std::string trace_file(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "raekit_rae_plan";
+  std::filesystem::create_directories(dir);
+  return (dir / (name + ".jsonl")).string();
+}
+
+std::vector<nlohmann::json> read_jsonl(const std::string& path) {
+  std::vector<nlohmann::json> out;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+
+/// The agent's side of a run after `seconds` of watching the cell: the belief fed by the
+/// cameras (as in run_order), and the true cell it watched.
+struct Watched {
+  orders::Trial trial;
+  sim::Cell cell;
+  std::unique_ptr<sim::World> world;
+  std::unique_ptr<exec::CellPlatform> platform;
+  std::unique_ptr<exec::RunLoop> loop;
+  Belief belief;
+
+  Watched(const std::string& order, double seconds, std::uint64_t seed = 1)
+      : trial(orders::load_trial(order_path(order))), cell(sim::build_cell(trial, seed)) {
+    sim::WorldOptions wo;
+    wo.seed = seed;
+    world = std::make_unique<sim::World>(cell.model, cell.parts, trial, wo);
+    platform = std::make_unique<exec::CellPlatform>(*world);
+    loop = std::make_unique<exec::RunLoop>(*world, *platform);
+    BeliefOptions bo;
+    bo.belt_speed = trial.raekit.belt_speed;
+    belief = Belief(bo);
+    loop->subscribe([this](const std::vector<sim::SensorReport>& r) { belief.observe(r); });
+    const long n = std::lround(seconds / 0.01);
+    for (long i = 0; i < n; ++i) {
+      (void)loop->step();
+      belief.set_time(world->time());
+      for (int a = 0; a < 2; ++a) {
+        const sim::ArmState st = world->arm_state(a);
+        belief.set_arm(a + 1, world->gripping(a), st.q, world->tcp_pose(a).xyz);
+      }
+    }
+    for (const auto& o : trial.orders) belief.announce(o);
+  }
+};
+
+planning::RolloutRequest request(const acting::Task& task, const acting::MethodInstance& m,
+                                 const Belief& b, std::uint64_t seed, std::size_t worker = 0) {
+  planning::RolloutRequest r;
+  r.task = task;
+  r.method = m;
+  r.state = b.clone();
+  r.seed = seed;
+  r.depth = 16;
+  r.worker = worker;
+  return r;
+}
+
+metrics::RunResult run(const std::string& order, const std::string& engine, std::uint64_t seed,
+                       std::size_t threads, const std::string& trace = "") {
+  RunOptions o;
+  o.order = order_path(order);
+  o.engine = engine;
+  o.seed = seed;
+  o.quiet = true;
+  o.trace = trace;
+  o.plan.threads = threads;
+  o.plan.samples = 2;
+  return run_order(o);
+}
+
+}  // namespace
+
+// A kitting rollout picks a believed part in the belief world and reports success and cost;
+// a reused (reset) world gives exactly the outcome of a freshly built one.
+TEST(RaePlanKittingSlow, RolloutRunsInABeliefWorldAndReuseChangesNothing) {
+  Watched w("default.yaml", 1.0);
+  const acting::MethodLibrary lib = make_library();
+  const acting::Task task{"get_part", {1, std::string("gear_part")}};
+  const auto cands = lib.instances(task, w.belief);
+  ASSERT_GE(cands.size(), 2u) << "default.yaml has four gears in bin 3";
+
+  KittingRolloutOptions fresh_opts;
+  fresh_opts.reuse_worlds = false;
+  const planning::RolloutFn fresh =
+      make_kitting_rollout(w.cell.model, w.cell.parts, w.trial, lib, fresh_opts);
+  const planning::RolloutFn reused = make_kitting_rollout(w.cell.model, w.cell.parts, w.trial, lib);
+
+  const planning::RolloutOutcome a = fresh(request(task, cands[0], w.belief, 5));
+  EXPECT_TRUE(a.success);
+  EXPECT_GT(a.cost, 0.0);
+  EXPECT_GT(a.sim_time, 1.0);
+  EXPECT_FALSE(a.truncated);
+  // The same worker's World used first for another candidate, then reset for this one.
+  (void)reused(request(task, cands[1], w.belief, 9));
+  const planning::RolloutOutcome b = reused(request(task, cands[0], w.belief, 5));
+  EXPECT_EQ(a.success, b.success);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.sim_time, b.sim_time);
+  std::printf("rollout get_part: success %d cost %.2f sim %.2f s\n", a.success, a.cost,
+              a.sim_time);
+
+  // A horizon stops it unfinished.
+  planning::RolloutRequest h = request(task, cands[0], w.belief, 5);
+  h.horizon_s = 0.5;
+  const planning::RolloutOutcome c = reused(h);
+  EXPECT_TRUE(c.truncated);
+  EXPECT_FALSE(c.success);
+}
+
+// The belief world comes from the belief only: a part that is truly faulty but that no QC sensor
+// reported is not faulty in the rollout's world (prior 0), and truly present parts the belief
+// does not hold are not there.
+TEST(RaePlanKittingSlow, PlannerNeverPeeks) {
+  Watched w("default.yaml", 1.0);
+  // Ground truth the agent cannot know: every part faulty.
+  sim::PartRegistry truth = w.cell.parts;
+  for (auto& e : truth.parts) e.faulty = true;
+  const sim::BeliefSnapshot snap = snapshot_of(w.belief);
+  ASSERT_FALSE(snap.parts.empty());
+  for (const auto& p : snap.parts) EXPECT_FALSE(p.faulty_known);
+
+  sim::BeliefWorldOptions o;
+  o.faulty_prior = 0.0;
+  sim::BeliefWorldInfo info;
+  auto bw = sim::make_belief_world(w.cell.model, truth, w.trial, snap, o, &info);
+  for (bool f : info.faulty) EXPECT_FALSE(f);
+  for (const auto& p : bw->ground_truth().parts) EXPECT_FALSE(p.faulty) << p.name;
+
+  // Forget one believed gear: its body is parked in the belief world, wherever it truly is.
+  sim::BeliefSnapshot less = snap;
+  less.parts.erase(less.parts.begin());
+  sim::BeliefWorldInfo info2;
+  sim::reset_belief_world(*bw, truth, w.trial, less, o, &info2);
+  ASSERT_GE(info.matched[0], 0);
+  const std::string forgotten = truth.parts[info.matched[0]].name;
+  for (int m : info2.matched) EXPECT_NE(m, info.matched[0]);
+  EXPECT_EQ(info2.parked, info.parked + 1);
+  EXPECT_GT((bw->part_pose(forgotten).xyz - w.world->part_pose(forgotten).xyz).norm(), 0.5)
+      << forgotten << " is where it truly is, although the belief forgot it";
+
+  // A QC report (the agent's knowledge) is kept: a known-faulty part is faulty.
+  sim::BeliefSnapshot known = snap;
+  known.parts[0].faulty_known = true;
+  known.parts[0].faulty = true;
+  sim::BeliefWorldInfo info3;
+  sim::reset_belief_world(*bw, w.cell.parts, w.trial, known, o, &info3);
+  ASSERT_GE(info3.matched[0], 0);
+  EXPECT_TRUE(info3.faulty[info3.matched[0]]);
+}
+
+// rae-plan on the default order: every planned decision is in the trace with its candidates'
+// estimates and the choice, and each is followed by what actually happened to the chosen method.
+TEST(RaePlanKittingSlow, TraceHasDecisionsAndTheirOutcomes) {
+  const std::string path = trace_file("default_plan");
+  const metrics::RunResult r = run("default.yaml", "rae-plan", 1, 2, path);
+  EXPECT_GT(r.rollouts, 0);
+  EXPECT_GT(r.planning_time, 0.0);
+  EXPECT_GT(r.decisions, 0);
+  std::map<std::uint64_t, nlohmann::json> decided, happened;
+  for (const auto& e : read_jsonl(path)) {
+    if (e.value("k", "") != "event") continue;
+    if (e["event"] == "plan_decision") decided[e["decision"].get<std::uint64_t>()] = e;
+    if (e["event"] == "plan_outcome") happened[e["decision"].get<std::uint64_t>()] = e;
+  }
+  ASSERT_FALSE(decided.empty());
+  for (const auto& [d, e] : decided) {
+    ASSERT_GE(e["candidates"].size(), 2u);
+    for (const auto& c : e["candidates"]) {
+      EXPECT_TRUE(c.contains("success"));
+      EXPECT_TRUE(c.contains("cost"));
+    }
+    EXPECT_GE(e["wall_s"].get<double>(), 0.0);
+    const auto chosen = e["chosen"].get<std::size_t>();
+    EXPECT_EQ(e["method"], e["candidates"][chosen]["method"]);
+    ASSERT_TRUE(happened.count(d)) << "no outcome for decision " << d << ": " << e.dump();
+    EXPECT_EQ(happened[d]["method"], e["method"]);
+    EXPECT_GE(happened[d]["cost"].get<double>(), 0.0);
+  }
+  // RAE-Plan prefers the cheaper place (m_place, not m_place_again with its extra move_home).
+  for (const auto& [d, e] : decided) {
+    if (e["task"].get<std::string>().rfind("place_part", 0) == 0 && !e["retry"].get<bool>()) {
+      EXPECT_EQ(e["method"], "m_place()") << e.dump();
+    }
+  }
+}
+
+// Same order and seed: the same metrics whatever the number of rollout threads.
+TEST(RaePlanKittingSlow, ResultsDoNotDependOnThreads) {
+  const metrics::RunResult a = run("default.yaml", "rae-plan", 2, 1);
+  const metrics::RunResult b = run("default.yaml", "rae-plan", 2, 2);
+  EXPECT_EQ(a.score, b.score);
+  EXPECT_EQ(a.success, b.success);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.sim_time, b.sim_time);
+  EXPECT_EQ(a.retries, b.retries);
+  EXPECT_EQ(a.decisions, b.decisions);
+  EXPECT_EQ(a.rollouts, b.rollouts);
+  std::printf("rae-plan default seed 2: wall %.1f s (1 thread) / %.1f s (2 threads), planning "
+              "%.1f / %.1f s, %ld rollouts\n",
+              a.wall_time, b.wall_time, a.planning_time, b.planning_time, a.rollouts);
+}
+
+TEST(RaePlanKitting, EngineIsRegistered) {
+  EXPECT_TRUE(engine_known("rae-plan"));
+  EXPECT_TRUE(engine_known("rae"));
+  // Without a cell it cannot plan: a clear input error, not a crash.
+  EXPECT_THROW((void)make_selector("rae-plan", SelectorContext{}), InputError);
+}
+
+namespace {
+
+struct TransferChoice {
+  std::string method;  ///< the chosen instance for the first transfer of the gasket
+  bool failed = false;  ///< RAE retried it (the engine's retry line)
+};
+
+/// The first transfer(order_0, 0, 0) decision of a trace with two candidates, and whether the
+/// chosen instance was retried (failed) afterwards.
+TransferChoice first_transfer(const std::vector<nlohmann::json>& trace) {
+  TransferChoice c;
+  for (const auto& e : trace) {
+    if (c.method.empty() && e.value("k", "") == "decision" &&
+        e["task"] == "transfer(order_0, 0, 0)" && e["candidates"].size() >= 2)
+      c.method = e["chosen"].get<std::string>();
+    if (!c.method.empty() && e.value("k", "") == "retry" && e["task"] == "transfer(order_0, 0, 0)" &&
+        e["method"] == c.method)
+      c.failed = true;
+  }
+  return c;
+}
+
+}  // namespace
+
+// orders/uncertain_relay.yaml: the gasket can go to agv2 directly (arm2 from bin 3) or through a
+// hand-off (arm1 from bin 6, release in bin 3/4, arm2 picks it again): two grasps, each of which
+// can slip (grip_slip_prob 0.2), and about four times the cost. With seed 1, RAE's arbitrary
+// choice is the relay, which can fail (the hand-off part slipping while arm2 lifts it). At
+// the same choice point RAE-Plan's rollouts estimate the relay far costlier and choose
+// m_direct(2). Its outcome is traced too; it is not asserted: the direct route can also lose
+// its part to a slip (with seed 1 its first pick does, which no rollout can foresee), but the
+// run costs less. (Seed 1's choices and slips are deterministic; a change of the methods or the
+// layout may move them, then pick another seed with the same story.)
+TEST(RaePlanKittingSlow, ArbitraryRelayPlannerTakesTheDirectRoute) {
+  const std::string rae_trace = trace_file("relay_rae_1");
+  const metrics::RunResult rae = run("uncertain_relay.yaml", "rae", 1, 1, rae_trace);
+  const TransferChoice arbitrary = first_transfer(read_jsonl(rae_trace));
+  ASSERT_EQ(arbitrary.method, "m_relay(1, 2)") << "seed 1 no longer picks the relay";
+  // Whether this relay fails depends on the slips of this seed in the current cell (it did on
+  // 2026-12-14 06:10 UTC, not after later method changes): reported, not asserted.
+  std::printf("rae seed 1: arbitrary m_relay(1, 2) %s\n",
+              arbitrary.failed ? "failed (retried)" : "succeeded");
+
+  const std::string plan_trace = trace_file("relay_plan_1");
+  const metrics::RunResult plan = run("uncertain_relay.yaml", "rae-plan", 1, 2, plan_trace);
+  const auto trace = read_jsonl(plan_trace);
+  EXPECT_EQ(first_transfer(trace).method, "m_direct(2)");
+  bool decided = false, outcome = false;
+  std::uint64_t decision = 0;
+  for (const auto& e : trace) {
+    if (e.value("event", "") == "plan_decision" && e["task"] == "transfer(order_0, 0, 0)" &&
+        !decided) {
+      decided = true;
+      decision = e["decision"].get<std::uint64_t>();
+      EXPECT_EQ(e["method"], "m_direct(2)");
+      const auto& c = e["candidates"];
+      ASSERT_EQ(c.size(), 2u);
+      EXPECT_EQ(c[1]["method"], "m_relay(1, 2)");
+      EXPECT_GT(c[1]["cost"].get<double>(), 2.0 * c[0]["cost"].get<double>()) << e.dump();
+    }
+    if (decided && e.value("event", "") == "plan_outcome" &&
+        e["decision"].get<std::uint64_t>() == decision) {
+      outcome = true;
+      std::printf("planned m_direct(2): actual %s, cost %.1f %s\n",
+                  e["success"].get<bool>() ? "success" : "failure", e["cost"].get<double>(),
+                  e["reason"].get<std::string>().c_str());
+    }
+  }
+  EXPECT_TRUE(decided);
+  EXPECT_TRUE(outcome);
+  EXPECT_LT(plan.cost, rae.cost);
+  std::printf("uncertain_relay seed 1: rae cost %.1f retries %d score %d; rae-plan cost %.1f "
+              "retries %d score %d\n",
+              rae.cost, rae.retries, rae.score, plan.cost, plan.retries, plan.score);
+}
