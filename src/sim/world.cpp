@@ -346,6 +346,7 @@ StepStatus World::step() {
   mjData* d = d_.get();
   if (unstable_) return StepStatus::Unstable;
   for (int k = 0; k < nsub_; ++k) {
+    const double t_before = d->time;
     mj_step1(m, d);
     substep_control();
     mj_step2(m, d);
@@ -358,6 +359,9 @@ StepStatus World::step() {
       spdlog::warn("sim: {}", warnings_.back());
     }
     if (bad) {
+      // MuJoCo 2.2 resets mjData (time 0, qpos0) after a bad qpos/qvel/qacc: keep the clock
+      // where the simulation broke so the result reports when, not t = 0.
+      d->time = t_before + m->opt.timestep;
       unstable_ = true;
       spdlog::error("sim: simulation unstable at t={:.3f}", d->time);
       return StepStatus::Unstable;

@@ -28,6 +28,8 @@ TEST_P(SlipSlow, DropsAreRecovered) {
     // Known World defect (not the agent's): the physics may go unstable after a slipped part
     // fell; the result then says so.
     EXPECT_FALSE(r.lost.empty()) << "what was lost is explained: " << describe(r);
+    // MuJoCo resets mjData on a bad qacc; the result still says when the run stopped.
+    EXPECT_GT(r.sim_time, 10.0) << describe(r);
   }
 }
 INSTANTIATE_TEST_SUITE_P(Seeds, SlipSlow, ::testing::Values(1, 2, 3));
