@@ -82,12 +82,13 @@ planning::RolloutFn busy_rollout(std::size_t work) {
   };
 }
 
-void BM_ToyDecision(benchmark::State& st) {
+/// Decisions of the toy task ("t") with `rollout`, 16 samples, st.range(0) threads.
+void run_toy_decisions(benchmark::State& st, planning::RolloutFn rollout) {
   const MethodLibrary lib = toy_library();
   planning::RaePlanOptions o;
   o.samples = 16;
   o.threads = static_cast<std::size_t>(st.range(0));
-  planning::RaePlanSelector sel(toy_rollout(lib), o, 1);
+  planning::RaePlanSelector sel(std::move(rollout), o, 1);
   Toy state;
   const auto cands = lib.instances({"t", {}}, state);
   std::uint64_t d = 0;
@@ -98,26 +99,15 @@ void BM_ToyDecision(benchmark::State& st) {
   }
   st.counters["rollouts/s"] =
       benchmark::Counter(static_cast<double>(sel.stats().rollouts), benchmark::Counter::kIsRate);
+}
+
+void BM_ToyDecision(benchmark::State& st) {
+  const MethodLibrary lib = toy_library();  // toy_rollout keeps a reference: outlives the run
+  run_toy_decisions(st, toy_rollout(lib));
 }
 BENCHMARK(BM_ToyDecision)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
-void BM_BusyDecision(benchmark::State& st) {
-  planning::RaePlanOptions o;
-  o.samples = 16;
-  o.threads = static_cast<std::size_t>(st.range(0));
-  planning::RaePlanSelector sel(busy_rollout(200000), o, 1);
-  const MethodLibrary lib = toy_library();
-  Toy state;
-  const auto cands = lib.instances({"t", {}}, state);
-  std::uint64_t d = 0;
-  for (auto _ : st) {
-    ChoiceContext ctx;
-    ctx.decision = d++;
-    benchmark::DoNotOptimize(sel.choose({"t", {}}, cands, state, ctx));
-  }
-  st.counters["rollouts/s"] =
-      benchmark::Counter(static_cast<double>(sel.stats().rollouts), benchmark::Counter::kIsRate);
-}
+void BM_BusyDecision(benchmark::State& st) { run_toy_decisions(st, busy_rollout(200000)); }
 BENCHMARK(BM_BusyDecision)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 /// default.yaml watched for 1 s by the agent: the belief a first get_part decision sees.
