@@ -144,6 +144,25 @@ void place(World& world, const Prepared& p, const BeliefSnapshot& snapshot,
   for (int a = 0; a < 2; ++a) out.gripping[a] = world.gripping(a);
 }
 
+/// Prepares the registry and options, gets a World from `make` (built or reset: timed as
+/// build_s), then places the believed parts (setup_s).
+template <typename Make>
+World& set_up(const PartRegistry& registry, const orders::Trial& trial,
+              const BeliefSnapshot& snapshot, const BeliefWorldOptions& options,
+              BeliefWorldInfo* info, Make make) {
+  using Clock = std::chrono::steady_clock;
+  BeliefWorldInfo local;
+  BeliefWorldInfo& out = info ? *info : local;
+  Prepared p = prepare(registry, trial, snapshot, options, out);
+  const auto t0 = Clock::now();
+  World& world = make(p.reg, rollout_trial(trial), p.wo);
+  const auto t1 = Clock::now();
+  out.build_s = std::chrono::duration<double>(t1 - t0).count();
+  place(world, p, snapshot, options, out);
+  out.setup_s = std::chrono::duration<double>(Clock::now() - t1).count();
+  return world;
+}
+
 }  // namespace
 
 std::unique_ptr<World> make_belief_world(ModelPtr model, const PartRegistry& registry,
@@ -151,32 +170,25 @@ std::unique_ptr<World> make_belief_world(ModelPtr model, const PartRegistry& reg
                                          const BeliefSnapshot& snapshot,
                                          const BeliefWorldOptions& options,
                                          BeliefWorldInfo* info) {
-  using Clock = std::chrono::steady_clock;
-  BeliefWorldInfo local;
-  BeliefWorldInfo& out = info ? *info : local;
-  Prepared p = prepare(registry, trial, snapshot, options, out);
-  const auto t0 = Clock::now();
-  auto world = std::make_unique<World>(std::move(model), p.reg, rollout_trial(trial), p.wo);
-  const auto t1 = Clock::now();
-  out.build_s = std::chrono::duration<double>(t1 - t0).count();
-  place(*world, p, snapshot, options, out);
-  out.setup_s = std::chrono::duration<double>(Clock::now() - t1).count();
+  std::unique_ptr<World> world;
+  (void)set_up(registry, trial, snapshot, options, info,
+               [&](const PartRegistry& reg, const orders::Trial& t,
+                   const WorldOptions& wo) -> World& {
+                 world = std::make_unique<World>(std::move(model), reg, t, wo);
+                 return *world;
+               });
   return world;
 }
 
 void reset_belief_world(World& world, const PartRegistry& registry, const orders::Trial& trial,
                         const BeliefSnapshot& snapshot, const BeliefWorldOptions& options,
                         BeliefWorldInfo* info) {
-  using Clock = std::chrono::steady_clock;
-  BeliefWorldInfo local;
-  BeliefWorldInfo& out = info ? *info : local;
-  Prepared p = prepare(registry, trial, snapshot, options, out);
-  const auto t0 = Clock::now();
-  world.reset(p.reg, rollout_trial(trial), p.wo);
-  const auto t1 = Clock::now();
-  out.build_s = std::chrono::duration<double>(t1 - t0).count();
-  place(world, p, snapshot, options, out);
-  out.setup_s = std::chrono::duration<double>(Clock::now() - t1).count();
+  (void)set_up(registry, trial, snapshot, options, info,
+               [&](const PartRegistry& reg, const orders::Trial& t,
+                   const WorldOptions& wo) -> World& {
+                 world.reset(reg, t, wo);
+                 return world;
+               });
 }
 
 }  // namespace raekit::sim
