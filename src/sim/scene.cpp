@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -69,11 +70,23 @@ std::string part_geoms(const std::string& name, const std::string& type) {
 
 }  // namespace
 
+SceneOptions SceneOptions::auto_sizes(std::size_t n_parts) const {
+  // Measured peaks (maxuse_con / maxuse_efc / maxuse_stack over whole runs): at most ~7
+  // contacts per part plus the arms (ARIAC qual_b_1, 37 parts: 175 contacts, 1051 rows,
+  // 0.3 M stack), ~6 rows per elliptic contact, ~300 stack numbers per row. About 3x margin.
+  SceneOptions o = *this;
+  const int n = static_cast<int>(std::min<std::size_t>(n_parts, 2000));
+  if (o.nconmax == 0) o.nconmax = 100 + 12 * n;
+  if (o.njmax == 0) o.njmax = 6 * o.nconmax;
+  if (o.nstack == 0) o.nstack = std::max(500000, 400 * o.njmax);
+  return o;
+}
+
 void SceneOptions::validate() const {
   if (!(timestep > 0) || timestep > 0.01)
     throw std::invalid_argument(fmt::format("scene timestep {} outside (0, 0.01]", timestep));
-  if (nconmax <= 0 || njmax <= 0 || nstack <= 0)
-    throw std::invalid_argument("scene nconmax, njmax and nstack must be positive");
+  if (nconmax < 0 || njmax < 0 || nstack < 0)
+    throw std::invalid_argument("scene nconmax, njmax and nstack must be >= 0 (0: auto)");
   if (scene_dir.empty()) throw std::invalid_argument("scene_dir is empty");
 }
 
@@ -137,8 +150,9 @@ std::string part_body_xml(const std::string& name, const std::string& type, cons
       part_geoms(name, type));
 }
 
-Scene build_scene(const std::vector<PartSpec>& parts, const SceneOptions& opts) {
-  opts.validate();
+Scene build_scene(const std::vector<PartSpec>& parts, const SceneOptions& options) {
+  options.validate();
+  const SceneOptions opts = options.auto_sizes(parts.size());
   Scene scene;
   std::string xml = read_text(opts.scene_dir + "/cell.xml");
   const std::string arm_t = read_text(opts.scene_dir + "/arm.xml.in");

@@ -38,12 +38,36 @@ TEST(Scene, Final01CellHasArmsPartsSensors) {
                            "quality_control_sensor_2", "break_beam"})
     EXPECT_GE(mj_name2id(m, mjOBJ_BODY, body), 0) << body;
   EXPECT_GE(mj_name2id(m, mjOBJ_ACTUATOR, "arm2_suction"), 0);
-  EXPECT_EQ(m->nconmax, 1500);
+  EXPECT_EQ(m->nconmax, 100 + 12 * 24);  // sized from the 24 parts
+  EXPECT_EQ(m->njmax, 6 * m->nconmax);
   // Parts sit in their bins: the gasket grid of bin1 starts 0.1 from the bin corner.
   const auto& first = c.parts.parts.front();
   EXPECT_EQ(first.type, "gasket_part");
   EXPECT_NEAR(first.spawn_pose.xyz.x(), layout::bin_corner(1).x() + 0.1, 1e-9);
   EXPECT_NEAR(first.spawn_pose.xyz.z(), layout::kBinFloorZ, 1e-9);
+}
+
+TEST(Scene, BufferSizesScaleWithThePartsUnlessGiven) {
+  SceneOptions o;
+  const SceneOptions a = o.auto_sizes(10), b = o.auto_sizes(40);
+  EXPECT_LT(a.nconmax, b.nconmax);
+  EXPECT_LT(a.njmax, b.njmax);
+  EXPECT_GE(a.nstack, 500000);
+  // Above the measured peaks of the shared ARIAC files (qual_b_1, 37 parts: 175 contacts,
+  // 1051 constraint rows, 0.3 M stack), with margin.
+  const SceneOptions q = o.auto_sizes(37);
+  EXPECT_GE(q.nconmax, 2 * 175);
+  EXPECT_GE(q.njmax, 2 * 1051);
+  EXPECT_GE(q.nstack, 2 * 300000);
+  o.nconmax = 7;
+  o.njmax = 70;
+  o.nstack = 700;
+  const SceneOptions g = o.auto_sizes(40);
+  EXPECT_EQ(g.nconmax, 7);
+  EXPECT_EQ(g.njmax, 70);
+  EXPECT_EQ(g.nstack, 700);
+  o.njmax = -1;
+  EXPECT_THROW(o.validate(), std::invalid_argument);
 }
 
 TEST(Scene, BeltArrivalsStartParkedOffStage) {

@@ -50,10 +50,15 @@ struct SceneOptions {
   /// Directory of cell.xml, arm.xml.in and arm_actuators.xml.in.
   std::string scene_dir = RAEKIT_SOURCE_DIR "/scenes";
   double timestep = 0.002;  ///< s
-  int nconmax = 1500;       ///< contact buffer
-  int njmax = 6000;         ///< constraint buffer
-  int nstack = 3000000;     ///< mjtNum stack per mjData
-  /// Throws std::invalid_argument on non-positive sizes or timestep.
+  /// Contact and constraint buffers and the mjtNum stack per mjData; 0 sizes them from the
+  /// number of parts (auto_sizes()). mj_makeData and mj_resetData touch all of it, and the
+  /// constraint buffer grows with njmax squared, so oversizing costs seconds per World.
+  int nconmax = 0;
+  int njmax = 0;
+  int nstack = 0;
+  /// These options with every 0 size replaced by its value for a scene of n_parts parts.
+  [[nodiscard]] SceneOptions auto_sizes(std::size_t n_parts) const;
+  /// Throws std::invalid_argument on negative sizes or a bad timestep.
   void validate() const;
 };
 
