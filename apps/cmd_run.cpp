@@ -86,7 +86,8 @@ RAEKIT_COMMAND(
       sub.add_option("--engine", a->opts.engine, "Method selector (rae, rae-plan)")
           ->capture_default_str();
       sub.add_option("--seed", a->opts.seed, "Seed of the world, sensors, planner and selector")
-          ->capture_default_str();
+          ->capture_default_str()
+          ->check(raekit::app::at_least(0));
       sub.add_option("--out", a->out, "Write the result JSON here");
       sub.add_option("--trace", a->opts.trace, "Write a JSONL trace of decisions and commands");
       sub.add_flag("-q,--quiet", a->opts.quiet, "No progress on stderr");
@@ -104,30 +105,32 @@ RAEKIT_COMMAND(
       // Look-ahead options of planning engines (rae-plan); other engines ignore them.
       auto& p = a->opts.plan;
       sub.add_option("--threads", p.threads, "rae-plan: rollout worker threads (default: cores)")
-          ->check(CLI::PositiveNumber);
+          ->check(raekit::app::at_least(1));
       sub.add_option("--samples", p.samples, "rae-plan: rollouts per candidate method (k)")
           ->capture_default_str()
-          ->check(CLI::PositiveNumber);
+          ->check(raekit::app::at_least(1));
       sub.add_option("--breadth", p.breadth,
                      "rae-plan: candidates evaluated per decision, in method order (b; 0 = all)")
-          ->capture_default_str();
+          ->capture_default_str()
+          ->check(raekit::app::at_least(0));
       sub.add_option("--horizon", p.horizon_s,
                      "rae-plan: simulated seconds per rollout (0 = to the method's end)")
           ->capture_default_str()
-          ->check(CLI::NonNegativeNumber);
+          ->check(raekit::app::finite_non_negative());
       sub.add_option("--depth", p.depth, "rae-plan: refinement depth limit of a rollout")
           ->capture_default_str()
-          ->check(CLI::PositiveNumber);
+          ->check(raekit::app::at_least(1));
       sub.add_option("--budget", p.decision_budget_s,
                      "rae-plan: wall seconds per decision (0 = none; reported unless "
                      "--strict-budget)")
           ->capture_default_str()
-          ->check(CLI::NonNegativeNumber);
+          ->check(raekit::app::finite_non_negative());
       sub.add_flag("--strict-budget", p.strict_budget,
                    "rae-plan: past the budget, take RAE's choice (results then depend on load)");
       sub.add_option("--max-rollouts", p.max_rollouts,
                      "rae-plan: deterministic cap on rollouts per decision (0 = none)")
-          ->capture_default_str();
+          ->capture_default_str()
+          ->check(raekit::app::at_least(0));
       sub.add_option_function<std::string>(
              "--utility",
              [a](const std::string& u) {

@@ -1,9 +1,15 @@
-// `raekit run` exit codes for bad input (fast: they fail before any simulation).
+// `raekit run` exit codes for bad input (fast: they fail before any simulation), and the
+// rae-plan options reaching the result (slow: one short run).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -12,6 +18,26 @@ int run(const std::string& args) {
   const int rc = std::system(cmd.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
+
+/// Exit code and stderr of `raekit run ARGS`.
+struct Outcome {
+  int code = -1;
+  std::string err;
+};
+
+Outcome run_err(const std::string& args) {
+  const auto err = std::filesystem::temp_directory_path() / "raekit_cli_run.err";
+  const std::string cmd =
+      std::string(RAEKIT_BINARY) + " " + args + " > /dev/null 2> " + err.string();
+  const int rc = std::system(cmd.c_str());
+  Outcome o;
+  o.code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  std::ifstream in(err);
+  o.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return o;
+}
+
+const std::string kDefault = std::string(RAEKIT_SOURCE_DIR) + "/orders/default.yaml";
 
 }  // namespace
 
@@ -25,4 +51,42 @@ TEST(RunCli, UnknownEngineIsBadInput) {
 
 TEST(RunCli, NegativeMaxTimeIsBadInput) {
   EXPECT_EQ(run(std::string("run ") + RAEKIT_SOURCE_DIR "/orders/default.yaml --max-time -1"), 2);
+}
+
+// Every bad rae-plan option is refused before the cell is built: exit 2, the option named, no
+// result written. "-1" must not wrap around an unsigned option (it once meant "all candidates").
+TEST(RunCli, BadPlanningOptionsAreBadInput) {
+  const auto out = std::filesystem::temp_directory_path() / "raekit_cli_bad.json";
+  for (const char* bad : {"--threads 0", "--samples 0", "--samples 1.5", "--breadth -1",
+                          "--depth 0", "--horizon -1", "--horizon nan", "--budget inf",
+                          "--max-rollouts x", "--max-rollouts -2", "--utility bogus",
+                          "--seed -3"}) {
+    std::filesystem::remove(out);
+    const Outcome o =
+        run_err("run " + kDefault + " --engine rae-plan --quiet --out " + out.string() + " " + bad);
+    EXPECT_EQ(o.code, 2) << bad << ": " << o.err;
+    const std::string name = std::string(bad).substr(0, std::string(bad).find(' '));
+    EXPECT_NE(o.err.find(name), std::string::npos) << bad << ": " << o.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << bad;
+  }
+}
+
+// The rae-plan options reach the planner: a short run (2 simulated seconds, one decision with
+// candidates) reports its rollouts, decisions and planning time, and --max-rollouts caps them.
+TEST(RunCliSlow, PlanningOptionsReachTheResult) {
+  const auto out = std::filesystem::temp_directory_path() / "raekit_cli_plan.json";
+  std::filesystem::remove(out);
+  const Outcome o = run_err("run " + kDefault +
+                            " --engine rae-plan --threads 1 --samples 3 --max-rollouts 2 "
+                            "--breadth 2 --max-time 2 --seed 4 --quiet --out " +
+                            out.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  std::ifstream in(out);
+  const auto r = nlohmann::json::parse(in);
+  EXPECT_EQ(r["engine"], "rae-plan");
+  EXPECT_EQ(r["seed"], 4);
+  EXPECT_GE(r["decisions"].get<int>(), 1);
+  // The first get_part has 9 candidates: breadth 2, 3 samples each, capped at 2 rollouts.
+  EXPECT_EQ(r["rollouts"].get<int>(), 2) << r.dump();
+  EXPECT_GT(r["planning_time"].get<double>(), 0.0);
 }
