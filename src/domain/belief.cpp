@@ -243,54 +243,61 @@ void Belief::observe_camera(const sim::SensorReport& r) {
   std::vector<bool> matched(parts_.size(), false);
   for (const auto& d : r.detections) {
     const Pose w = sim::to_world(r, d);
-    // The part a gripping arm holds, seen in the air: where it sits under the cup.
-    bool held_seen = false;
-    for (std::size_t i = 0; i < arms_.size(); ++i) {
-      ArmBelief& a = arms_[i];
-      const BeliefPart* h = a.held ? find(a.held) : nullptr;
-      if (!a.gripping || !h || h->type != d.type) continue;
-      const Eigen::Vector3d rel = w.xyz - a.tcp;
-      if (rel.head<2>().norm() > 0.1 || rel.z() > 0.0 || rel.z() < -0.1) continue;
-      // The cup turns during transits (joint-space paths, move_home): the part is seen in the
-      // cup's yaw now (forward kinematics of the measured joints), not the grasp's yaw.
-      static const motion::ArmKinematics kin[2] = {motion::ArmKinematics(0),
-                                                   motion::ArmKinematics(1)};
-      const Eigen::Matrix3d R =
-          kin[i].tcp_pose(Eigen::Map<const motion::ArmConfig>(a.q.data())).linear();
-      if (R(2, 2) > -0.995) continue;  // cup tilted (> ~0.1 rad): the xy offset is ill-defined
-      const double cup_yaw = std::atan2(R(1, 0), R(0, 0));
-      const double c = std::cos(-cup_yaw), s = std::sin(-cup_yaw);
-      a.held_offset = Eigen::Vector2d(c * rel.x() - s * rel.y(), s * rel.x() + c * rel.y());
-      // The part's yaw as if the cup were at grip_yaw (what the place's cup_for expects).
-      a.held_yaw = wrap_angle(w.rpy.z() - cup_yaw + a.grip_yaw);
-      a.offset_seen = true;
-      held_seen = true;
-    }
-    if (held_seen) continue;
     int idx = 0;
     const Where where = locate(w.xyz, &idx);
-    if (where == Where::Unknown) continue;  // in the air, on the floor: not pickable
-    if (w.xyz.z() - surface_z(where) > options_.surface_tolerance) continue;
-    // A part held (or just being lifted) by a gripping arm is not a new part.
-    bool near_cup = false;
-    for (const auto& a : arms_)
-      if ((a.gripping || a.releasing) && (a.tcp - w.xyz).norm() < 0.12) near_cup = true;
-    if (near_cup) continue;
+    const bool on_surface = where != Where::Unknown &&
+                            w.xyz.z() - surface_z(where) <= options_.surface_tolerance;
+    // A known part resting where it was seen is that part, whatever the cups do: first, so that
+    // a placed neighbour seen under the cup placing the next part beside it is neither taken for
+    // the held part nor skipped (skipped for forget_after, it was forgotten and re-detected as
+    // a stranger on our tray, then thrown away as unwanted).
     int best = -1;
-    double best_d = 1e9;
-    for (std::size_t i = 0; i < parts_.size(); ++i) {
-      const BeliefPart& p = parts_[i];
-      if (p.type != d.type || p.where == Where::Held || matched[i]) continue;
-      const double radius = (p.where == Where::Belt || where == Where::Belt)
-                                ? options_.belt_radius
-                                : options_.same_part_radius;
-      const double dist = (predicted(p, t) - w.xyz).norm();
-      if (dist <= radius && dist < best_d) {
-        best = static_cast<int>(i);
-        best_d = dist;
+    if (on_surface) {
+      double best_d = 1e9;
+      for (std::size_t i = 0; i < parts_.size(); ++i) {
+        const BeliefPart& p = parts_[i];
+        if (p.type != d.type || p.where == Where::Held || matched[i]) continue;
+        const double radius = (p.where == Where::Belt || where == Where::Belt)
+                                  ? options_.belt_radius
+                                  : options_.same_part_radius;
+        const double dist = (predicted(p, t) - w.xyz).norm();
+        if (dist <= radius && dist < best_d) {
+          best = static_cast<int>(i);
+          best_d = dist;
+        }
       }
     }
     if (best < 0) {
+      // The part a gripping arm holds, seen in the air: where it sits under the cup.
+      bool held_seen = false;
+      for (std::size_t i = 0; i < arms_.size(); ++i) {
+        ArmBelief& a = arms_[i];
+        const BeliefPart* h = a.held ? find(a.held) : nullptr;
+        if (!a.gripping || !h || h->type != d.type) continue;
+        const Eigen::Vector3d rel = w.xyz - a.tcp;
+        if (rel.head<2>().norm() > 0.1 || rel.z() > 0.0 || rel.z() < -0.1) continue;
+        // The cup turns during transits (joint-space paths, move_home): the part is seen in the
+        // cup's yaw now (forward kinematics of the measured joints), not the grasp's yaw.
+        static const motion::ArmKinematics kin[2] = {motion::ArmKinematics(0),
+                                                     motion::ArmKinematics(1)};
+        const Eigen::Matrix3d R =
+            kin[i].tcp_pose(Eigen::Map<const motion::ArmConfig>(a.q.data())).linear();
+        if (R(2, 2) > -0.995) continue;  // cup tilted (> ~0.1 rad): the xy offset is ill-defined
+        const double cup_yaw = std::atan2(R(1, 0), R(0, 0));
+        const double c = std::cos(-cup_yaw), s = std::sin(-cup_yaw);
+        a.held_offset = Eigen::Vector2d(c * rel.x() - s * rel.y(), s * rel.x() + c * rel.y());
+        // The part's yaw as if the cup were at grip_yaw (what the place's cup_for expects).
+        a.held_yaw = wrap_angle(w.rpy.z() - cup_yaw + a.grip_yaw);
+        a.offset_seen = true;
+        held_seen = true;
+      }
+      if (held_seen) continue;
+      if (!on_surface) continue;  // in the air, on the floor: not pickable
+      // A part held (or just being lifted) by a gripping arm is not a new part.
+      bool near_cup = false;
+      for (const auto& a : arms_)
+        if ((a.gripping || a.releasing) && (a.tcp - w.xyz).norm() < 0.12) near_cup = true;
+      if (near_cup) continue;
       BeliefPart p;
       p.id = next_id_++;
       p.type = d.type;

@@ -71,3 +71,40 @@ TEST(BeliefHeld, NotMeasuredWhileTheCupIsTilted) {
                     {{"gear_part", at(tcp.x(), tcp.y() + 0.01, tcp.z() - 0.02)}})});
   EXPECT_FALSE(b.arm(1).offset_seen);
 }
+
+// A placed part seen under the cup that is placing the next part of its type beside it (10 cm
+// away, the cup 3 cm above the tray) is that placed part: not the held one (which would move
+// the held offset by 10 cm), and not skipped near the cup (skipped for forget_after, it was
+// forgotten, re-detected as a stranger on our tray and thrown away: ARIAC sample_not_enough
+// lost three placed piston rods so).
+TEST(BeliefHeld, APlacedNeighbourUnderTheCupStaysOurs) {
+  Belief b;
+  const Pose slot = at(L::kAgvX + 0.1, L::kAgvY[0], L::kTrayZ);
+  const int placed = b.add_part("piston_rod_part", in_bin(5), Where::Bin, 5);
+  const Eigen::Vector3d up(0.0, 1.15, 1.1);
+  b.set_arm(1, true, cup_down(up, 0.0), up);
+  b.mark_held(1, placed);
+  b.arm(1).releasing = true;
+  b.set_arm(1, false, cup_down(up, 0.0), up);
+  b.mark_released(1, slot);
+  ASSERT_TRUE(b.find(placed)->ours);
+
+  const int next = b.add_part("piston_rod_part", in_bin(5, 0.1), Where::Bin, 5);
+  const Eigen::Vector3d tcp(L::kAgvX + 0.0, L::kAgvY[0], L::kTrayZ + 0.03);
+  b.set_arm(1, true, cup_down(tcp, 0.0), tcp);
+  b.mark_held(1, next);
+  for (double t = 0.1; t < 3.0; t += 0.1) {
+    b.observe({report("logical_camera_agv1", t,
+                      {{"piston_rod_part", slot},
+                       {"piston_rod_part", at(tcp.x(), tcp.y(), tcp.z() - 0.012)}})});
+  }
+  ASSERT_NE(b.find(placed), nullptr) << "the placed neighbour was forgotten";
+  EXPECT_TRUE(b.find(placed)->ours);
+  EXPECT_EQ(b.find(placed)->where, Where::Tray);
+  int on_tray = 0;
+  for (const auto& p : b.parts()) on_tray += p.where == Where::Tray;
+  EXPECT_EQ(on_tray, 1) << "no stranger re-detected in its place";
+  // The held part's offset comes from the part under the cup, not from the neighbour.
+  ASSERT_TRUE(b.arm(1).offset_seen);
+  EXPECT_LT(b.arm(1).held_offset.norm(), 0.005);
+}

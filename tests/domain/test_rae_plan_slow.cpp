@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -320,4 +321,52 @@ TEST(RaePlanKittingSlow, ArbitraryRelayPlannerTakesTheDirectRoute) {
   std::printf("uncertain_relay seed 1: rae cost %.1f retries %d score %d; rae-plan cost %.1f "
               "retries %d score %d\n",
               rae.cost, rae.retries, rae.score, plan.cost, plan.retries, plan.score);
+}
+
+// The arbitrary choice fails and RAE-Plan's does not: orders/relay_deadline.yaml is the cell of
+// uncertain_relay.yaml without slips or faults and with a 90 s time limit, which the direct
+// route meets and the relay does not. With seed 1 RAE's arbitrary choice for the gasket is the
+// relay, and the disk is then lost "out of time"; at the same choice point RAE-Plan's rollouts
+// find both routes succeed but the relay more than twice as costly, choose m_direct(2), and the
+// order is delivered with its full score. Checked through both traces.
+TEST(RaePlanKittingSlow, ArbitraryRelayMissesTheDeadlinePlannerMeetsIt) {
+  const std::string rae_trace = trace_file("deadline_rae_1");
+  const metrics::RunResult rae = run("relay_deadline.yaml", "rae", 1, 1, rae_trace);
+  ASSERT_EQ(first_transfer(read_jsonl(rae_trace)).method, "m_relay(1, 2)")
+      << "seed 1 no longer picks the relay";
+  EXPECT_FALSE(rae.success);
+  EXPECT_LT(rae.score, rae.max_score);
+  bool out_of_time = false;
+  for (const auto& l : rae.lost) out_of_time |= l.find("out of time") != std::string::npos;
+  EXPECT_TRUE(out_of_time) << "RAE lost something else than time";
+
+  const std::string plan_trace = trace_file("deadline_plan_1");
+  const metrics::RunResult plan = run("relay_deadline.yaml", "rae-plan", 1, 1, plan_trace);
+  const auto trace = read_jsonl(plan_trace);
+  EXPECT_EQ(first_transfer(trace).method, "m_direct(2)");
+  std::optional<std::uint64_t> decision;
+  bool outcome = false;
+  for (const auto& e : trace) {
+    if (!decision && e.value("event", "") == "plan_decision" &&
+        e["task"] == "transfer(order_0, 0, 0)") {
+      decision = e["decision"].get<std::uint64_t>();
+      EXPECT_EQ(e["method"], "m_direct(2)");
+      const auto& c = e["candidates"];
+      ASSERT_EQ(c.size(), 2u);
+      EXPECT_EQ(c[0]["method"], "m_direct(2)");
+      EXPECT_EQ(c[1]["method"], "m_relay(1, 2)");
+      EXPECT_EQ(c[0]["success"].get<double>(), 1.0);
+      EXPECT_GT(c[1]["cost"].get<double>(), 2.0 * c[0]["cost"].get<double>()) << e.dump();
+    }
+    if (decision && e.value("event", "") == "plan_outcome" &&
+        e["decision"].get<std::uint64_t>() == *decision) {
+      outcome = true;
+      EXPECT_TRUE(e["success"].get<bool>()) << e.dump();
+    }
+  }
+  EXPECT_TRUE(decision.has_value());
+  EXPECT_TRUE(outcome);
+  EXPECT_TRUE(plan.success) << (plan.lost.empty() ? "" : plan.lost.front());
+  EXPECT_EQ(plan.score, plan.max_score);
+  EXPECT_LT(plan.sim_time, rae.sim_time);
 }
