@@ -1,5 +1,6 @@
-# raekit challenge: dropped parts. A gear carried over the region before agv1's tray is dropped
-# (once) into bin 5; the arm recovers it (re-pick where the cameras see it, or another gear).
+# raekit challenge: dropped parts. A gear carried over the region before agv1's tray (it ends
+# at y 2.6, 5 cm before the tray) is dropped (once) into bin 5; the arm recovers it (re-pick
+# where the cameras see it, or another gear).
 time_limit: 400
 options:
   belt_population_cycles: 0
@@ -26,7 +27,7 @@ drops:
     before_tray_1:
       frame: world
       min: {xyz: [-0.6, 2.3, 0.8]}
-      max: {xyz: [0.9, 2.9, 1.6]}
+      max: {xyz: [0.9, 2.6, 1.6]}
       destination: {xyz: [-0.3, 1.0, 0.75], rpy: [0, 0, 0]}
       product_type_to_drop: gear_part
 random_seed: 1

@@ -65,17 +65,37 @@ TEST_P(DomainFinal01Slow, FullScore) {
 }
 INSTANTIATE_TEST_SUITE_P(Seeds, DomainFinal01Slow, ::testing::Values(1, 2, 3, 4, 5));
 
-TEST(DomainAriacSlow, OthersRunToTheEndAndExplainWhatWasLost) {
-  for (const char* f : {"ariac2019_qual_b_1.yaml", "ariac2019_qual_b_2.yaml",
-                        "ariac2019_sample_not_enough_products.yaml"}) {
-    const auto r = run(ariac(f));
-    SCOPED_TRACE(f);
-    EXPECT_GT(r.max_score, 0) << describe(r);
-    EXPECT_GT(r.score, 0) << describe(r);
-    if (r.score < r.max_score) EXPECT_FALSE(r.lost.empty()) << describe(r);
-    for (const auto& w : r.warnings)
-      EXPECT_EQ(w.find("maximum sim time"), std::string::npos) << describe(r);
-  }
+void expect_runs_to_the_end(const metrics::RunResult& r) {
+  EXPECT_GT(r.max_score, 0) << describe(r);
+  EXPECT_GT(r.score, 0) << describe(r);
+  if (r.score < r.max_score) EXPECT_FALSE(r.lost.empty()) << describe(r);
+  for (const auto& w : r.warnings)
+    EXPECT_EQ(w.find("maximum sim time"), std::string::npos) << describe(r);
+}
+
+TEST(DomainAriacSlow, QualB2FullScore) {
+  const auto r = run(ariac("ariac2019_qual_b_2.yaml"));
+  expect_runs_to_the_end(r);
+  EXPECT_EQ(r.max_score, 24);
+  EXPECT_EQ(r.score, 24) << describe(r);
+}
+
+// Too few good parts for shipment 1: the best achievable is 22/36 (shipment 0 complete, then
+// what is left). The lost lines say which products had no good part.
+TEST(DomainAriacSlow, SampleNotEnoughReachesItsBestAndSaysWhy) {
+  const auto r = run(ariac("ariac2019_sample_not_enough_products.yaml"));
+  expect_runs_to_the_end(r);
+  EXPECT_EQ(r.max_score, 36);
+  EXPECT_EQ(r.score, 22) << describe(r);
+  EXPECT_TRUE(lost_mentions(r, "no good part of this type available")) << describe(r);
+  ASSERT_FALSE(r.shipments.empty());
+  EXPECT_TRUE(r.shipments[0].value("complete", false)) << describe(r);
+}
+
+TEST(DomainAriacSlow, QualB1RunsToTheEndAndExplainsWhatWasLost) {
+  const auto r = run(ariac("ariac2019_qual_b_1.yaml"));
+  expect_runs_to_the_end(r);
+  EXPECT_TRUE(lost_mentions(r, "flipp")) << describe(r);
 }
 
 // ---- our challenge orders ----
@@ -97,9 +117,22 @@ TEST(DomainChallengesSlow, BeltOnly) {
   EXPECT_TRUE(r.success) << describe(r);
 }
 
+// The region drops the gear in transit (a "drop" event in the trace) and the arm recovers it.
 TEST(DomainChallengesSlow, Drop) {
-  const auto r = run(order_path("drop.yaml"));
+  const auto trace = std::filesystem::temp_directory_path() / "raekit_domain_drop.jsonl";
+  const auto r = run(order_path("drop.yaml"), 1, trace.string());
   EXPECT_TRUE(r.success) << describe(r);
+  int drops = 0, recoveries = 0;
+  std::ifstream in(trace);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto e = nlohmann::json::parse(line);
+    if (e.value("event", "") == "drop") ++drops;
+    if (e.value("k", "") == "decision" && e.value("task", "").rfind("recover_part", 0) == 0)
+      ++recoveries;
+  }
+  EXPECT_GE(drops, 1) << "the drop region never dropped the gear";
+  EXPECT_GE(recoveries, 1);
 }
 
 TEST(DomainChallengesSlow, Update) {
