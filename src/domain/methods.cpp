@@ -1113,14 +1113,32 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
       })});
 
   // clear_hands() alternative, needing no motion (so it works when no plan can start): let go
-  // right there. Over a bin the part is found again; on a tray it is removed by the rework.
+  // right there, over a bin or the floor, where the part is found again or lost. Never over a
+  // tray: a part let go where a place just failed lies in (or tilted across) the slot and blocks
+  // every later place of it (ARIAC qual_b_1 lost a pulley slot so); m_clear moves away first.
+  auto over_tray = [](const Belief& b, int arm) {
+    const Eigen::Vector3d tcp = b.arm(arm).tcp;
+    for (int agv = 1; agv <= 2; ++agv) {
+      const Eigen::Vector3d o = L::tray_origin(agv);
+      if (std::abs(tcp.x() - o.x()) < L::kTraySizeX / 2 + 0.12 &&
+          std::abs(tcp.y() - o.y()) < L::kTraySizeY / 2 + 0.12)
+        return true;
+    }
+    return false;
+  };
   lib.add(MethodTemplate{
       .name = "m_release_here",
       .task = "clear_hands",
       .applicable =
-          [](const Task&, const Values&, const State& s) {
+          [=](const Task&, const Values&, const State& s) {
             const Belief& b = state_as<Belief>(s);
-            return b.arm(1).gripping || b.arm(2).gripping;
+            bool any = false;
+            for (int arm : {1, 2}) {
+              if (!b.arm(arm).gripping) continue;
+              if (over_tray(b, arm)) return false;
+              any = true;
+            }
+            return any;
           },
       .body = program({
           if_([](const Context& c) { return B(c).arm(1).gripping; },

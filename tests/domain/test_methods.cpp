@@ -91,6 +91,18 @@ TEST_F(Methods, DirectWithTheArmThatReachesTheTray) {
   EXPECT_EQ(inst("transfer", {"o", 0, 0}), std::vector<std::string>{"m_relay(1, 2)"});
 }
 
+// Letting go right there is for bins and the floor: over a tray the part would lie in the slot
+// whose place just failed and block it, so only m_clear (move away, then let go) is left.
+TEST_F(Methods, ReleaseHereNeverOverATray) {
+  b.set_arm(1, true, {}, L::tray_origin(1) + Eigen::Vector3d(0.1, 0.1, 0.1));
+  EXPECT_EQ(inst("clear_hands", {}), std::vector<std::string>{"m_clear()"});
+  b.set_arm(1, true, {}, in_bin(5).xyz + Eigen::Vector3d(0, 0, 0.2));
+  EXPECT_EQ(inst("clear_hands", {}), (std::vector<std::string>{"m_release_here()", "m_clear()"}));
+  // Both arms gripping, one over a tray: not here either.
+  b.set_arm(2, true, {}, L::tray_origin(2) + Eigen::Vector3d(-0.2, 0.3, 0.1));
+  EXPECT_EQ(inst("clear_hands", {}), std::vector<std::string>{"m_clear()"});
+}
+
 TEST_F(Methods, RelayOnlyWhenTheTrayArmCannotFetchThePart) {
   b.announce(order("o", {product("p0", "gear_part", 0, 0)}));
   b.kits[0].agv = 1;

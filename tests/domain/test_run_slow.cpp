@@ -92,10 +92,14 @@ TEST(DomainAriacSlow, SampleNotEnoughReachesItsBestAndSaysWhy) {
   EXPECT_TRUE(r.shipments[0].value("complete", false)) << describe(r);
 }
 
-TEST(DomainAriacSlow, QualB1RunsToTheEndAndExplainsWhatWasLost) {
+// One flipped pulley per shipment: without flipping the best is 12/24 (the other three products
+// of each shipment with presence and pose, no all-correct bonus), and the lost lines say so.
+TEST(DomainAriacSlow, QualB1ReachesItsBestWithoutFlippingAndSaysWhy) {
   const auto r = run(ariac("ariac2019_qual_b_1.yaml"));
   expect_runs_to_the_end(r);
-  EXPECT_TRUE(lost_mentions(r, "flipp")) << describe(r);
+  EXPECT_EQ(r.max_score, 24);
+  EXPECT_EQ(r.score, 12) << describe(r);
+  EXPECT_TRUE(lost_mentions(r, "flipping not supported")) << describe(r);
 }
 
 // ---- our challenge orders ----
