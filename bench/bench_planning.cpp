@@ -78,7 +78,10 @@ planning::RolloutFn busy_rollout(std::size_t work) {
     std::uint64_t x = r.seed;
     for (std::size_t i = 0; i < work; ++i) x = planning::splitmix64(x);
     benchmark::DoNotOptimize(x);
-    return planning::RolloutOutcome{(x & 3) != 0, 1.0 + static_cast<double>(x % 5), 0.0};
+    planning::RolloutOutcome out;
+    out.success = (x & 3) != 0;
+    out.cost = 1.0 + static_cast<double>(x % 5);
+    return out;
   };
 }
 

@@ -378,7 +378,9 @@ TEST(RecorderCellSlow, RecordingDoesNotChangeTheSimulation) {
                                                 "/orders/default.yaml");
   const raekit::sim::Cell cell = raekit::sim::build_cell(trial, 1);
   auto simulate = [&](RunRecorder* rec) {
-    raekit::sim::World w(cell.model, cell.parts, trial, raekit::sim::WorldOptions{.seed = 1});
+    raekit::sim::WorldOptions wo;
+    wo.seed = 1;
+    raekit::sim::World w(cell.model, cell.parts, trial, wo);
     w.set_suction(0, true);  // something happening besides gravity
     while (w.time() < 2.0 - 1e-9) {
       EXPECT_NE(w.step(), raekit::sim::StepStatus::Unstable);
