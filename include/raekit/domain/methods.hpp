@@ -36,7 +36,10 @@ struct MethodOptions {
   double tray_lift = 0.1;        ///< m of retreat at a tray (the edge of the arms' reach)
   double place_above = 0.12;     ///< m above the target before descending
   double place_gap = 0.006;      ///< m between the held part's bottom and the tray at release
-  int max_attempts = 4;          ///< transfers per slot before giving up
+  /// Transfers per slot before giving up: a cap against endless loops. A part the QC sensor
+  /// rejects counts, so the cap allows a long unlucky run of faulty parts (with 4 it gave up on
+  /// uncertain_faulty with good parts left); failed transfers give up after 2 (m_give_up).
+  int max_attempts = 12;
   double wait_for_part = 60.0;   ///< s m_fill_wait waits for a part to appear (belt arrivals)
   double blackout_wait = 20.0;   ///< s build_kit waits for sensors before delivering unchecked
   double time_reserve = 45.0;    ///< s before the time limit: stop filling and deliver
