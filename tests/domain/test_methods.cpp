@@ -154,8 +154,15 @@ TEST_F(Methods, NoPartWaitsThenGivesUp) {
   EXPECT_EQ(inst("fill_slot", {"o", 0, 0}), std::vector<std::string>{"m_give_up()"});
   b.add_part("pulley_part", in_bin(5), Where::Bin, 5);
   EXPECT_EQ(inst("fill_slot", {"o", 0, 0}), std::vector<std::string>{"m_fill()"});
+  // Four rejected (faulty) parts in a row: a good one may still come, so it keeps trying up to
+  // the cap.
+  const int cap = MethodOptions{}.max_attempts;
+  ASSERT_GT(cap, 4);
   b.kits[0].slots[0].attempts = 4;
   b.kits[0].slots[0].transfers = 4;
+  EXPECT_EQ(inst("fill_slot", {"o", 0, 0}), std::vector<std::string>{"m_fill()"});
+  b.kits[0].slots[0].attempts = cap;
+  b.kits[0].slots[0].transfers = cap;
   EXPECT_EQ(inst("fill_slot", {"o", 0, 0}), std::vector<std::string>{"m_give_up()"});
 }
 
