@@ -13,13 +13,7 @@
 
 namespace {
 
-int run(const std::string& args) {
-  const std::string cmd = std::string(RAEKIT_BINARY) + " " + args + " > /dev/null 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-/// Exit code and stderr of `raekit run ARGS`.
+/// Exit code and stderr of `raekit ARGS`.
 struct Outcome {
   int code = -1;
   std::string err;
@@ -36,6 +30,9 @@ Outcome run_err(const std::string& args) {
   o.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   return o;
 }
+
+/// Exit code of `raekit ARGS`.
+int run(const std::string& args) { return run_err(args).code; }
 
 const std::string kDefault = std::string(RAEKIT_SOURCE_DIR) + "/orders/default.yaml";
 
