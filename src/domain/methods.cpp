@@ -126,6 +126,20 @@ bool handoff_spot(const Belief& b, Eigen::Vector3d* spot) {
   return false;
 }
 
+int handoff_part(const Belief& b, const Eigen::Vector3d& spot, const std::string& type) {
+  int best = 0;
+  double best_d = 0.10;
+  for (const auto& p : b.parts()) {
+    if (p.where != Where::Bin || p.type != type) continue;
+    const double d = (p.pose.xyz - spot).head<2>().norm();
+    if (d < best_d) {
+      best_d = d;
+      best = p.id;
+    }
+  }
+  return best;
+}
+
 std::vector<int> allowed_agvs(const std::string& destination) {
   if (destination == "agv1") return {1};
   if (destination == "agv2") return {2};
@@ -850,11 +864,10 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
               {
                   cmdf("move_home", [](const Context& c) { return Values{c.param(0)}; }),
                   step([](const Context& c) -> Step {
-                    // The part we just put down at the spot (the newest part there).
-                    const Eigen::Vector3d spot = B(c).arm(I(c.param(0))).belt_target;
-                    for (const auto& p : B(c).parts())
-                      if (p.where == Where::Bin && (p.pose.xyz - spot).head<2>().norm() < 0.03)
-                        return Subtask{Task{"pick_from", {c.param(1), p.id}}, {}};
+                    // The part we just put down at the spot.
+                    const int id = handoff_part(B(c), B(c).arm(I(c.param(0))).belt_target,
+                                                slot_of(B(c), slot_ref(c)).product.type);
+                    if (id) return Subtask{Task{"pick_from", {c.param(1), id}}, {}};
                     return acting::Fail{"hand-off part not found"};
                   }),
                   subtask("place_part", {param(1), arg(0), arg(1), arg(2)}),

@@ -103,6 +103,24 @@ TEST_F(Methods, ReleaseHereNeverOverATray) {
   EXPECT_EQ(inst("clear_hands", {}), std::vector<std::string>{"m_clear()"});
 }
 
+// A belt grasp that no camera saw is off-centre by up to the cup radius, so the part lands that
+// far off the hand-off spot (ARIAC-like uncertain_belt: 6 cm, and the relay failed with "hand-off
+// part not found" when the search radius was 3 cm).
+TEST_F(Methods, TheHandOffPartIsFoundOffTheSpot) {
+  Eigen::Vector3d spot;
+  ASSERT_TRUE(handoff_spot(b, &spot));
+  const Pose far = in_bin(4, 0.2, 0.2);  // another gear in the bin, 0.28 m from the spot
+  b.add_part("gear_part", far, Where::Bin, 4);
+  EXPECT_EQ(handoff_part(b, spot, "gear_part"), 0);
+  Pose landed;
+  landed.xyz = spot + Eigen::Vector3d(0.045, -0.04, 0.0);
+  b.add_part("disk_part", landed, Where::Bin, 4);
+  EXPECT_EQ(handoff_part(b, spot, "gear_part"), 0) << "another type is not the hand-off part";
+  landed.xyz = spot + Eigen::Vector3d(-0.04, 0.045, 0.0);
+  const int id = b.add_part("gear_part", landed, Where::Bin, 4);
+  EXPECT_EQ(handoff_part(b, spot, "gear_part"), id);
+}
+
 TEST_F(Methods, RelayOnlyWhenTheTrayArmCannotFetchThePart) {
   b.announce(order("o", {product("p0", "gear_part", 0, 0)}));
   b.kits[0].agv = 1;

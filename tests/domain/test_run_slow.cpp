@@ -68,7 +68,9 @@ INSTANTIATE_TEST_SUITE_P(Seeds, DomainFinal01Slow, ::testing::Values(1, 2, 3, 4,
 void expect_runs_to_the_end(const metrics::RunResult& r) {
   EXPECT_GT(r.max_score, 0) << describe(r);
   EXPECT_GT(r.score, 0) << describe(r);
-  if (r.score < r.max_score) EXPECT_FALSE(r.lost.empty()) << describe(r);
+  if (r.score < r.max_score) {
+    EXPECT_FALSE(r.lost.empty()) << describe(r);
+  }
   for (const auto& w : r.warnings)
     EXPECT_EQ(w.find("maximum sim time"), std::string::npos) << describe(r);
 }

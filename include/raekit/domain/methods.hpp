@@ -69,6 +69,11 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& options =
                                          const MethodOptions& o = {});
 /// A free hand-off spot in bin 3 or 4 reachable by both arms (no believed part within 0.14 m).
 [[nodiscard]] bool handoff_spot(const Belief& b, Eigen::Vector3d* spot);
+/// The part of `type` a relay put down at `spot`: the nearest one in a bin within 0.10 m, or 0.
+/// The spot is 0.14 m clear of other parts, and the part lands off it by its offset under the
+/// cup, which is unknown (up to the cup radius) after a belt grasp that no camera saw.
+[[nodiscard]] int handoff_part(const Belief& b, const Eigen::Vector3d& spot,
+                               const std::string& type);
 /// AGVs 1..2 allowed by a destination ("agv1", "agv2", "any").
 [[nodiscard]] std::vector<int> allowed_agvs(const std::string& destination);
 /// Whether AGV `agv` is free for `kit` (no other live kit bound to it).
