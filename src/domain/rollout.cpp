@@ -97,6 +97,10 @@ planning::RolloutFn make_kitting_rollout(sim::ModelPtr model, sim::PartRegistry 
     Belief& belief = acting::state_as<Belief>(state);
     sim::BeliefWorldOptions wo = options.world;
     wo.seed = request.seed;
+    // The sensors run so that `sense` commands complete on their reports as in the cell (without
+    // them every sense timed out, failing each rollout of a belt pick by arm1, which shows the
+    // part to the belt camera, and of a kit, which calls QC).
+    wo.sensors = true;
     auto cell = std::make_shared<Cell>();
     // The belief world: from the cloned belief only (snapshot_of), never from the run's World.
     const sim::BeliefSnapshot snap = snapshot_of(belief);
@@ -115,6 +119,14 @@ planning::RolloutFn make_kitting_rollout(sim::ModelPtr model, sim::PartRegistry 
     po.seed = request.seed;
     cell->platform = std::make_unique<exec::CellPlatform>(*cell->world, po);
     cell->loop = std::make_unique<exec::RunLoop>(*cell->world, *cell->platform);
+    // Open loop for the cameras, but QC reports reach the rollout's belief: a sampled faulty part
+    // is found and thrown away as in the cell.
+    cell->loop->subscribe([&belief](const std::vector<sim::SensorReport>& reports) {
+      std::vector<sim::SensorReport> qc;
+      for (const auto& r : reports)
+        if (r.kind == sim::SensorKind::QualityControl) qc.push_back(r);
+      if (!qc.empty()) belief.observe(qc);
+    });
     const double t0 = belief.time();
     const double w0 = cell->world->time();
     sim::World* w = cell->world;

@@ -147,6 +147,71 @@ TEST(RaePlanKittingSlow, RolloutRunsInABeliefWorldAndReuseChangesNothing) {
   EXPECT_FALSE(c.success);
 }
 
+// A rollout's `sense` commands complete on the belief world's sensor reports, as in the cell.
+// Without sensors every sense timed out: each rollout of a belt pick by arm1 (which shows the
+// part to the belt camera) failed, so RAE-Plan never chose one and, for the tray of arm1, took
+// the relay through arm2 instead (uncertain_belt.yaml seed 3: relay 61.3 against a "failed"
+// m_direct(1)).
+TEST(RaePlanKittingSlow, ABeltPickByArm1SucceedsInARollout) {
+  Watched w("belt_only.yaml", 24.0);  // the first gear arrives at 20 s, 0.8 m down the belt
+  const acting::MethodLibrary lib = make_library();
+  const acting::Task task{"get_part", {1, std::string("gear_part")}};
+  std::optional<acting::MethodInstance> belt;
+  for (const auto& m : lib.instances(task, w.belief))
+    if (m.method == "m_from_belt") belt = m;
+  ASSERT_TRUE(belt) << "the belt gear is not a candidate for arm1 at 24 s";
+  const planning::RolloutFn rollout = make_kitting_rollout(w.cell.model, w.cell.parts, w.trial, lib);
+  for (std::uint64_t seed : {3u, 4u}) {
+    const planning::RolloutOutcome o = rollout(request(task, *belt, w.belief, seed));
+    EXPECT_TRUE(o.success) << "seed " << seed << ": " << o.reason;
+    EXPECT_FALSE(o.truncated);
+    std::printf("belt rollout seed %d: success %d cost %.2f sim %.2f s %s\n",
+                static_cast<int>(seed), o.success, o.cost, o.sim_time, o.reason.c_str());
+  }
+}
+
+// QC reports reach a rollout's belief: a part the prior makes faulty is found by the QC sense of
+// check_part and thrown away in the rollout (cost of a pick and a throw), one the prior keeps good
+// is only checked.
+TEST(RaePlanKittingSlow, ARolloutFindsASampledFaultyPartByQc) {
+  Watched w("faulty.yaml", 1.0);
+  const acting::MethodLibrary lib = make_library();
+  ASSERT_FALSE(w.belief.kits.empty());
+  Kit& kit = w.belief.kits[0];
+  kit.agv = 1;
+  // One of the bin's gears, believed placed in slot 0 (the cell has no spare gear body for a
+  // fifth believed gear).
+  ASSERT_FALSE(w.belief.parts().empty());
+  const int id = w.belief.parts().front().id;
+  BeliefPart* part = w.belief.find(id);
+  ASSERT_EQ(part->type, kit.slots[0].product.type);
+  part->pose.xyz = slot_target(kit, 0);
+  part->where = Where::Tray;
+  part->bin = 0;
+  part->agv = 1;
+  part->ours = true;
+  kit.slots[0].state = SlotState::Placed;
+  kit.slots[0].part = id;
+  const acting::Task task{"check_part", {kit.order, 0, 0}};
+  const auto cands = lib.instances(task, w.belief);
+  ASSERT_FALSE(cands.empty());
+  ASSERT_EQ(cands[0].method, "m_qc_sense");
+  std::map<double, planning::RolloutOutcome> by_prior;
+  for (double prior : {0.0, 1.0}) {
+    KittingRolloutOptions ro;
+    ro.world.faulty_prior = prior;
+    const planning::RolloutFn rollout =
+        make_kitting_rollout(w.cell.model, w.cell.parts, w.trial, lib, ro);
+    by_prior[prior] = rollout(request(task, cands[0], w.belief, 7));
+    const auto& o = by_prior[prior];
+    std::printf("check_part rollout, prior %.0f: success %d cost %.2f sim %.2f s %s\n", prior,
+                o.success, o.cost, o.sim_time, o.reason.c_str());
+    EXPECT_TRUE(o.success) << "prior " << prior << ": " << o.reason;
+  }
+  EXPECT_LT(by_prior[0.0].cost, 1.0) << "a good part is only sensed";
+  EXPECT_GT(by_prior[1.0].cost, 5.0) << "a faulty part is picked and thrown away";
+}
+
 // The belief world comes from the belief only: a part that is truly faulty but that no QC sensor
 // reported is not faulty in the rollout's world (prior 0), and truly present parts the belief
 // does not hold are not there.
