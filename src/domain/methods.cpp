@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -279,15 +280,28 @@ std::vector<Stmt> pick_steps(std::function<int(const Context&)> arm_of,
   }));
   s.push_back(cmdf("suction", [=](const Context& c) { return Values{arm_of(c), 1}; }));
   if (belt) {
-    // Wait until the part is due under the cup, then approach.
-    s.push_back(step([=](const Context& c) -> Step {
+    // Wait until the part is due under the cup, then approach. Lost or due already: suction off
+    // and up before failing, since the cup hovers just above the belt and the part (or the next
+    // one) would run into it or be gripped (a retry's first motion then stopped on the contact).
+    auto due_in = [=](const Context& c) -> std::optional<double> {
       const Belief& b = B(c);
       const BeliefPart* p = b.find(part_of(c));
-      if (!p) return Fail{"belt part lost"};
+      if (!p) return std::nullopt;
       const double dy = b.predicted(*p).y() - b.arm(arm_of(c)).belt_target.y();
-      const double dt = dy / b.options().belt_speed - o.belt_descend;
-      if (dt < 0.0) return Fail{"belt part missed"};
-      return Command{"wait", {dt}};
+      return dy / b.options().belt_speed - o.belt_descend;
+    };
+    s.push_back(if_(
+        [=](const Context& c) {
+          const auto dt = due_in(c);
+          return !dt || *dt < 0.0;
+        },
+        {cmdf("suction", [=](const Context& c) { return Values{arm_of(c), 0}; }),
+         cmdf("retreat", [=](const Context& c) { return Values{arm_of(c), o.lift}; }),
+         step([=](const Context& c) -> Step {
+           return Fail{B(c).find(part_of(c)) ? "belt part missed" : "belt part lost"};
+         })}));
+    s.push_back(step([=](const Context& c) -> Step {
+      return Command{"wait", {std::max(0.0, due_in(c).value_or(0.0))}};
     }));
     s.push_back(cmdf("approach", [=](const Context& c) {
       return Values{arm_of(c), o.belt_hover + o.approach_extra};

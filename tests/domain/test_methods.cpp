@@ -350,3 +350,32 @@ TEST(MethodOptions, Validate) {
   EXPECT_THROW(o.validate(), std::invalid_argument);
   EXPECT_THROW(make_library(o), std::invalid_argument);
 }
+
+// A belt part already past the intercept when the cup gets there: suction off and up before
+// failing. The cup hovers 1.5 cm above the belt, and the retry's first motion (arm1 from the
+// belt towards bin 3, downstream) ran into the part just missed (uncertain_belt.yaml, rollouts
+// of seed 3: "unexpected contact: arm1_link6 touches gear_part_4").
+TEST(MethodsOnFakePlatform, AMissedBeltPartIsLeftFromAbove) {
+  FakeRun r;
+  const int belt = r.b.add_part("gear_part", at(L::kBeltX, 3.0, L::kBeltTopZ), Where::Belt);
+  // The move to the intercept takes 30 s: the part is far past it when the cup arrives.
+  r.platform.on_done = [&](const acting::Command& c) {
+    if (c.name == "move_above") r.b.set_time(r.b.time() + 30.0);
+  };
+  acting::Engine engine(r.lib, r.platform, r.first, r.b);
+  engine.add_listener(r.trace);
+  engine.post_task(acting::Task{"get_part", {1, std::string("gear_part")}});
+  for (std::size_t i = 0; i < 500 && engine.step(); ++i) r.b.set_time(r.b.time() + 0.1);
+  ASSERT_TRUE(engine.idle());
+  ASSERT_EQ(engine.outcomes().size(), 1u);
+  EXPECT_FALSE(engine.outcomes()[0].success);
+  EXPECT_NE(engine.outcomes()[0].reason.find("belt part missed"), std::string::npos)
+      << engine.outcomes()[0].reason;
+  ASSERT_FALSE(r.trace.grep(fmt::format("m_from_belt({})", belt)).empty());
+  // After the move to the intercept and suction on: suction off, then up, and nothing else.
+  const auto& s = r.platform.started;
+  ASSERT_GE(s.size(), 4u);
+  EXPECT_EQ(s[s.size() - 2], "suction(1, 0)");
+  EXPECT_EQ(s.back().rfind("retreat(1, ", 0), 0u) << s.back();
+  EXPECT_EQ(s[s.size() - 3], "suction(1, 1)");
+}
