@@ -97,10 +97,6 @@ planning::RolloutFn make_kitting_rollout(sim::ModelPtr model, sim::PartRegistry 
     Belief& belief = acting::state_as<Belief>(state);
     sim::BeliefWorldOptions wo = options.world;
     wo.seed = request.seed;
-    // The sensors run so that `sense` commands complete on their reports as in the cell (without
-    // them every sense timed out, failing each rollout of a belt pick by arm1, which shows the
-    // part to the belt camera, and of a kit, which calls QC).
-    wo.sensors = true;
     auto cell = std::make_shared<Cell>();
     // The belief world: from the cloned belief only (snapshot_of), never from the run's World.
     const sim::BeliefSnapshot snap = snapshot_of(belief);

@@ -147,7 +147,8 @@ TEST(RaePlanKittingSlow, RolloutRunsInABeliefWorldAndReuseChangesNothing) {
   EXPECT_FALSE(c.success);
 }
 
-// A rollout's `sense` commands complete on the belief world's sensor reports, as in the cell.
+// A rollout's `sense` commands complete on the belief world's sensor reports, as in the cell
+// (KittingRolloutOptions::world has the sensors on).
 // Without sensors every sense timed out: each rollout of a belt pick by arm1 (which shows the
 // part to the belt camera) failed, so RAE-Plan never chose one and, for the tray of arm1, took
 // the relay through arm2 instead (uncertain_belt.yaml seed 3: relay 61.3 against a "failed"

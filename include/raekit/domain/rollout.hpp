@@ -18,7 +18,15 @@ namespace raekit::domain {
 
 /// Options of the kitting rollouts.
 struct KittingRolloutOptions {
-  sim::BeliefWorldOptions world = {};      ///< seed replaced by the rollout's
+  /// Seed replaced by the rollout's. The sensors run, so that `sense` commands complete on their
+  /// reports as in the cell; only the QC reports reach the rollout's belief (without sensors
+  /// every sense timed out, failing each rollout of a belt pick by arm1, which shows the part to
+  /// the belt camera, and of any method that runs QC).
+  sim::BeliefWorldOptions world = [] {
+    sim::BeliefWorldOptions w;
+    w.sensors = true;
+    return w;
+  }();
   exec::PlatformOptions platform = {};     ///< seed replaced by the rollout's
   planning::EngineRolloutOptions engine = {};
   /// Simulated seconds a rollout may run at most (also when RaePlanOptions::horizon_s is 0).

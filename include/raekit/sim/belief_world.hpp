@@ -45,7 +45,7 @@ struct BeliefWorldOptions {
   /// Simulated seconds of physics before the parts are placed (0: none). The arms start at the
   /// measured configurations (WorldOptions::initial_arms), so nothing needs to settle.
   double settle_s = 0.0;
-  bool sensors = false;         ///< run the SensorSuite (the rollout's agent does not use it)
+  bool sensors = false;         ///< run the SensorSuite (kitting rollouts: on, for `sense`)
   WorldOptions world = {};      ///< the rest of the World's options (seed/sensors overridden)
 
   /// Throws std::invalid_argument for a prior above 1, a negative or non-finite settle_s, or
