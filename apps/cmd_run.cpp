@@ -131,6 +131,13 @@ RAEKIT_COMMAND(
                      "rae-plan: deterministic cap on rollouts per decision (0 = none)")
           ->capture_default_str()
           ->check(raekit::app::at_least(0));
+      sub.add_flag("--no-belt-prior", [a](std::int64_t) { a->opts.rollout_arrivals = false; },
+                   "rae-plan: rollouts do not sample future belt arrivals (an ablation)");
+      sub.add_option("--drop-prior", a->opts.drop_region_prior,
+                     "rae-plan: probability that a spot where a grip was lost is a drop region "
+                     "in a rollout")
+          ->capture_default_str()
+          ->check(CLI::Range(0.0, 1.0));
       sub.add_option_function<std::string>(
              "--utility",
              [a](const std::string& u) {

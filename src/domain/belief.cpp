@@ -26,6 +26,8 @@ void BeliefOptions::validate() const {
   pos(belt_speed, "belt_speed");
   pos(qc_radius, "qc_radius");
   pos(surface_tolerance, "surface_tolerance");
+  pos(arrival_sd_min, "arrival_sd_min");
+  pos(drop_radius, "drop_radius");
 }
 
 const char* to_string(Where w) {
@@ -213,11 +215,21 @@ bool Belief::set_arm(int arm, bool gripping, const std::array<double, 7>& q,
   a.gripping = gripping;
   a.q = q;
   a.tcp = tcp;
+  if (gripping && a.held != 0 && !lost) {
+    // Carried through a spot where a grip was lost before (a second later at the earliest):
+    // no drop region there any more.
+    const BeliefPart* held = find(a.held);
+    for (DropSighting& d : drop_seen_)
+      if (!d.refuted && held && d.type == held->type && time_ > d.time + 1.0 &&
+          (tcp - d.at).norm() < options_.drop_radius)
+        d.refuted = true;
+  }
   if (lost) {
     ++a.drops;
     a.drop_at = tcp;
     const BeliefPart* held = find(a.held);
     a.drop_type = held ? held->type : std::string();
+    if (held) drop_seen_.push_back({held->type, tcp, time_});
     remove_part(a.held);  // it fell somewhere: the cameras will tell where
     a.held = 0;
   }
@@ -306,6 +318,7 @@ void Belief::observe_camera(const sim::SensorReport& r) {
       p.bin = where == Where::Bin ? idx : 0;
       p.agv = where == Where::Tray ? idx : 0;
       p.seen_at = t;
+      if (where == Where::Belt) note_belt_sighting(p.type, w, t);
       parts_.push_back(p);
       matched.push_back(true);
       continue;
@@ -396,6 +409,73 @@ bool Belief::pausing(const std::string& order) const {
       if (k.order == order && k.root == p) return true;
   }
   return false;
+}
+
+void Belief::note_belt_sighting(const std::string& type, const Pose& world, double t) {
+  const Eigen::Vector3d origin = L::belt_origin();
+  const double arrival = t - (origin.y() - world.xyz.y()) / options_.belt_speed;
+  for (const BeltSighting& s : sightings_)
+    if (s.type == type && std::abs(s.arrival - arrival) < 1.0) return;  // re-seen, not new
+  BeltSighting s;
+  s.type = type;
+  s.arrival = arrival;
+  s.pose = world;
+  s.pose.xyz -= origin;
+  s.pose.xyz.y() = 0.0;
+  sightings_.push_back(std::move(s));
+}
+
+std::vector<ExpectedArrival> Belief::belt_prior(double from, double until) const {
+  std::map<std::string, std::vector<const BeltSighting*>> by_type;
+  for (const BeltSighting& s : sightings_) by_type[s.type].push_back(&s);
+  std::vector<ExpectedArrival> out;
+  for (auto& [type, seen] : by_type) {
+    const std::size_t n = seen.size();
+    if (n < 2) continue;
+    std::sort(seen.begin(), seen.end(),
+              [](const BeltSighting* a, const BeltSighting* b) { return a->arrival < b->arrival; });
+    // Least squares a_j = c + j P over j = 0..n-1.
+    double sj = 0, sa = 0, sjj = 0, sja = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double a = seen[j]->arrival;
+      sj += j, sa += a, sjj += double(j) * j, sja += j * a;
+    }
+    const double period = (n * sja - sj * sa) / (n * sjj - sj * sj);
+    const double c = (sa - period * sj) / n;
+    if (!(period > 1.0)) continue;  // a burst, not a stream: no period to extrapolate
+    double sd = 0.25 * period;
+    if (n > 2) {
+      double ss = 0;
+      for (std::size_t j = 0; j < n; ++j) {
+        const double r = seen[j]->arrival - (c + period * j);
+        ss += r * r;
+      }
+      sd = std::sqrt(ss / double(n - 2));
+    }
+    sd = std::max(sd, options_.arrival_sd_min);
+    // An expected arrival that would have been seen by now (2 sd late, plus the ride from the
+    // belt's start to the belt camera) but was not: the stream has ended (finite cycles).
+    const double seen_lag = (L::kBeltYStart - L::kBeltCameraY) / options_.belt_speed;
+    const double last = seen.back()->arrival;
+    bool ended = false;
+    for (std::size_t j = n;; ++j) {
+      const double mean = c + period * double(j);
+      if (mean <= last + 0.5 * period) continue;  // that one was seen (jitter reorders)
+      if (mean + 2.0 * sd + seen_lag < time_) ended = true;
+      break;
+    }
+    if (ended) continue;
+    for (std::size_t j = n;; ++j) {
+      const double mean = c + period * double(j);
+      if (mean > until) break;
+      if (mean <= last + 0.5 * period || mean < from - 2.0 * sd) continue;
+      out.push_back({type, mean, sd, seen.back()->pose});
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const ExpectedArrival& a, const ExpectedArrival& b) {
+    return a.mean != b.mean ? a.mean < b.mean : a.type < b.type;
+  });
+  return out;
 }
 
 std::string Belief::describe() const {

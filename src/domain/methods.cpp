@@ -26,7 +26,8 @@ using acting::Values;
 
 void MethodOptions::validate() const {
   for (double v : {pregrasp, approach_extra, lift, tray_lift, place_above, place_gap, wait_for_part,
-                   blackout_wait, time_reserve, belt_lead, belt_descend, belt_hover}) {
+                   blackout_wait, time_reserve, belt_lead, belt_descend, belt_hover,
+                   await_belt_within, await_belt_max}) {
     if (!(v > 0.0) || !std::isfinite(v))
       throw std::invalid_argument("MethodOptions: every distance and time must be > 0");
   }
@@ -103,6 +104,16 @@ std::vector<int> fetchable(const Belief& b, int arm, const std::string& type,
     if (arm_reaches_part(b, arm, p, o)) out.push_back(p.id);
   }
   return out;
+}
+
+bool belt_awaitable(const Belief& b, int arm, const std::string& type, const MethodOptions& o) {
+  const BeltReach r = belt_reach(arm);
+  if (!(r.lo < r.hi)) return false;
+  for (int id : fetchable(b, arm, type, o))
+    if (b.find(id)->where == Where::Belt) return false;
+  for (const ExpectedArrival& a : b.belt_prior(b.time(), b.time() + o.await_belt_within))
+    if (a.type == type) return true;
+  return false;
 }
 
 bool handoff_spot(const Belief& b, Eigen::Vector3d* spot) {
@@ -824,8 +835,9 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
           [=](const Task& t, const Values& p, const State& s) {
             const Belief& b = state_as<Belief>(s);
             const int arm = I(p[0]);
+            const std::string& type = slot_of(b, task_slot(t)).product.type;
             return slot_arm_ok(b, t, arm) &&
-                   !fetchable(b, arm, slot_of(b, task_slot(t)).product.type, o).empty();
+                   (!fetchable(b, arm, type, o).empty() || belt_awaitable(b, arm, type, o));
           },
       .body = program({
           subtask("clear_hands"),
@@ -909,6 +921,46 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
   };
   auto arm0 = [](const Context& c) { return I(c.arg(0)); };
   auto part0 = [](const Context& c) { return I(c.param(0)); };
+  // Wait for a belt part the belt prior expects soon, instead of fetching one from farther away
+  // (or through the other arm): whether that pays depends on when it comes, which RAE-Plan's
+  // rollouts sample.
+  auto belt_parts = [=](const Belief& b, int arm, const std::string& type) {
+    std::vector<int> out;
+    for (int id : fetchable(b, arm, type, o))
+      if (b.find(id)->where == Where::Belt) out.push_back(id);
+    return out;
+  };
+  lib.add(MethodTemplate{
+      .name = "m_await_belt",
+      .task = "get_part",
+      .applicable =
+          [=](const Task& t, const Values&, const State& s) {
+            return belt_awaitable(state_as<Belief>(s), I(t.args.at(0)),
+                                  t.args.at(1).as_string(), o);
+          },
+      .body = program({
+          assign("await since := now",
+                 [](State& s, const Context& c) {
+                   W(s).arm(I(c.arg(0))).await_since = W(s).time();
+                 }),
+          while_(
+              [=](const Context& c) {
+                const Belief& b = B(c);
+                return belt_parts(b, I(c.arg(0)), c.arg(1).as_string()).empty() &&
+                       b.time() - b.arm(I(c.arg(0))).await_since < o.await_belt_max;
+              },
+              {cmd("wait", {0.5})}),
+          step([=](const Context& c) -> Step {
+            // The one farthest along the belt: it comes into reach first.
+            const Belief& b = B(c);
+            int best = 0;
+            for (int id : belt_parts(b, I(c.arg(0)), c.arg(1).as_string()))
+              if (!best || b.predicted(*b.find(id)).y() < b.predicted(*b.find(best)).y())
+                best = id;
+            if (!best) return acting::Fail{"no belt part came"};
+            return Subtask{Task{"pick_from", {c.arg(0), best}}, {}};
+          }),
+      })});
   lib.add(MethodTemplate{.name = "m_from_bin",
                          .task = "get_part",
                          .parameters = {"part"},
@@ -938,6 +990,15 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
             return p && (p->where == Where::Bin || (p->where == Where::Tray && !p->ours));
           },
       .body = program(pick_steps(arm0, [](const Context& c) { return I(c.arg(1)); }, false, o))});
+  lib.add(MethodTemplate{
+      .name = "m_pick_belt",
+      .task = "pick_from",
+      .applicable =
+          [=](const Task& t, const Values&, const State& s) {
+            const BeliefPart* p = state_as<Belief>(s).find(I(t.args.at(1)));
+            return p && p->where == Where::Belt;
+          },
+      .body = program(pick_steps(arm0, [](const Context& c) { return I(c.arg(1)); }, true, o))});
 
   // ---- place_part(arm, order, shipment, slot) ----
   // m_place and m_place_again share their precondition and body; only the leading move_home

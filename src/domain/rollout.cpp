@@ -18,8 +18,13 @@ void KittingRolloutOptions::validate() const {
   }
 }
 
-sim::BeliefSnapshot snapshot_of(const Belief& belief) {
+sim::BeliefSnapshot snapshot_of(const Belief& belief, double horizon_s) {
   sim::BeliefSnapshot s;
+  const double now = belief.time();
+  for (const ExpectedArrival& a : belief.belt_prior(now, now + horizon_s))
+    s.arrivals.push_back({a.type, a.mean - now, a.sd, a.pose});
+  for (const DropSighting& d : belief.drop_sightings())
+    if (!d.refuted) s.drops.push_back({d.type, d.at});
   for (const BeliefPart& p : belief.parts()) {
     sim::BelievedPart b;
     b.type = p.type;
@@ -38,6 +43,8 @@ sim::BeliefSnapshot snapshot_of(const Belief& belief) {
 }
 
 namespace {
+
+constexpr const char* kBeltCamera = "logical_camera_belt";
 
 /// One rollout's cell: the belief world (owned, or a pool worker's reused one), its platform and
 /// run loop, destroyed in reverse order.
@@ -99,7 +106,7 @@ planning::RolloutFn make_kitting_rollout(sim::ModelPtr model, sim::PartRegistry 
     wo.seed = request.seed;
     auto cell = std::make_shared<Cell>();
     // The belief world: from the cloned belief only (snapshot_of), never from the run's World.
-    const sim::BeliefSnapshot snap = snapshot_of(belief);
+    const sim::BeliefSnapshot snap = snapshot_of(belief, options.max_sim_s);
     bool fresh = true;
     sim::World* reused = options.reuse_worlds ? worlds->slot(request.worker, &fresh) : nullptr;
     if (reused) {
@@ -115,16 +122,21 @@ planning::RolloutFn make_kitting_rollout(sim::ModelPtr model, sim::PartRegistry 
     po.seed = request.seed;
     cell->platform = std::make_unique<exec::CellPlatform>(*cell->world, po);
     cell->loop = std::make_unique<exec::RunLoop>(*cell->world, *cell->platform);
-    // Open loop for the cameras, but QC reports reach the rollout's belief: a sampled faulty part
-    // is found and thrown away as in the cell.
-    cell->loop->subscribe([&belief](const std::vector<sim::SensorReport>& reports) {
-      std::vector<sim::SensorReport> qc;
-      for (const auto& r : reports)
-        if (r.kind == sim::SensorKind::QualityControl) qc.push_back(r);
-      if (!qc.empty()) belief.observe(qc);
-    });
+    // Open loop for the bin and tray cameras, but QC reports reach the rollout's belief (a
+    // sampled faulty part is found and thrown away as in the cell), and so do the belt camera's
+    // and the break beam's (a sampled arrival is seen, and can be waited for and caught).
     const double t0 = belief.time();
     const double w0 = cell->world->time();
+    // Reports are stamped with the rollout World's time: moved to the belief's clock.
+    cell->loop->subscribe([&belief, t0, w0](const std::vector<sim::SensorReport>& reports) {
+      std::vector<sim::SensorReport> fed;
+      for (const auto& r : reports) {
+        if (r.kind == sim::SensorKind::LogicalCamera && r.sensor != kBeltCamera) continue;
+        fed.push_back(r);
+        fed.back().time += t0 - w0;
+      }
+      if (!fed.empty()) belief.observe(fed);
+    });
     sim::World* w = cell->world;
     planning::SimulatedPlatform sim;
     sim.platform = std::make_unique<Forwarding>(cell);

@@ -27,6 +27,8 @@ void RunOptions::validate() const {
   if (!(max_time >= 0.0) || !std::isfinite(max_time))
     throw InputError("run", 0, "max time must be >= 0");
   if (order_retries < 0) throw InputError("run", 0, "order retries must be >= 0");
+  if (!(drop_region_prior >= 0.0 && drop_region_prior <= 1.0))
+    throw InputError("run", 0, "drop region prior must be in [0, 1]");
   methods.validate();
   try {
     plan.validate();
@@ -171,6 +173,8 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   sctx.trial = &trial;
   sctx.methods = &opt.methods;
   sctx.plan = opt.plan;
+  sctx.rollout_arrivals = opt.rollout_arrivals;
+  sctx.drop_region_prior = opt.drop_region_prior;
   if (trace.enabled())
     sctx.trace = [&trace](const std::string& name, nlohmann::json fields) {
       trace.event(name, std::move(fields));

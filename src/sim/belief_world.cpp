@@ -3,7 +3,10 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "raekit/sim/layout.hpp"
 
@@ -22,10 +25,22 @@ double uniform(std::uint64_t seed, std::uint64_t i) {
   return static_cast<double>(mix(mix(seed ^ 0x62656c6965665721ULL) ^ i) >> 11) * 0x1.0p-53;
 }
 
+// Streams of the belief world's draws, apart from the faulty flags' (index = registry index).
+constexpr std::uint64_t kArrivalStream = 1ULL << 40, kDropStream = 2ULL << 40;
+
+/// Standard normal by Box-Muller from two uniforms of stream `i`.
+double normal(std::uint64_t seed, std::uint64_t i) {
+  const double u1 = 1.0 - uniform(seed, 2 * i), u2 = uniform(seed, 2 * i + 1);  // u1 in (0, 1]
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
 }  // namespace
 
 void BeliefWorldOptions::validate() const {
   if (!(faulty_prior <= 1.0)) throw std::invalid_argument("BeliefWorldOptions: faulty_prior > 1");
+  if (!(drop_region_prior >= 0.0 && drop_region_prior <= 1.0)) {
+    throw std::invalid_argument("BeliefWorldOptions: drop_region_prior must be in [0, 1]");
+  }
   if (!std::isfinite(settle_s) || settle_s < 0.0) {
     throw std::invalid_argument("BeliefWorldOptions: settle_s must be finite and >= 0");
   }
@@ -43,11 +58,15 @@ orders::Trial rollout_trial(const orders::Trial& trial) {
 
 namespace {
 
+constexpr double kGripSettle = 0.2;  ///< s of physics for held parts' suction to engage
+
 /// The registry and World options of a belief world: believed parts matched to registry bodies,
 /// hidden faulty flags sampled, nothing spawning later, the arms at the measured configurations.
 struct Prepared {
   PartRegistry reg;
   std::vector<int> believed_of;  ///< registry index -> believed part or -1
+  std::vector<bool> arriving;    ///< registry index -> spawns later (a sampled belt arrival)
+  orders::Trial trial;           ///< rollout_trial plus the sampled drop regions
   WorldOptions wo;
 };
 
@@ -97,6 +116,57 @@ Prepared prepare(const PartRegistry& registry, const orders::Trial& trial,
     e.starts_parked = b < 0;
   }
 
+  // World time when the rollout starts (the belief's "now"): after settling and gripping.
+  bool holds = false;
+  for (const BelievedPart& bp : snapshot.parts) holds = holds || bp.held_by >= 0;
+  const double start = options.settle_s + (holds ? kGripSettle : 0.0);
+
+  // Expected belt arrivals onto free bodies of their type (belt bodies first, then the lowest
+  // index), at a time drawn from the prior given that it has not arrived yet.
+  p.arriving.assign(n, false);
+  out.arrivals.assign(snapshot.arrivals.size(), -1.0);
+  for (std::size_t j = 0; options.sample_arrivals && j < snapshot.arrivals.size(); ++j) {
+    const ExpectedBeltPart& a = snapshot.arrivals[j];
+    int body = -1;
+    for (int pass = 0; pass < 2 && body < 0; ++pass)
+      for (std::size_t i = 0; i < n && body < 0; ++i)
+        if (p.believed_of[i] < 0 && !p.arriving[i] && registry.parts[i].type == a.type &&
+            (pass == 1 || registry.parts[i].from_belt))
+          body = static_cast<int>(i);
+    if (body < 0) continue;
+    double t = -1.0;
+    for (int k = 0; k < 8 && t < 0.0; ++k)
+      t = a.mean_s + a.sd_s * normal(options.seed, kArrivalStream + 8 * j + k);
+    t = std::max(t, 0.0);
+    PartEntry& e = p.reg.parts[body];
+    e.from_belt = true;
+    e.spawn_time = start + t;
+    e.spawn_pose = a.pose;
+    e.spawn_pose.xyz.y() = 0.0;
+    e.spawn_pose.xyz += layout::belt_origin();
+    e.starts_parked = true;
+    p.arriving[body] = true;
+    out.arrivals[j] = e.spawn_time;
+  }
+
+  // Suspected drop spots as drop regions, each with the prior probability.
+  p.trial = rollout_trial(trial);
+  for (std::size_t k = 0; k < snapshot.drops.size(); ++k) {
+    if (!(options.drop_region_prior > 0.0) ||
+        uniform(options.seed, kDropStream + k) >= options.drop_region_prior)
+      continue;
+    const SuspectedDrop& d = snapshot.drops[k];
+    orders::DropRegion r;
+    r.name = fmt::format("suspected_drop_{}", k);
+    r.frame = "world";
+    r.type = d.type;
+    r.min = d.at + Eigen::Vector3d(-0.15, -0.15, -0.25);
+    r.max = d.at + Eigen::Vector3d(0.15, 0.15, 0.1);
+    r.release_in_place = true;
+    p.trial.drops.push_back(std::move(r));
+    ++out.drop_regions;
+  }
+
   p.wo = options.world;
   p.wo.seed = options.seed;
   p.wo.sensors = options.sensors;
@@ -115,6 +185,10 @@ void place(World& world, const Prepared& p, const BeliefSnapshot& snapshot,
   for (std::size_t i = 0; i < p.reg.parts.size(); ++i) {
     const PartEntry& e = p.reg.parts[i];
     const int b = p.believed_of[i];
+    if (p.arriving[i]) {
+      world.debug_park_part(e.name);  // spawns at its sampled arrival time
+      continue;
+    }
     if (b < 0) {
       world.debug_place_part(e.name, e.park_pose);
       ++out.parked;
@@ -140,7 +214,7 @@ void place(World& world, const Prepared& p, const BeliefSnapshot& snapshot,
       grip = true;
     }
   }
-  if (grip) (void)world.run_for(0.2);
+  if (grip) (void)world.run_for(kGripSettle);
   for (int a = 0; a < 2; ++a) out.gripping[a] = world.gripping(a);
 }
 
@@ -155,7 +229,7 @@ World& set_up(const PartRegistry& registry, const orders::Trial& trial,
   BeliefWorldInfo& out = info ? *info : local;
   Prepared p = prepare(registry, trial, snapshot, options, out);
   const auto t0 = Clock::now();
-  World& world = make(p.reg, rollout_trial(trial), p.wo);
+  World& world = make(p.reg, p.trial, p.wo);
   const auto t1 = Clock::now();
   out.build_s = std::chrono::duration<double>(t1 - t0).count();
   place(world, p, snapshot, options, out);

@@ -193,7 +193,7 @@ std::vector<LogicalCameraSpec> default_cameras() {
     const Eigen::Vector3d centre(layout::kBinX, layout::kBinY[b - 1], layout::kBinFloorZ);
     v.push_back(looking_down(fmt::format("logical_camera_bin{}", b), centre, 1.0, 0.8, 1.0));
   }
-  const Eigen::Vector3d belt(layout::kBeltX, 3.0, layout::kBeltTopZ);
+  const Eigen::Vector3d belt(layout::kBeltX, layout::kBeltCameraY, layout::kBeltTopZ);
   v.push_back(looking_down("logical_camera_belt", belt, 1.0, 0.8, 1.0));
   for (int a = 1; a <= layout::kNumAgvs; ++a) {
     // Tray 0.5 (world x = sensor z) x 0.7 (world y = sensor y): aspect 1.4.

@@ -398,6 +398,14 @@ void World::park(int part) {
     if (A.held == part) A.held = -1, A.blocked = true;
 }
 
+void World::debug_park_part(const std::string& name) {
+  const int i = parts_.find(name);
+  if (i < 0) throw std::out_of_range("no part named " + name);
+  park(i);
+  part_[i].spawned = false;
+  mj_forward(model_.get(), d_.get());
+}
+
 void World::debug_place_part(const std::string& name, const Pose& world) {
   const int i = parts_.find(name);
   if (i < 0) throw std::out_of_range("no part named " + name);
@@ -520,7 +528,8 @@ void World::after_period() {
       A.held = -1;
       A.blocked = true;
       d_->ctrl[A.suction_act] = 0;
-      set_part_state(part, drop_destination_world(reg, frame), Eigen::Vector3d::Zero());
+      if (!reg.release_in_place)
+        set_part_state(part, drop_destination_world(reg, frame), Eigen::Vector3d::Zero());
       drop_done_[r] = true;
       moved = true;
       spdlog::info("sim: t={:.2f} drop region {} moved {}", t, reg.name, parts_.parts[part].name);

@@ -220,9 +220,22 @@ struct FakeRun {
     success = engine.outcomes()[0].success;
     reason = engine.outcomes()[0].reason;
   }
+  /// Runs `task` alone (not an order) until idle; its one outcome lands in success/reason.
+  void run_task(const acting::Task& task, std::size_t max_steps = 500) {
+    acting::Engine engine(lib, platform, first, b);
+    engine.add_listener(trace);
+    engine.post_task(task);
+    for (std::size_t i = 0; i < max_steps && engine.step(); ++i) b.set_time(b.time() + 0.1);
+    ASSERT_TRUE(engine.idle()) << "did not finish";
+    ASSERT_EQ(engine.outcomes().size(), 1u);
+    success = engine.outcomes()[0].success;
+    reason = engine.outcomes()[0].reason;
+  }
   bool success = false;
   std::string reason;
 };
+
+const acting::Task kGetGear1{"get_part", {1, std::string("gear_part")}};
 
 }  // namespace
 
@@ -362,15 +375,10 @@ TEST(MethodsOnFakePlatform, AMissedBeltPartIsLeftFromAbove) {
   r.platform.on_done = [&](const acting::Command& c) {
     if (c.name == "move_above") r.b.set_time(r.b.time() + 30.0);
   };
-  acting::Engine engine(r.lib, r.platform, r.first, r.b);
-  engine.add_listener(r.trace);
-  engine.post_task(acting::Task{"get_part", {1, std::string("gear_part")}});
-  for (std::size_t i = 0; i < 500 && engine.step(); ++i) r.b.set_time(r.b.time() + 0.1);
-  ASSERT_TRUE(engine.idle());
-  ASSERT_EQ(engine.outcomes().size(), 1u);
-  EXPECT_FALSE(engine.outcomes()[0].success);
-  EXPECT_NE(engine.outcomes()[0].reason.find("belt part missed"), std::string::npos)
-      << engine.outcomes()[0].reason;
+  r.run_task(kGetGear1);
+  if (::testing::Test::HasFatalFailure()) return;
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.reason.find("belt part missed"), std::string::npos) << r.reason;
   ASSERT_FALSE(r.trace.grep(fmt::format("m_from_belt({})", belt)).empty());
   // After the move to the intercept and suction on: suction off, then up, and nothing else.
   const auto& s = r.platform.started;
@@ -378,4 +386,79 @@ TEST(MethodsOnFakePlatform, AMissedBeltPartIsLeftFromAbove) {
   EXPECT_EQ(s[s.size() - 2], "suction(1, 0)");
   EXPECT_EQ(s.back().rfind("retreat(1, ", 0), 0u) << s.back();
   EXPECT_EQ(s[s.size() - 3], "suction(1, 1)");
+}
+
+namespace {
+/// Two gears seen on the belt (arrivals at 7 and 19 s, so the prior expects one at 31 s, sd 3 s),
+/// both since gone from the belief; the belief's time `now`.
+void two_belt_gears_seen(Belief& b, double now) {
+  for (double t : {10.0, 22.0}) {
+    b.set_time(t);
+    b.observe({raekit::domain::testing::report(
+        "logical_camera_belt", t, {{"gear_part", at(L::kBeltX, 3.4, L::kBeltTopZ)}})});
+  }
+  std::vector<int> gone;
+  for (const BeliefPart& p : b.parts())
+    if (p.where == Where::Belt) gone.push_back(p.id);
+  for (int id : gone) b.remove_part(id);
+  b.set_time(now);
+}
+}  // namespace
+
+TEST_F(Methods, AwaitBeltWhenThePriorExpectsOneAndNoneIsInReach) {
+  const int bin = b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  EXPECT_EQ(inst("get_part", {1, "gear_part"}),
+            std::vector<std::string>{fmt::format("m_from_bin({})", bin)})
+      << "nothing seen on the belt: no prior";
+  two_belt_gears_seen(b, 27.0);
+  ASSERT_EQ(b.belt_sightings().size(), 2u);
+  EXPECT_EQ(inst("get_part", {1, "gear_part"}),
+            (std::vector<std::string>{"m_await_belt()", fmt::format("m_from_bin({})", bin)}));
+  EXPECT_TRUE(inst("get_part", {1, "disk_part"}).empty()) << "no disks on the belt";
+  // One on the belt in reach: m_from_belt, not waiting.
+  const int belt = b.add_part("gear_part", at(L::kBeltX, 3.0, L::kBeltTopZ), Where::Belt);
+  EXPECT_EQ(inst("get_part", {1, "gear_part"}),
+            (std::vector<std::string>{fmt::format("m_from_bin({})", bin),
+                                      fmt::format("m_from_belt({})", belt)}));
+  b.remove_part(belt);
+  // Expected later than await_belt_within: not worth waiting for.
+  MethodOptions o;
+  o.await_belt_within = 2.0;
+  const acting::MethodLibrary impatient = make_library(o);
+  EXPECT_EQ(names(impatient.instances(acting::Task{"get_part", {1, "gear_part"}}, b)),
+            std::vector<std::string>{fmt::format("m_from_bin({})", bin)});
+}
+
+// It waits until the belt camera shows a gear coming, then catches that one.
+TEST(MethodsOnFakePlatform, AwaitBeltWaitsThenCatchesTheNextGear) {
+  FakeRun r;
+  two_belt_gears_seen(r.b, 27.0);
+  int waits = 0, belt = 0;
+  r.platform.on_done = [&](const acting::Command& c) {
+    if (c.to_string() == "wait(0.5)" && ++waits == 3)
+      belt = r.b.add_part("gear_part", at(L::kBeltX, 3.3, L::kBeltTopZ), Where::Belt);
+  };
+  r.run_task(kGetGear1);
+  if (::testing::Test::HasFatalFailure()) return;
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_EQ(waits, 3);
+  ASSERT_NE(belt, 0);
+  EXPECT_EQ(r.b.arm(1).held, belt);
+  EXPECT_FALSE(r.trace.grep("m_await_belt()").empty());
+  EXPECT_FALSE(r.trace.grep("m_pick_belt()").empty());
+}
+
+// No gear comes within await_belt_max: it fails (and RAE retries another method).
+TEST(MethodsOnFakePlatform, AwaitBeltGivesUpWhenNothingComes) {
+  FakeRun r;
+  two_belt_gears_seen(r.b, 27.0);
+  int waits = 0;
+  r.platform.on_done = [&](const acting::Command& c) {
+    if (c.name == "wait") r.b.set_time(r.b.time() + 0.5), ++waits;
+  };
+  r.run_task(kGetGear1, 5000);
+  if (::testing::Test::HasFatalFailure()) return;
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.reason.find("no belt part came"), std::string::npos) << r.reason;
+  EXPECT_GT(waits, 10);
 }

@@ -171,6 +171,55 @@ TEST(RaePlanKittingSlow, ABeltPickByArm1SucceedsInARollout) {
   }
 }
 
+// Future belt arrivals are sampled in rollouts from the belief's belt prior (learned from the belt
+// camera), and the rollout's belief sees them: waiting for the next belt gear succeeds in the
+// rollout at a cost that depends on the sampled arrival. With arrivals not sampled (as before),
+// nothing comes and every rollout of the wait fails. The gears of bin 1 are out of arm1's reach.
+TEST(RaePlanKittingSlow, ARolloutOfAwaitBeltCatchesASampledArrival) {
+  Watched w("uncertain_belt_gaps.yaml", 87.0);  // gears came at 29.4 and 63.7 s, the next at 88.7
+  ASSERT_GE(w.belief.belt_sightings().size(), 2u);
+  const auto prior = w.belief.belt_prior(w.belief.time(), w.belief.time() + 30.0);
+  ASSERT_FALSE(prior.empty());
+  std::printf("belt prior at %.1f s: next gear at %.1f s (sd %.1f)\n", w.belief.time(),
+              prior[0].mean, prior[0].sd);
+  const acting::MethodLibrary lib = make_library();
+  const acting::Task task{"get_part", {1, std::string("gear_part")}};
+  std::optional<acting::MethodInstance> await;
+  for (const auto& m : lib.instances(task, w.belief))
+    if (m.method == "m_await_belt") await = m;
+  ASSERT_TRUE(await) << "m_await_belt is not a candidate for arm1 at 87 s";
+  const planning::RolloutFn rollout = make_kitting_rollout(w.cell.model, w.cell.parts, w.trial, lib);
+  std::vector<double> costs;
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const planning::RolloutOutcome o = rollout(request(task, *await, w.belief, seed));
+    std::printf("await rollout seed %d: success %d cost %.2f sim %.2f s %s\n",
+                static_cast<int>(seed), o.success, o.cost, o.sim_time, o.reason.c_str());
+    EXPECT_TRUE(o.success) << "seed " << seed << ": " << o.reason;
+    costs.push_back(o.cost);
+  }
+  EXPECT_NE(costs[0], costs[1]) << "the arrival time is sampled per rollout";
+  // One level up, the transfer for arm1's tray: wait for the belt (m_direct(1)) or relay a bin-1
+  // gear through arm2; the rollouts price both.
+  ASSERT_FALSE(w.belief.kits.empty());
+  w.belief.kits[0].agv = 1;
+  const acting::Task transfer{"transfer", {w.belief.kits[0].order, 0, 0}};
+  std::vector<std::string> names;
+  for (const auto& m : lib.instances(transfer, w.belief)) {
+    names.push_back(m.to_string());
+    const planning::RolloutOutcome b = rollout(request(transfer, m, w.belief, 1));
+    std::printf("%s rollout: success %d cost %.2f %s\n", m.to_string().c_str(), b.success, b.cost,
+                b.reason.c_str());
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"m_direct(1)", "m_relay(2, 1)"}));
+  KittingRolloutOptions off;
+  off.world.sample_arrivals = false;
+  const planning::RolloutFn blind =
+      make_kitting_rollout(w.cell.model, w.cell.parts, w.trial, lib, off);
+  const planning::RolloutOutcome o = blind(request(task, *await, w.belief, 1));
+  EXPECT_FALSE(o.success);
+  EXPECT_NE(o.reason.find("no belt part came"), std::string::npos) << o.reason;
+}
+
 // QC reports reach a rollout's belief: a part the prior makes faulty is found by the QC sense of
 // check_part and thrown away in the rollout (cost of a pick and a throw), one the prior keeps good
 // is only checked.

@@ -136,3 +136,115 @@ TEST(BeliefWorldSlow, HeldPartsAreGripped) {
     EXPECT_TRUE(w->gripping(0)) << type;
   }
 }
+
+namespace {
+/// Gear parts resting on the belt (ground truth).
+int gears_on_belt(const World& w) {
+  int n = 0;
+  for (const PartState& p : w.ground_truth().parts)
+    if (p.type == "gear_part" && std::abs(p.pose.xyz.x() - layout::kBeltX) < 0.35 &&
+        std::abs(p.pose.xyz.z() - layout::kBeltTopZ) < 0.05)
+      ++n;
+  return n;
+}
+}  // namespace
+
+// An arrival the belief expects comes onto the belt's start at a time drawn by the seed from its
+// prior, on a free body of its type; nothing is on the belt before that.
+TEST(BeliefWorldSlow, ExpectedArrivalsSpawnOnTheBeltAtSampledTimes) {
+  Fixture f;
+  BeliefSnapshot s = f.snapshot(10);
+  ExpectedBeltPart a;
+  a.type = "gear_part";
+  a.mean_s = 1.0;
+  a.sd_s = 0.5;
+  a.pose.xyz = Eigen::Vector3d(0.05, 0.0, 0.0);
+  s.arrivals.push_back(a);
+  a.mean_s = -3.0;  // overdue: it comes at once (drawn given that it is not in the past)
+  s.arrivals.push_back(a);
+  BeliefWorldOptions o;
+  o.seed = 3;
+  BeliefWorldInfo info;
+  auto w = make_belief_world(f.cell.model, f.cell.parts, f.trial, s, o, &info);
+  ASSERT_EQ(info.arrivals.size(), 2u);
+  const double t1 = info.arrivals[0];
+  EXPECT_GE(t1, 0.0);
+  EXPECT_LT(t1, 3.5);
+  EXPECT_GE(info.arrivals[1], 0.0);
+  EXPECT_LT(info.arrivals[1], 1.5);
+  EXPECT_EQ(info.parked, 12) << "24 parts: 10 believed, 2 arriving";
+  // Another seed, another time; the same seed, the same.
+  BeliefWorldInfo other, same;
+  o.seed = 4;
+  reset_belief_world(*w, f.cell.parts, f.trial, s, o, &other);
+  EXPECT_NE(other.arrivals[0], t1);
+  o.seed = 3;
+  reset_belief_world(*w, f.cell.parts, f.trial, s, o, &same);
+  EXPECT_EQ(same.arrivals, info.arrivals);
+  const double first = std::min(info.arrivals[0], info.arrivals[1]);
+  const double last = std::max(info.arrivals[0], info.arrivals[1]);
+  if (first > 0.1) {
+    (void)w->run_for(first - 0.05);
+    EXPECT_EQ(gears_on_belt(*w), 0) << "before the first arrival";
+  }
+  (void)w->run_for(last + 0.5 - w->time());
+  EXPECT_EQ(gears_on_belt(*w), 2);
+  // Carried along: after 2 s about 0.4 m downstream of the start.
+  (void)w->run_for(2.0);
+  for (const PartState& p : w->ground_truth().parts)
+    if (p.type == "gear_part" && std::abs(p.pose.xyz.x() - layout::kBeltX) < 0.35)
+      EXPECT_LT(p.pose.xyz.y(), layout::kBeltYStart - 0.3) << p.name;
+  // Off: nothing arrives.
+  o.sample_arrivals = false;
+  BeliefWorldInfo off;
+  reset_belief_world(*w, f.cell.parts, f.trial, s, o, &off);
+  EXPECT_EQ(off.arrivals, (std::vector<double>{-1.0, -1.0}));
+  (void)w->run_for(5.0);
+  EXPECT_EQ(gears_on_belt(*w), 0);
+}
+
+// A spot where a grip was lost is a drop region with the prior probability: there a held part of
+// its type is let go (it falls where it is).
+TEST(BeliefWorldSlow, SuspectedDropSpotsAreDropRegionsByThePrior) {
+  Fixture f;
+  BeliefSnapshot s;
+  BelievedPart b;
+  b.type = "gear_part";
+  b.held_by = 0;
+  s.parts.push_back(b);
+  BeliefWorldOptions o;
+  BeliefWorldInfo info;
+  auto w = make_belief_world(f.cell.model, f.cell.parts, f.trial, s, o, &info);
+  ASSERT_TRUE(info.gripping[0]);
+  const Eigen::Vector3d cup = w->tcp_pose(0).xyz;
+  s.drops.push_back({"gear_part", cup});
+  o.drop_region_prior = 1.0;
+  reset_belief_world(*w, f.cell.parts, f.trial, s, o, &info);
+  EXPECT_EQ(info.drop_regions, 1);
+  (void)w->run_for(0.5);
+  EXPECT_FALSE(w->gripping(0)) << "let go in the region";
+  // Another type's spot, or prior 0: held on.
+  s.drops[0].type = "disk_part";
+  reset_belief_world(*w, f.cell.parts, f.trial, s, o, &info);
+  (void)w->run_for(0.5);
+  EXPECT_TRUE(w->gripping(0));
+  s.drops[0].type = "gear_part";
+  o.drop_region_prior = 0.0;
+  reset_belief_world(*w, f.cell.parts, f.trial, s, o, &info);
+  EXPECT_EQ(info.drop_regions, 0);
+  (void)w->run_for(0.5);
+  EXPECT_TRUE(w->gripping(0));
+  // In between: drawn per spot by the seed, about half of them at 0.5.
+  o.drop_region_prior = 0.5;
+  s.drops.assign(40, {"gear_part", cup + Eigen::Vector3d(0, 0, 5.0)});  // out of the way
+  int regions = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    o.seed = seed;
+    reset_belief_world(*w, f.cell.parts, f.trial, s, o, &info);
+    regions += info.drop_regions;
+  }
+  EXPECT_GT(regions, 60);
+  EXPECT_LT(regions, 140);
+  o.drop_region_prior = 1.5;
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+}

@@ -31,6 +31,10 @@ struct BeliefOptions {
   double belt_speed = 0.2;         ///< m/s toward -y (the trial's raekit.belt_speed)
   double qc_radius = 0.04;         ///< m: a QC detection this close to a tray part marks it faulty
   double surface_tolerance = 0.04; ///< m: detections farther than this above a surface are ignored
+  /// s: the belt prior's floor on an arrival's standard deviation (a fit to few sightings
+  /// underestimates the jitter; belt_prior()).
+  double arrival_sd_min = 1.0;
+  double drop_radius = 0.15;  ///< m: a carry this close to a drop spot refutes a region there
   /// Throws std::invalid_argument on non-positive values.
   void validate() const;
 };
@@ -78,6 +82,33 @@ struct ArmBelief {
   enum class Throw { None, Armed, Fired };
   Throw throw_state = Throw::None;
   double throw_fired_at = 0.0;  ///< sim time the let-go was posted
+  double await_since = 0.0;     ///< sim time m_await_belt started waiting for a belt part
+};
+
+/// A belt part seen for the first time: when it was on the belt's start (its sighting moved back at
+/// the belt speed), and where across the belt. The belt prior learns from these.
+struct BeltSighting {
+  std::string type;
+  double arrival = 0.0;  ///< s: estimated time it came onto the belt (y = layout::kBeltYStart)
+  Pose pose;             ///< in the belt frame (origin on the belt top at its start)
+};
+
+/// A future belt arrival the belt prior expects: a normal distribution of its arrival time.
+struct ExpectedArrival {
+  std::string type;
+  double mean = 0.0;  ///< s (sim time)
+  double sd = 0.0;    ///< s
+  Pose pose;          ///< in the belt frame: the type's last sighting's
+};
+
+/// A grip lost unexpectedly (a slip or a drop region: the agent cannot tell which).
+struct DropSighting {
+  std::string type;
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();  ///< the cup position
+  double time = 0.0;
+  /// A part of the type was carried through the spot since (within `drop_radius`) and not lost:
+  /// no drop region there (or a spent one).
+  bool refuted = false;
 };
 
 /// One product slot of a kit.
@@ -154,6 +185,19 @@ class Belief : public acting::CloneableState<Belief> {
   [[nodiscard]] std::vector<int> on_tray(int agv) const;
   /// Whether the break beam is broken now (a belt part is passing it).
   [[nodiscard]] bool beam_broken() const { return beam_; }
+  /// Every belt part's first sighting, in sighting order (a part re-seen after being forgotten
+  /// is not counted twice: same type, arrival within 1 s).
+  [[nodiscard]] const std::vector<BeltSighting>& belt_sightings() const { return sightings_; }
+  /// Every unexpected drop, in time order; `refuted` once a part of its type was carried through
+  /// its spot without a drop (set_arm).
+  [[nodiscard]] const std::vector<DropSighting>& drop_sightings() const { return drop_seen_; }
+  /// The belt prior: the arrivals it expects with mean in [from, until], in time order. Learned
+  /// from the sightings only: per type with at least two sightings, arrivals are taken as periodic
+  /// (a least-squares line through the sightings' arrival times against their index); the next
+  /// ones follow that line with the fit's residual standard deviation (two sightings: a quarter of
+  /// the period), at least BeliefOptions::arrival_sd_min. An arrival expected since the last
+  /// sighting but not yet seen is included while its mean is at most 2 sd before `from`.
+  [[nodiscard]] std::vector<ExpectedArrival> belt_prior(double from, double until) const;
 
   // ---- the agent's own actions ----
   /// Adds a part (tests, and a part we put down somewhere); returns its id.
@@ -191,6 +235,7 @@ class Belief : public acting::CloneableState<Belief> {
  private:
   void observe_camera(const sim::SensorReport& r);
   void observe_quality(const sim::SensorReport& r);
+  void note_belt_sighting(const std::string& type, const Pose& world, double t);
 
   BeliefOptions options_;
   double time_ = 0.0;
@@ -199,6 +244,8 @@ class Belief : public acting::CloneableState<Belief> {
   std::vector<BeliefPart> parts_;
   std::array<ArmBelief, 2> arms_{};
   int next_id_ = 1;
+  std::vector<BeltSighting> sightings_;
+  std::vector<DropSighting> drop_seen_;
 };
 
 }  // namespace raekit::domain

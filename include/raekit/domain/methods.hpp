@@ -6,9 +6,11 @@
 ///   build_kit(order, shipment)     m_on_agv(agv)                       agv1/agv2/any rule
 ///   fill_slot(order, s, k)         m_fill | m_fill_again | m_fill_wait | m_flipped |
 ///                                  m_out_of_reach | m_give_up
-///   transfer(order, s, k)          m_direct(arm) | m_relay(from, to, x, y)
-///   get_part(arm, type)            m_from_bin(part) | m_from_belt(part) | m_from_tray(part)
-///   pick_from(arm, part)           m_pick_bin                           (the relay's hand-off)
+///   transfer(order, s, k)          m_direct(arm) | m_relay(from, to, x, y)   (direct: also when
+///                                  the arm can wait for an expected belt part)
+///   get_part(arm, type)            m_await_belt | m_from_bin(part) | m_from_belt(part) |
+///                                  m_from_tray(part)
+///   pick_from(arm, part)           m_pick_bin (the relay's hand-off) | m_pick_belt
 ///   place_part(arm, order, s, k)   m_place | m_place_again | m_recover  (after a drop)
 ///   recover_part(arm, type)        m_repick_dropped(part) | m_fetch_another
 ///   check_part(order, s, k)        m_qc_sense | m_qc_deferred           (blackout)
@@ -46,6 +48,10 @@ struct MethodOptions {
   double belt_lead = 6.0;        ///< s ahead of a belt part where the arm waits for it
   double belt_descend = 0.45;    ///< s from starting the approach to touching a belt part
   double belt_hover = 0.015;     ///< m above a belt part's top where the cup waits for it
+  /// s: m_await_belt applies when the belt prior (Belief::belt_prior) expects a part of the type
+  /// this soon and none on the belt is in the arm's reach.
+  double await_belt_within = 30.0;
+  double await_belt_max = 45.0;  ///< s m_await_belt waits at most for a belt part in reach
   /// Throws std::invalid_argument for non-positive values.
   void validate() const;
 };
@@ -67,6 +73,11 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& options =
 /// Available parts of `type` that arm 1..2 can fetch now (bins, belt, stray tray parts).
 [[nodiscard]] std::vector<int> fetchable(const Belief& b, int arm, const std::string& type,
                                          const MethodOptions& o = {});
+/// Whether arm 1..2 could wait for a belt part of `type` (m_await_belt, and m_direct through it):
+/// it reaches the belt, no believed belt part of the type is in its reach, and the belt prior
+/// expects one within `o.await_belt_within`.
+[[nodiscard]] bool belt_awaitable(const Belief& b, int arm, const std::string& type,
+                                  const MethodOptions& o = {});
 /// A free hand-off spot in bin 3 or 4 reachable by both arms (no believed part within 0.14 m).
 [[nodiscard]] bool handoff_spot(const Belief& b, Eigen::Vector3d* spot);
 /// The part of `type` a relay put down at `spot`: the nearest one in a bin within 0.10 m, or 0.

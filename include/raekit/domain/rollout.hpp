@@ -19,7 +19,8 @@ namespace raekit::domain {
 /// Options of the kitting rollouts.
 struct KittingRolloutOptions {
   /// Seed replaced by the rollout's. The sensors run, so that `sense` commands complete on their
-  /// reports as in the cell; only the QC reports reach the rollout's belief (without sensors
+  /// reports as in the cell; the QC, belt camera and break beam reports reach the rollout's
+  /// belief, the bin and tray cameras' do not (without sensors
   /// every sense timed out, failing each rollout of a belt pick by arm1, which shows the part to
   /// the belt camera, and of any method that runs QC).
   sim::BeliefWorldOptions world = [] {
@@ -41,8 +42,9 @@ struct KittingRolloutOptions {
 
 /// The belief as the belief world needs it: believed parts (belt parts predicted to now; held
 /// parts under their arm; QC-reported faulty parts as known faulty, the others unknown), the
-/// arms' measured configurations.
-[[nodiscard]] sim::BeliefSnapshot snapshot_of(const Belief& belief);
+/// arms' measured configurations, the belt prior's arrivals expected within `horizon_s`
+/// (Belief::belt_prior) and the drop spots not refuted (Belief::drop_sightings).
+[[nodiscard]] sim::BeliefSnapshot snapshot_of(const Belief& belief, double horizon_s = 90.0);
 
 /// A RolloutFn for RaePlanSelector over the kitting cell. `model` and `registry` are the shared
 /// cell (sim::Cell), `trial` the public trial; `library` must outlive the function. The state of

@@ -24,8 +24,13 @@ struct RunOptions {
   int order_retries = 2;      ///< fulfil_order re-posted this many times after a failure
   MethodOptions methods;      ///< tunables of the operational models
   planning::RaePlanOptions plan;  ///< look-ahead options (engines that plan, e.g. "rae-plan")
-  /// Throws InputError for an empty order path, negative max_time or order_retries, or invalid
-  /// look-ahead options.
+  /// rae-plan's rollouts sample future belt arrivals from the belief's belt prior (false: nothing
+  /// arrives in a rollout; an ablation).
+  bool rollout_arrivals = true;
+  /// rae-plan: probability that a spot where a grip was lost is a drop region in a rollout.
+  double drop_region_prior = 0.5;
+  /// Throws InputError for an empty order path, negative max_time or order_retries, a
+  /// drop_region_prior outside [0, 1], or invalid look-ahead options.
   void validate() const;
 };
 

@@ -77,6 +77,9 @@ struct DropRegion {
   Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();
   Pose destination;   ///< in `frame`
   std::string type;   ///< product_type_to_drop, resolved through aliases
+  /// Not from a file: a region a rollout suspects (sim/belief_world.hpp). The part is let go where
+  /// it is (it falls) instead of being put at `destination`.
+  bool release_in_place = false;
   SourceLoc loc;
 };
 

@@ -3,7 +3,10 @@
 /// rollout simulates in. Parts are placed at their believed poses (each matched to an unused
 /// registry body of the same type), every registry part not believed is parked at its staging
 /// spot, hidden faulty flags are sampled from a prior with the rollout's seed, and grip slips come
-/// from the World's own seeded PRNG. The arms start at rest at the measured configurations. A
+/// from the World's own seeded PRNG. Future belt arrivals the agent expects are sampled (their
+/// times from the belief's normal prior) onto free registry bodies of their type, and each spot
+/// where a grip was lost becomes a drop region with a prior probability. The arms start at rest
+/// at the measured configurations. A
 /// World can be reused across rollouts (reset_belief_world: World::reset instead of a new
 /// mjData).
 #include <array>
@@ -29,9 +32,25 @@ struct BelievedPart {
   bool faulty = false;
 };
 
+/// A belt arrival the agent expects (its belt prior), relative to now.
+struct ExpectedBeltPart {
+  std::string type;
+  double mean_s = 0.0;  ///< s from now (may be < 0: expected already, not seen yet)
+  double sd_s = 0.0;    ///< s
+  Pose pose;            ///< in the belt frame; y is ignored (it comes onto the belt's start)
+};
+
+/// A spot where a grip was lost unexpectedly and not refuted since: maybe a drop region.
+struct SuspectedDrop {
+  std::string type;
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();  ///< the cup position at the loss (world)
+};
+
 /// The agent's belief as the belief world needs it.
 struct BeliefSnapshot {
   std::vector<BelievedPart> parts;
+  std::vector<ExpectedBeltPart> arrivals;  ///< future belt arrivals, expected
+  std::vector<SuspectedDrop> drops;        ///< suspected drop regions
   std::array<ArmVector, 2> arms{};       ///< measured joint configurations
   std::array<bool, 2> arms_known{false, false};  ///< false: the arm starts at home
 };
@@ -46,10 +65,17 @@ struct BeliefWorldOptions {
   /// measured configurations (WorldOptions::initial_arms), so nothing needs to settle.
   double settle_s = 0.0;
   bool sensors = false;         ///< run the SensorSuite (kitting rollouts: on, for `sense`)
+  /// Sample the snapshot's expected belt arrivals: each spawns on the belt's start at a time
+  /// drawn from N(mean, sd) given that it is not in the past (clamped to now after 8 draws).
+  bool sample_arrivals = true;
+  /// Probability that a suspected drop spot is a drop region in a rollout (drawn per spot by the
+  /// seed): a held part of its type within 0.15 m (xy) of the spot, from 0.25 m below to 0.1 m
+  /// above it, is let go there, once (as ARIAC's regions). 0: none.
+  double drop_region_prior = 0.5;
   WorldOptions world = {};      ///< the rest of the World's options (seed/sensors overridden)
 
-  /// Throws std::invalid_argument for a prior above 1, a negative or non-finite settle_s, or
-  /// invalid world options.
+  /// Throws std::invalid_argument for a prior above 1, a drop_region_prior outside [0, 1], a
+  /// negative or non-finite settle_s, or invalid world options.
   void validate() const;
 };
 
@@ -57,14 +83,19 @@ struct BeliefWorldOptions {
 struct BeliefWorldInfo {
   std::vector<int> matched;      ///< registry index per believed part, -1: no free body of its type
   std::vector<bool> faulty;      ///< the sampled (or known) flag per registry part
-  int parked = 0;                ///< registry parts not believed (parked)
+  int parked = 0;                ///< registry parts neither believed nor arriving (parked)
   std::array<bool, 2> gripping{false, false};  ///< held parts the cup really grips after settling
+  /// Per snapshot arrival: the sampled spawn time (World seconds), or -1 (no free body of its
+  /// type, or sample_arrivals off).
+  std::vector<double> arrivals;
+  int drop_regions = 0;          ///< suspected drops made drop regions
   double build_s = 0.0;          ///< wall seconds of the World constructor (or reset)
   double setup_s = 0.0;          ///< wall seconds of placing, settling and gripping
 };
 
 /// The trial as a rollout sees it: no announcements, drop regions, blackout or time limit
-/// (hidden or irrelevant to a rollout); the raekit settings (belt speed, slips, noise) kept.
+/// (hidden or irrelevant to a rollout); the raekit settings (belt speed, slips, noise) kept. The
+/// belief world adds its sampled drop regions to it.
 [[nodiscard]] orders::Trial rollout_trial(const orders::Trial& trial);
 
 /// Builds the belief world over the shared `model` (built for `registry`). Throws

@@ -38,6 +38,8 @@ inline constexpr std::array<double, 6> kBinY = {-1.916, -1.15, -0.383, 0.383, 1.
 // ---- Conveyor belt: along y at x = 1.2, top at z = 0.91, 0.65 wide, moving toward -y ----
 inline constexpr double kBeltX = 1.2, kBeltTopZ = 0.91, kBeltWidth = 0.65;
 inline constexpr double kBeltYStart = 4.0, kBeltYEnd = -4.0;  ///< parts spawn at y start, removed past end
+/// The belt camera's centre (it looks down on the belt).
+inline constexpr double kBeltCameraY = 3.0;
 inline constexpr double kBeltSpeed = 0.2;                     ///< m/s toward -y (default)
 /// Belt frame (belt_models' poses): origin on the belt top at (kBeltX, kBeltYStart), world-aligned.
 [[nodiscard]] inline Eigen::Vector3d belt_origin() { return {kBeltX, kBeltYStart, kBeltTopZ}; }

@@ -144,6 +144,9 @@ class World {
   [[nodiscard]] Pose part_pose(const std::string& name) const;  ///< ground truth, world
   /// Test/debug only: put a part at a world pose at rest (not used by the simulation itself).
   void debug_place_part(const std::string& name, const Pose& world);
+  /// Test/belief-world only: put a part in its staging spot, not spawned (it appears at its
+  /// registry spawn_time, as a belt arrival does).
+  void debug_park_part(const std::string& name);
 
   // ---- for renderers and tools (read-only) ----
   [[nodiscard]] const mjModel* model() const { return model_.get(); }
