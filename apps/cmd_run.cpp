@@ -1,8 +1,8 @@
 // `raekit run ORDER [--engine rae|rae-plan] [--seed N] [--out result.json] [--trace trace.jsonl]
 // [--quiet] [--max-time S] [--frames DIR] [--video out.mp4] [--fps N] [--camera NAME|all]
 // [--size WxH] [--threads N --samples K --breadth B --horizon S --depth D --budget S
-// --strict-budget --max-rollouts N --utility U]`: one run of RAE (or RAE-Plan) on the simulated
-// cell; prints a short summary and writes the result JSON.
+// --strict-budget --max-rollouts N --utility U --no-belt-prior --drop-prior P]`: one run of RAE
+// (or RAE-Plan) on the simulated cell; prints a short summary and writes the result JSON.
 // Exit 0 when the run completed (succeeded or not), 2 for bad input, 1 for an internal failure
 // (main() maps the exceptions). Rendering only reads the simulation: metrics are the same with
 // or without frames.
