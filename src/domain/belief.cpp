@@ -457,19 +457,13 @@ std::vector<ExpectedArrival> Belief::belt_prior(double from, double until) const
     // belt's start to the belt camera) but was not: the stream has ended (finite cycles).
     const double seen_lag = (L::kBeltYStart - L::kBeltCameraY) / options_.belt_speed;
     const double last = seen.back()->arrival;
-    bool ended = false;
-    for (std::size_t j = n;; ++j) {
-      const double mean = c + period * double(j);
-      if (mean <= last + 0.5 * period) continue;  // that one was seen (jitter reorders)
-      if (mean + 2.0 * sd + seen_lag < time_) ended = true;
-      break;
-    }
-    if (ended) continue;
-    for (std::size_t j = n;; ++j) {
+    std::size_t j = n;  // the first arrival not seen yet (those before it were: jitter reorders)
+    while (c + period * double(j) <= last + 0.5 * period) ++j;
+    if (c + period * double(j) + 2.0 * sd + seen_lag < time_) continue;
+    for (;; ++j) {
       const double mean = c + period * double(j);
       if (mean > until) break;
-      if (mean <= last + 0.5 * period || mean < from - 2.0 * sd) continue;
-      out.push_back({type, mean, sd, seen.back()->pose});
+      if (mean >= from - 2.0 * sd) out.push_back({type, mean, sd, seen.back()->pose});
     }
   }
   std::sort(out.begin(), out.end(), [](const ExpectedArrival& a, const ExpectedArrival& b) {

@@ -106,11 +106,17 @@ std::vector<int> fetchable(const Belief& b, int arm, const std::string& type,
   return out;
 }
 
+std::vector<int> belt_fetchable(const Belief& b, int arm, const std::string& type,
+                                const MethodOptions& o) {
+  std::vector<int> out;
+  for (int id : fetchable(b, arm, type, o))
+    if (b.find(id)->where == Where::Belt) out.push_back(id);
+  return out;
+}
+
 bool belt_awaitable(const Belief& b, int arm, const std::string& type, const MethodOptions& o) {
   const BeltReach r = belt_reach(arm);
-  if (!(r.lo < r.hi)) return false;
-  for (int id : fetchable(b, arm, type, o))
-    if (b.find(id)->where == Where::Belt) return false;
+  if (!(r.lo < r.hi) || !belt_fetchable(b, arm, type, o).empty()) return false;
   for (const ExpectedArrival& a : b.belt_prior(b.time(), b.time() + o.await_belt_within))
     if (a.type == type) return true;
   return false;
@@ -924,12 +930,6 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
   // Wait for a belt part the belt prior expects soon, instead of fetching one from farther away
   // (or through the other arm): whether that pays depends on when it comes, which RAE-Plan's
   // rollouts sample.
-  auto belt_parts = [=](const Belief& b, int arm, const std::string& type) {
-    std::vector<int> out;
-    for (int id : fetchable(b, arm, type, o))
-      if (b.find(id)->where == Where::Belt) out.push_back(id);
-    return out;
-  };
   lib.add(MethodTemplate{
       .name = "m_await_belt",
       .task = "get_part",
@@ -946,7 +946,7 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
           while_(
               [=](const Context& c) {
                 const Belief& b = B(c);
-                return belt_parts(b, I(c.arg(0)), c.arg(1).as_string()).empty() &&
+                return belt_fetchable(b, I(c.arg(0)), c.arg(1).as_string(), o).empty() &&
                        b.time() - b.arm(I(c.arg(0))).await_since < o.await_belt_max;
               },
               {cmd("wait", {0.5})}),
@@ -954,7 +954,7 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
             // The one farthest along the belt: it comes into reach first.
             const Belief& b = B(c);
             int best = 0;
-            for (int id : belt_parts(b, I(c.arg(0)), c.arg(1).as_string()))
+            for (int id : belt_fetchable(b, I(c.arg(0)), c.arg(1).as_string(), o))
               if (!best || b.predicted(*b.find(id)).y() < b.predicted(*b.find(best)).y())
                 best = id;
             if (!best) return acting::Fail{"no belt part came"};

@@ -36,7 +36,9 @@ bool can_reach(int arm, const Eigen::Vector3d& point, double above) {
   return ok;
 }
 
-BeltReach belt_reach(int arm) {
+namespace {
+
+BeltReach scan_belt_reach(int arm) {
   namespace L = sim::layout;
   BeltReach r;
   for (double y = -3.5; y <= 3.5; y += 0.05) {
@@ -47,6 +49,15 @@ BeltReach belt_reach(int arm) {
   }
   if (r.lo > r.hi) r = BeltReach{};
   return r;
+}
+
+}  // namespace
+
+BeltReach belt_reach(int arm) {
+  // Fixed kinematics and layout: scanned once per arm (it is asked for on every belt part's
+  // reach check and every m_await_belt / m_direct applicability test).
+  static const BeltReach reach[2] = {scan_belt_reach(1), scan_belt_reach(2)};
+  return reach[arm - 1];
 }
 
 }  // namespace raekit::domain

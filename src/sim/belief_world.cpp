@@ -61,11 +61,13 @@ namespace {
 constexpr double kGripSettle = 0.2;  ///< s of physics for held parts' suction to engage
 
 /// The registry and World options of a belief world: believed parts matched to registry bodies,
-/// hidden faulty flags sampled, nothing spawning later, the arms at the measured configurations.
+/// hidden faulty flags sampled, expected belt arrivals and suspected drop regions sampled, the arms
+/// at the measured configurations.
 struct Prepared {
   PartRegistry reg;
   std::vector<int> believed_of;  ///< registry index -> believed part or -1
   std::vector<bool> arriving;    ///< registry index -> spawns later (a sampled belt arrival)
+  bool holds = false;            ///< an arm holds a believed part (suction on, kGripSettle run)
   orders::Trial trial;           ///< rollout_trial plus the sampled drop regions
   WorldOptions wo;
 };
@@ -99,8 +101,8 @@ Prepared prepare(const PartRegistry& registry, const orders::Trial& trial,
     if (out.matched[b] >= 0) p.believed_of[out.matched[b]] = static_cast<int>(b);
   }
 
-  // Hidden flags from the prior (or what QC told us); nothing spawns later (future belt
-  // arrivals are unknown to the agent).
+  // Hidden flags from the prior (or what QC told us); nothing spawns later but the sampled
+  // arrivals below (the file's belt schedule is not the agent's to know).
   p.reg = registry;
   out.faulty.assign(n, false);
   for (std::size_t i = 0; i < n; ++i) {
@@ -117,9 +119,8 @@ Prepared prepare(const PartRegistry& registry, const orders::Trial& trial,
   }
 
   // World time when the rollout starts (the belief's "now"): after settling and gripping.
-  bool holds = false;
-  for (const BelievedPart& bp : snapshot.parts) holds = holds || bp.held_by >= 0;
-  const double start = options.settle_s + (holds ? kGripSettle : 0.0);
+  for (const BelievedPart& bp : snapshot.parts) p.holds = p.holds || bp.held_by >= 0;
+  const double start = options.settle_s + (p.holds ? kGripSettle : 0.0);
 
   // Expected belt arrivals onto free bodies of their type (belt bodies first, then the lowest
   // index), at a time drawn from the prior given that it has not arrived yet.
@@ -207,14 +208,9 @@ void place(World& world, const Prepared& p, const BeliefSnapshot& snapshot,
     }
     world.debug_place_part(e.name, pose);
   }
-  bool grip = false;
-  for (const BelievedPart& bp : snapshot.parts) {
-    if (bp.held_by >= 0) {
-      world.set_suction(bp.held_by, true);
-      grip = true;
-    }
-  }
-  if (grip) (void)world.run_for(kGripSettle);
+  for (const BelievedPart& bp : snapshot.parts)
+    if (bp.held_by >= 0) world.set_suction(bp.held_by, true);
+  if (p.holds) (void)world.run_for(kGripSettle);  // prepare() counted this in the start time
   for (int a = 0; a < 2; ++a) out.gripping[a] = world.gripping(a);
 }
 

@@ -83,6 +83,15 @@ struct Watched {
   }
 };
 
+/// The instance of `method` that the library offers for `task` in belief `b`, if any.
+std::optional<acting::MethodInstance> instance_of(const acting::MethodLibrary& lib,
+                                                  const acting::Task& task, const Belief& b,
+                                                  const std::string& method) {
+  for (const auto& m : lib.instances(task, b))
+    if (m.method == method) return m;
+  return std::nullopt;
+}
+
 planning::RolloutRequest request(const acting::Task& task, const acting::MethodInstance& m,
                                  const Belief& b, std::uint64_t seed, std::size_t worker = 0) {
   planning::RolloutRequest r;
@@ -157,9 +166,7 @@ TEST(RaePlanKittingSlow, ABeltPickByArm1SucceedsInARollout) {
   Watched w("belt_only.yaml", 24.0);  // the first gear arrives at 20 s, 0.8 m down the belt
   const acting::MethodLibrary lib = make_library();
   const acting::Task task{"get_part", {1, std::string("gear_part")}};
-  std::optional<acting::MethodInstance> belt;
-  for (const auto& m : lib.instances(task, w.belief))
-    if (m.method == "m_from_belt") belt = m;
+  const auto belt = instance_of(lib, task, w.belief, "m_from_belt");
   ASSERT_TRUE(belt) << "the belt gear is not a candidate for arm1 at 24 s";
   const planning::RolloutFn rollout = make_kitting_rollout(w.cell.model, w.cell.parts, w.trial, lib);
   for (std::uint64_t seed : {3u, 4u}) {
@@ -184,9 +191,7 @@ TEST(RaePlanKittingSlow, ARolloutOfAwaitBeltCatchesASampledArrival) {
               prior[0].mean, prior[0].sd);
   const acting::MethodLibrary lib = make_library();
   const acting::Task task{"get_part", {1, std::string("gear_part")}};
-  std::optional<acting::MethodInstance> await;
-  for (const auto& m : lib.instances(task, w.belief))
-    if (m.method == "m_await_belt") await = m;
+  const auto await = instance_of(lib, task, w.belief, "m_await_belt");
   ASSERT_TRUE(await) << "m_await_belt is not a candidate for arm1 at 87 s";
   const planning::RolloutFn rollout = make_kitting_rollout(w.cell.model, w.cell.parts, w.trial, lib);
   std::vector<double> costs;

@@ -73,6 +73,9 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& options =
 /// Available parts of `type` that arm 1..2 can fetch now (bins, belt, stray tray parts).
 [[nodiscard]] std::vector<int> fetchable(const Belief& b, int arm, const std::string& type,
                                          const MethodOptions& o = {});
+/// The fetchable parts (fetchable()) that are on the belt.
+[[nodiscard]] std::vector<int> belt_fetchable(const Belief& b, int arm, const std::string& type,
+                                              const MethodOptions& o = {});
 /// Whether arm 1..2 could wait for a belt part of `type` (m_await_belt, and m_direct through it):
 /// it reaches the belt, no believed belt part of the type is in its reach, and the belt prior
 /// expects one within `o.await_belt_within`.
