@@ -25,5 +25,5 @@ models_over_bins:
         num_models_x: 2
         num_models_y: 2
 faulty_products:
-  - gear_part_0
+  - gear_part_15  # ARIAC's name (random_seed 1) of the first gear of bin5 (raekit parts)
 random_seed: 1

@@ -33,5 +33,5 @@ models_over_bins:
         num_models_x: 1
         num_models_y: 1
 faulty_products:
-  - piston_rod_part_1
+  - piston_rod_part_136  # ARIAC's name (random_seed 1) of the second piston rod (raekit parts)
 random_seed: 1

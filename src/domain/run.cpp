@@ -50,21 +50,41 @@ struct CostListener : acting::Listener {
 
 std::string root_of(const orders::Order& o) { return o.replaces.empty() ? o.id : o.replaces; }
 
-/// Scores the deliveries so far: the World's ground-truth trays matched, in order, to the
-/// agent's delivery records. The scorer's read of ground truth (and the overlay's), never the
-/// agent's. `announced` receives the announced orders; unmatched deliveries go to `warnings`.
+/// The scoring rules of the trial's ARIAC year (orders::Trial::year).
+metrics::ScoreRules rules_of(const orders::Trial& t) {
+  switch (t.year) {
+    case 2017: return metrics::ScoreRules::Ariac2017;
+    case 2018: return metrics::ScoreRules::Ariac2018;
+    case 2020: return metrics::ScoreRules::Ariac2020;
+    default: return metrics::ScoreRules::Ariac2019;
+  }
+}
+
+/// Scores the deliveries so far as ARIAC's game scorer does (metrics::score_game): the orders as
+/// the World announced them, with their times (an update restarts its order's clock, so earlier
+/// submissions do not count for it), and each World delivery as the submission of the shipment
+/// that the agent's delivery record names; the records are matched to the World's trays in
+/// order, per AGV. The scorer's read of ground truth (and the overlay's), never the agent's.
+/// `announced` receives the announced orders; unmatched deliveries go to `warnings`.
 metrics::TrialScore score_deliveries(const sim::World& world, const Belief& belief,
+                                     const orders::Trial& trial,
+                                     const std::map<std::string, std::string>& colour_of,
                                      std::vector<orders::Order>& announced,
                                      std::vector<std::string>* warnings) {
+  metrics::ScoreOptions so;
+  so.rules = rules_of(trial);
   announced.clear();
-  for (const auto& a : world.announcements()) announced.push_back(a.order);
-  const std::vector<orders::Order> active = metrics::apply_updates(announced);
-  std::vector<std::vector<metrics::Delivery>> per_order(active.size());
+  std::vector<metrics::OrderEvent> events;
+  for (const auto& a : world.announcements()) {
+    announced.push_back(a.order);
+    events.push_back({a.time, metrics::scored_order(a.order, so.rules)});
+  }
   const sim::GroundTruth gt = world.ground_truth();
   std::array<std::vector<const DeliveryRecord*>, 2> records;
   for (const auto& d : belief.deliveries)
     if (d.agv >= 1 && d.agv <= 2) records[d.agv - 1].push_back(&d);
   std::array<std::size_t, 2> used{0, 0};
+  std::vector<metrics::Delivery> submissions;
   for (const auto& d : gt.deliveries) {
     const int a = d.agv - 1;
     if (a < 0 || a > 1 || used[a] >= records[a].size()) {
@@ -74,15 +94,23 @@ metrics::TrialScore score_deliveries(const sim::World& world, const Belief& beli
       continue;
     }
     const DeliveryRecord& r = *records[a][used[a]++];
+    const orders::Order* order = nullptr;
+    for (const auto& o : announced)
+      if (root_of(o) == r.root) order = &o;
+    if (!order) continue;  // a record names an announced order; defensive
     metrics::Delivery md;
     md.agv = d.agv;
     md.time = d.time;
     md.shipment = r.shipment;
-    for (const auto& p : d.parts) md.parts.push_back(metrics::TrayPart{p.type, p.pose, p.faulty});
-    for (std::size_t i = 0; i < active.size(); ++i)
-      if (root_of(active[i]) == r.root) per_order[i].push_back(md);
+    md.shipment_type = metrics::shipment_type_name(*order, r.shipment, so.rules);
+    for (const auto& p : d.parts) {
+      const auto c = colour_of.find(p.name);
+      md.parts.push_back(metrics::TrayPart{p.type, p.pose, p.faulty,
+                                           c == colour_of.end() ? std::string() : c->second});
+    }
+    submissions.push_back(std::move(md));
   }
-  return metrics::score_trial(active, per_order, false);
+  return metrics::score_game(events, submissions, false, so);
 }
 
 /// Arm (1 or 2) a command drives, or 0 (deliver, sense, wait).
@@ -155,6 +183,9 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   sim::WorldOptions wopt;
   wopt.seed = opt.seed;
   sim::World world(cell.model, cell.parts, trial, wopt);
+  std::map<std::string, std::string> colour_of;  // 2020's part colours, for its scoring rules
+  for (const auto& p : cell.parts.parts)
+    if (!p.colour.empty()) colour_of[p.name] = p.colour;
   exec::PlatformOptions popt;
   popt.seed = opt.seed;
   exec::CellPlatform platform(world, popt);
@@ -348,7 +379,8 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
         status_announced = world.announcements().size();
         status_deliveries = world.delivery_count();
         std::vector<orders::Order> seen;
-        const metrics::TrialScore so_far = score_deliveries(world, belief, seen, nullptr);
+        const metrics::TrialScore so_far =
+            score_deliveries(world, belief, trial, colour_of, seen, nullptr);
         status_score = {so_far.total, so_far.max};
       }
       rs.score = status_score[0];
@@ -376,7 +408,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   // ---- scoring: the only ground-truth read ----
   std::vector<orders::Order> announced_orders;
   const metrics::TrialScore score =
-      score_deliveries(world, belief, announced_orders, &warnings);
+      score_deliveries(world, belief, trial, colour_of, announced_orders, &warnings);
 
   metrics::RunResult r;
   r.order = opt.order;

@@ -30,8 +30,15 @@ std::vector<std::string> lost_points(const ShipmentScore& s) {
     return out;
   }
   if (s.wrong_agv) {
-    out.push_back(fmt::format("{}: delivered on agv{}, wanted {} (-{})", who, s.agv,
-                              s.destination, s.max()));
+    if (s.destination != "agv1" && s.destination != "agv2" && s.destination != "any")
+      out.push_back(fmt::format("{}: unknown destination '{}' scores 0 (-{})", who,
+                                s.destination, s.max()));
+    else if (s.agv == 0)
+      out.push_back(fmt::format("{}: delivered on neither AGV's tray, wanted {} (-{})", who,
+                                s.destination, s.max()));
+    else
+      out.push_back(fmt::format("{}: delivered on agv{}, wanted {} (-{})", who, s.agv,
+                                s.destination, s.max()));
     return out;
   }
   if (s.faulty_removed > 0)
@@ -49,9 +56,9 @@ std::vector<std::string> lost_points(const ShipmentScore& s) {
     for (const auto& m : s.pose_misses)
       detail += fmt::format(
           "; {} target ({:.3f}, {:.3f}): part at ({:.3f}, {:.3f}), off by "
-          "{:.3f} m, yaw {:+.3f} rad, tilt {:.3f} rad",
+          "{:.3f} m, yaw {:+.3f} rad, tilt {:.3f} rad, |q.q| {:.3f}",
           m.type, m.target.x(), m.target.y(), m.part.x(), m.part.y(), m.xy_error, m.yaw_error,
-          m.tilt_error);
+          m.tilt_error, m.dot);
     out.push_back(fmt::format("{}: {} part(s) outside the pose tolerance (-{}){}", who, s.misplaced,
                               s.misplaced, detail));
   }
@@ -62,6 +69,7 @@ void apply_score(RunResult& r, const TrialScore& score) {
   r.score = score.total;
   r.max_score = score.max;
   r.arm_collision = score.arm_collision;
+  r.scoring_rules = to_string(score.rules);
   r.success = score.complete();
   r.shipments = nlohmann::json::array();
   r.lost.clear();
@@ -86,6 +94,7 @@ void to_json(nlohmann::json& j, const RunResult& r) {
       {"score", r.score},
       {"max_score", r.max_score},
       {"arm_collision", r.arm_collision},
+      {"scoring_rules", r.scoring_rules},
       {"sim_time", r.sim_time},
       {"wall_time", r.wall_time},
       {"cost", r.cost},
@@ -117,6 +126,8 @@ void from_json(const nlohmann::json& j, RunResult& r) {
     j.at("score").get_to(x.score);
     j.at("max_score").get_to(x.max_score);
     j.at("arm_collision").get_to(x.arm_collision);
+    // Added after schema 1 was fixed: results written before it have none.
+    x.scoring_rules = j.value("scoring_rules", std::string());
     j.at("sim_time").get_to(x.sim_time);
     j.at("wall_time").get_to(x.wall_time);
     j.at("cost").get_to(x.cost);

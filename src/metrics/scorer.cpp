@@ -4,13 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
 namespace raekit::metrics {
 
 namespace {
+
+constexpr double kTwoPi = 2.0 * M_PI;
 
 /// "order_0_update_1" -> "order_0" (ARIAC's naming of updates).
 std::string base_id(const std::string& id) {
@@ -22,17 +26,14 @@ std::string root_id(const orders::Order& o) {
   return base_id(o.replaces.empty() ? o.id : o.replaces);
 }
 
-std::string destination_of(const orders::Order& order, int shipment_index) {
+/// A part's kind as ARIAC names types: the type, with 2020's colour ("pulley_part_red").
+std::string product_kind(const orders::Product& p) { return orders::ariac_type(p.type, p.colour); }
+std::string part_kind(const TrayPart& p) { return orders::ariac_type(p.type, p.colour); }
+
+void check_index(const orders::Order& order, int shipment_index) {
   if (shipment_index < 0 || shipment_index >= order.shipment_count)
     throw std::invalid_argument(fmt::format("order '{}': shipment index {} out of [0, {})",
                                             order.id, shipment_index, order.shipment_count));
-  const std::string d = shipment_index < static_cast<int>(order.destinations.size())
-                            ? order.destinations[static_cast<size_t>(shipment_index)]
-                            : std::string("any");
-  if (d != "agv1" && d != "agv2" && d != "any")
-    throw std::invalid_argument(
-        fmt::format("order '{}': unknown destination '{}' (agv1, agv2 or any)", order.id, d));
-  return d;
 }
 
 /// Kuhn's augmenting-path maximum bipartite matching; adj[l] lists the right vertices of l.
@@ -74,13 +75,36 @@ class BipartiteMatcher {
 
 }  // namespace
 
+std::string to_string(ScoreRules r) {
+  switch (r) {
+    case ScoreRules::Ariac2017: return "ariac2017";
+    case ScoreRules::Ariac2018: return "ariac2018";
+    case ScoreRules::Ariac2019: return "ariac2019";
+    case ScoreRules::Ariac2020: return "ariac2020";
+  }
+  return "unknown";
+}
+
+ScoreRules parse_score_rules(const std::string& s) {
+  for (ScoreRules r : {ScoreRules::Ariac2017, ScoreRules::Ariac2018, ScoreRules::Ariac2019,
+                       ScoreRules::Ariac2020})
+    if (s == to_string(r) || "ariac" + s == to_string(r)) return r;
+  throw std::invalid_argument(
+      fmt::format("unknown scoring rules '{}' (2017, 2018, 2019 or 2020)", s));
+}
+
+bool is_greedy_year(ScoreRules r) {
+  return r == ScoreRules::Ariac2017 || r == ScoreRules::Ariac2018;
+}
+
 void ScoreOptions::validate() const {
   if (!(xy_tolerance > 0.0)) throw std::invalid_argument("score: xy_tolerance must be > 0");
   if (!(yaw_tolerance > 0.0)) throw std::invalid_argument("score: yaw_tolerance must be > 0");
-  if (!(tilt_tolerance > 0.0) || !(tilt_tolerance < M_PI / 2))
-    throw std::invalid_argument("score: tilt_tolerance must be in (0, pi/2)");
+  if (!(min_quaternion_dot > 0.0 && min_quaternion_dot <= 1.0))
+    throw std::invalid_argument("score: min_quaternion_dot must be in (0, 1]");
   if (first_order_weight < 1 || later_order_weight < 1)
     throw std::invalid_argument("score: order weights must be >= 1");
+  if (to_string(rules) == "unknown") throw std::invalid_argument("score: unknown rules");
 }
 
 int OrderScore::raw() const {
@@ -95,6 +119,11 @@ int OrderScore::raw_max() const {
   return s;
 }
 
+bool OrderScore::all_submitted() const {
+  return std::all_of(shipments.begin(), shipments.end(),
+                     [](const ShipmentScore& s) { return s.delivered; });
+}
+
 bool TrialScore::complete() const {
   if (arm_collision) return false;
   for (const auto& o : orders)
@@ -103,63 +132,146 @@ bool TrialScore::complete() const {
   return true;
 }
 
-PoseMiss pose_error(const Pose& target, const Pose& part) {
+// ---- poses ----
+
+Eigen::Quaterniond ariac_quaternion(const Pose& p) {
+  // ignition::math::Quaternion::SetFromEuler (the quaternion of Rz(yaw) Ry(pitch) Rx(roll)).
+  const double phi = p.rpy.x() / 2, the = p.rpy.y() / 2, psi = p.rpy.z() / 2;
+  Eigen::Quaterniond q(std::cos(phi) * std::cos(the) * std::cos(psi) +
+                           std::sin(phi) * std::sin(the) * std::sin(psi),
+                       std::sin(phi) * std::cos(the) * std::cos(psi) -
+                           std::cos(phi) * std::sin(the) * std::sin(psi),
+                       std::cos(phi) * std::sin(the) * std::cos(psi) +
+                           std::sin(phi) * std::cos(the) * std::sin(psi),
+                       std::cos(phi) * std::cos(the) * std::sin(psi) -
+                           std::sin(phi) * std::sin(the) * std::cos(psi));
+  q.normalize();
+  return q;
+}
+
+double ariac_yaw(const Eigen::Quaterniond& q_in, ScoreRules rules) {
+  const Eigen::Quaterniond q = q_in.normalized();
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  const double sarg = -2 * (x * z - w * y);
+  // ignition's Euler(): at pitch +-pi/2 exactly only roll + yaw is defined; it sets yaw = 0.
+  // gazebo::math (2017/2018) has no such case.
+  constexpr double kTol = 1e-15;
+  if (!is_greedy_year(rules) && (std::abs(sarg - 1) < kTol || std::abs(sarg + 1) < kTol))
+    return 0.0;
+  return std::atan2(2 * (x * y + w * z), w * w + x * x - y * y - z * z);
+}
+
+PoseMiss pose_error(const Pose& target, const Pose& part, ScoreRules rules) {
   PoseMiss m;
   m.target = target.xyz;
   m.part = part.xyz;
   m.xy_error = (part.xyz - target.xyz).head<2>().norm();
-  const Eigen::Matrix3d Rt = target.rotation();
-  const Eigen::Matrix3d Rp = part.rotation();
-  // Tilt: the angle between the z axes (a flipped target needs a flipped part, and vice versa).
-  m.tilt_error = std::acos(std::clamp(Rt.col(2).dot(Rp.col(2)), -1.0, 1.0));
-  // Yaw: the twist of the relative rotation (target frame) about the target's z axis.
-  const Eigen::Quaterniond q(Rt.transpose() * Rp);
-  m.yaw_error = wrap_angle(2.0 * std::atan2(q.z(), q.w()));
+  const Eigen::Quaterniond qt = ariac_quaternion(target), qp = ariac_quaternion(part);
+  m.dot = std::abs(qt.dot(qp));
+  m.yaw_error = wrap_angle(ariac_yaw(qp, rules) - ariac_yaw(qt, rules));
+  m.tilt_error = std::acos(
+      std::clamp(target.rotation().col(2).dot(part.rotation().col(2)), -1.0, 1.0));
   return m;
 }
 
 bool pose_matches(const Pose& target, const Pose& part, const ScoreOptions& opt) {
-  const PoseMiss e = pose_error(target, part);
-  return e.xy_error <= opt.xy_tolerance && e.tilt_error <= opt.tilt_tolerance &&
-         std::abs(e.yaw_error) <= opt.yaw_tolerance;
+  const Eigen::Vector2d d = (target.xyz - part.xyz).head<2>();
+  if (d.norm() > opt.xy_tolerance) return false;
+  const Eigen::Quaterniond qt = ariac_quaternion(target), qp = ariac_quaternion(part);
+  if (std::abs(qp.dot(qt)) < opt.min_quaternion_dot) return false;
+  // The raw difference of the two yaws, each in (-pi, pi]: "near 0 or near +-2 pi".
+  const double diff = std::abs(ariac_yaw(qp, opt.rules) - ariac_yaw(qt, opt.rules));
+  const double wrapped = std::abs(diff - kTwoPi);
+  // 2019/2020 pass a yaw strictly below the tolerance (AriacScorer.cpp:360-367); 2017/2018 fail
+  // only one strictly above it (ScoreTray).
+  if (is_greedy_year(opt.rules)) return diff <= opt.yaw_tolerance || wrapped <= opt.yaw_tolerance;
+  return diff < opt.yaw_tolerance || wrapped <= opt.yaw_tolerance;
 }
 
 namespace {
 
-/// The maximum matching of targets to parts; `misses` gets the unmatched targets' nearest
-/// unmatched part of their type, when there is one.
+/// The nearest untaken part of each unmatched target's kind (what it got wrong, for the report).
+void collect_misses(const std::vector<orders::Product>& targets,
+                    const std::vector<TrayPart>& parts, const std::vector<bool>& target_matched,
+                    std::vector<bool> part_taken, ScoreRules rules, std::vector<PoseMiss>* misses) {
+  for (size_t t = 0; t < targets.size(); ++t) {
+    if (target_matched[t]) continue;
+    int best = -1;
+    double best_d = 0.0;
+    for (size_t p = 0; p < parts.size(); ++p) {
+      if (part_taken[p] || part_kind(parts[p]) != product_kind(targets[t])) continue;
+      const double d = (parts[p].pose.xyz - targets[t].pose.xyz).head<2>().norm();
+      if (best < 0 || d < best_d) best = static_cast<int>(p), best_d = d;
+    }
+    if (best < 0) continue;  // missing, not misplaced
+    part_taken[static_cast<size_t>(best)] = true;
+    PoseMiss e = pose_error(targets[t].pose, parts[static_cast<size_t>(best)].pose, rules);
+    e.type = targets[t].type;
+    misses->push_back(std::move(e));
+  }
+}
+
+/// 2019/2020: the maximum matching of targets to (non-faulty) parts.
 int match_poses(const std::vector<orders::Product>& targets, const std::vector<TrayPart>& parts,
                 const ScoreOptions& opt, std::vector<PoseMiss>* misses) {
   std::vector<std::vector<int>> adj(targets.size());
   for (size_t t = 0; t < targets.size(); ++t)
     for (size_t p = 0; p < parts.size(); ++p)
-      if (parts[p].type == targets[t].type && pose_matches(targets[t].pose, parts[p].pose, opt))
+      if (part_kind(parts[p]) == product_kind(targets[t]) &&
+          pose_matches(targets[t].pose, parts[p].pose, opt))
         adj[t].push_back(static_cast<int>(p));
   BipartiteMatcher m(adj, static_cast<int>(parts.size()));
   const int n = m.solve();
   if (misses) {
-    std::vector<bool> target_matched(targets.size(), false);
-    for (int t : m.match_right())
-      if (t >= 0) target_matched[static_cast<size_t>(t)] = true;
-    std::vector<bool> part_taken(parts.size(), false);
-    for (size_t p = 0; p < parts.size(); ++p) part_taken[p] = m.match_right()[p] >= 0;
-    for (size_t t = 0; t < targets.size(); ++t) {
-      if (target_matched[t]) continue;
-      int best = -1;
-      double best_d = 0.0;
-      for (size_t p = 0; p < parts.size(); ++p) {
-        if (part_taken[p] || parts[p].type != targets[t].type) continue;
-        const double d = (parts[p].pose.xyz - targets[t].pose.xyz).head<2>().norm();
-        if (best < 0 || d < best_d) best = static_cast<int>(p), best_d = d;
-      }
-      if (best < 0) continue;  // missing, not misplaced
-      part_taken[static_cast<size_t>(best)] = true;
-      PoseMiss e = pose_error(targets[t].pose, parts[static_cast<size_t>(best)].pose);
-      e.type = targets[t].type;
-      misses->push_back(std::move(e));
+    std::vector<bool> target_matched(targets.size(), false), part_taken(parts.size(), false);
+    for (size_t p = 0; p < parts.size(); ++p) {
+      const int t = m.match_right()[p];
+      if (t >= 0) target_matched[static_cast<size_t>(t)] = part_taken[p] = true;
     }
+    collect_misses(targets, parts, target_matched, part_taken, opt.rules, misses);
   }
   return n;
+}
+
+/// 2017/2018 (ScoreTray): each non-faulty part in message order takes the first remaining target
+/// of its kind that it fits.
+int greedy_poses(const std::vector<orders::Product>& targets, const std::vector<TrayPart>& parts,
+                 const ScoreOptions& opt, std::vector<PoseMiss>* misses) {
+  std::vector<bool> target_matched(targets.size(), false), part_taken(parts.size(), false);
+  int n = 0;
+  for (size_t p = 0; p < parts.size(); ++p) {
+    if (parts[p].faulty) continue;
+    for (size_t t = 0; t < targets.size(); ++t) {
+      if (target_matched[t] || part_kind(parts[p]) != product_kind(targets[t])) continue;
+      if (!pose_matches(targets[t].pose, parts[p].pose, opt)) continue;
+      target_matched[t] = part_taken[p] = true;
+      ++n;
+      break;
+    }
+  }
+  if (misses) {
+    for (size_t p = 0; p < parts.size(); ++p) part_taken[p] = part_taken[p] || parts[p].faulty;
+    collect_misses(targets, parts, target_matched, part_taken, opt.rules, misses);
+  }
+  return n;
+}
+
+/// 2020's type presence: per base type, min(wanted, delivered non-faulty), colour ignored.
+int colour_blind_presence(const std::vector<orders::Product>& wanted,
+                          const std::vector<TrayPart>& good) {
+  std::map<std::string, int> w, h;
+  for (const auto& p : wanted) ++w[p.type];
+  for (const auto& p : good) ++h[p.type];
+  int n = 0;
+  for (const auto& [type, k] : w) n += std::min(k, h.count(type) ? h.at(type) : 0);
+  return n;
+}
+
+bool wrong_destination(const std::string& destination, int agv) {
+  if (destination == "any") return false;
+  if (destination == "agv1") return agv != 1;
+  if (destination == "agv2") return agv != 2;
+  return true;  // ARIAC logs "desired shipment destination invalid" and scores it as wrong
 }
 
 }  // namespace
@@ -169,72 +281,123 @@ int max_pose_matches(const std::vector<orders::Product>& targets,
   return match_poses(targets, parts, opt, nullptr);
 }
 
-ShipmentScore undelivered_shipment(const orders::Order& order, int shipment_index) {
-  ShipmentScore s;
-  s.order_id = order.id;
-  s.shipment_index = shipment_index;
-  s.destination = destination_of(order, shipment_index);
-  const int n = static_cast<int>(order.products.size());
-  s.presence_max = s.bonus_max = s.pose_max = n;
-  s.missing = n;
-  for (const auto& p : order.products) ++s.missing_by_type[p.type];
+std::string shipment_type_name(const orders::Order& order, int k, ScoreRules rules) {
+  return fmt::format("{}_{}_{}", root_id(order), rules == ScoreRules::Ariac2017 ? "kit" : "shipment",
+                     k);
+}
+
+ScoredOrder scored_order(const orders::Order& order, ScoreRules rules) {
+  ScoredOrder s;
+  s.id = order.id;
+  s.replaces = order.replaces;
+  for (int k = 0; k < order.shipment_count; ++k) {
+    WantedShipment w;
+    w.type = shipment_type_name(order, k, rules);
+    w.destination = k < static_cast<int>(order.destinations.size())
+                        ? order.destinations[static_cast<size_t>(k)]
+                        : std::string("any");
+    w.products = order.products;
+    s.shipments.push_back(std::move(w));
+  }
   return s;
 }
 
-ShipmentScore score_shipment(const orders::Order& order, int shipment_index,
-                             const Delivery& delivery, const ScoreOptions& opt) {
+ShipmentScore undelivered_wanted(const WantedShipment& wanted, const std::string& order_id,
+                                 int shipment_index, const ScoreOptions& opt) {
+  ShipmentScore s;
+  s.order_id = order_id;
+  s.shipment_index = shipment_index;
+  s.shipment_type = wanted.type;
+  s.destination = wanted.destination;
+  const int n = static_cast<int>(wanted.products.size());
+  s.presence_max = s.bonus_max = s.pose_max = n;
+  if (opt.rules == ScoreRules::Ariac2020) s.type_presence_max = n;
+  s.missing = n;
+  for (const auto& p : wanted.products) ++s.missing_by_type[product_kind(p)];
+  return s;
+}
+
+ShipmentScore undelivered_shipment(const orders::Order& order, int shipment_index,
+                                   const ScoreOptions& opt) {
+  check_index(order, shipment_index);
+  const ScoredOrder so = scored_order(order, opt.rules);
+  return undelivered_wanted(so.shipments[static_cast<size_t>(shipment_index)], order.id,
+                            shipment_index, opt);
+}
+
+ShipmentScore score_wanted(const WantedShipment& wanted, const std::string& order_id,
+                           int shipment_index, const Delivery& delivery, const ScoreOptions& opt) {
   opt.validate();
-  if (delivery.agv != 1 && delivery.agv != 2)
-    throw std::invalid_argument(fmt::format("delivery for order '{}': agv must be 1 or 2, got {}",
-                                            order.id, delivery.agv));
-  ShipmentScore s = undelivered_shipment(order, shipment_index);
+  if (delivery.agv < 0 || delivery.agv > 2)
+    throw std::invalid_argument(fmt::format(
+        "delivery for order '{}': agv must be 1, 2 (or 0: neither tray), got {}", order_id,
+        delivery.agv));
+  ShipmentScore s = undelivered_wanted(wanted, order_id, shipment_index, opt);
   s.delivered = true;
   s.agv = delivery.agv;
   s.delivery_time = delivery.time;
   s.missing = 0;
   s.missing_by_type.clear();
 
-  // Faulty parts are removed first.
   std::vector<TrayPart> good;
   for (const auto& p : delivery.parts) {
     if (p.faulty) {
       ++s.faulty_removed;
-      ++s.faulty_by_type[p.type];
+      ++s.faulty_by_type[part_kind(p)];
     } else {
       good.push_back(p);
     }
   }
 
-  std::map<std::string, int> wanted, have;
-  for (const auto& p : order.products) ++wanted[p.type];
-  for (const auto& p : good) ++have[p.type];
+  std::map<std::string, int> want, have;
+  for (const auto& p : wanted.products) ++want[product_kind(p)];
+  for (const auto& p : good) ++have[part_kind(p)];
   int presence = 0;
-  for (const auto& [type, w] : wanted) {
-    const int h = have.count(type) ? have.at(type) : 0;
+  for (const auto& [kind, w] : want) {
+    const int h = have.count(kind) ? have.at(kind) : 0;
     presence += std::min(w, h);
     if (w > h) {
       s.missing += w - h;
-      s.missing_by_type[type] = w - h;
+      s.missing_by_type[kind] = w - h;
     }
   }
-  for (const auto& [type, h] : have) {
-    const int w = wanted.count(type) ? wanted.at(type) : 0;
+  for (const auto& [kind, h] : have) {
+    const int w = want.count(kind) ? want.at(kind) : 0;
     if (h > w) {
       s.unwanted += h - w;
-      s.unwanted_by_type[type] = h - w;
+      s.unwanted_by_type[kind] = h - w;
     }
   }
-  const int pose = match_poses(order.products, good, opt, &s.pose_misses);
+  const int n = static_cast<int>(wanted.products.size());
+  const bool greedy = is_greedy_year(opt.rules);
+  // Greedy years match every tray part in message order (faulty ones are skipped inside, as in
+  // ScoreTray); the others match the non-faulty parts.
+  const int pose = greedy ? greedy_poses(wanted.products, delivery.parts, opt, &s.pose_misses)
+                          : match_poses(wanted.products, good, opt, &s.pose_misses);
   s.misplaced = presence - pose;
+  // 2017/2018: nothing missing and as many objects on the tray as wanted (faulty included);
+  // 2019/2020: nothing missing, nothing unwanted, nothing faulty. The same condition, written as
+  // each year's source writes it.
+  const bool bonus = greedy ? s.missing == 0 && static_cast<int>(delivery.parts.size()) == n
+                            : s.missing == 0 && s.unwanted == 0 && s.faulty_removed == 0;
 
-  s.wrong_agv = (s.destination == "agv1" && delivery.agv != 1) ||
-                (s.destination == "agv2" && delivery.agv != 2);
+  s.wrong_agv = !greedy && wrong_destination(s.destination, delivery.agv);
   if (!s.wrong_agv) {
     s.presence = presence;
-    s.bonus = (s.missing == 0 && s.unwanted == 0 && s.faulty_removed == 0) ? s.bonus_max : 0;
+    s.bonus = bonus ? presence : 0;
     s.pose = pose;
+    if (opt.rules == ScoreRules::Ariac2020)
+      s.type_presence = colour_blind_presence(wanted.products, good);
   }
   return s;
+}
+
+ShipmentScore score_shipment(const orders::Order& order, int shipment_index,
+                             const Delivery& delivery, const ScoreOptions& opt) {
+  check_index(order, shipment_index);
+  const ScoredOrder so = scored_order(order, opt.rules);
+  return score_wanted(so.shipments[static_cast<size_t>(shipment_index)], order.id,
+                      shipment_index, delivery, opt);
 }
 
 std::vector<int> order_weights(const std::vector<orders::Order>& active_orders,
@@ -243,7 +406,9 @@ std::vector<int> order_weights(const std::vector<orders::Order>& active_orders,
   if (active_orders.empty()) return w;
   const std::string first = root_id(active_orders.front());
   for (const auto& o : active_orders)
-    w.push_back(root_id(o) == first ? opt.first_order_weight : opt.later_order_weight);
+    w.push_back(is_greedy_year(opt.rules) ? 1
+                : root_id(o) == first     ? opt.first_order_weight
+                                          : opt.later_order_weight);
   return w;
 }
 
@@ -261,6 +426,62 @@ std::vector<orders::Order> apply_updates(const std::vector<orders::Order>& annou
   return active;
 }
 
+namespace {
+
+/// score_trial's assignment of deliveries to shipments (see the header).
+std::vector<const Delivery*> assign_deliveries(const orders::Order& order,
+                                               const std::vector<Delivery>& dels,
+                                               std::vector<std::string>& warnings) {
+  const int k = order.shipment_count;
+  std::vector<const Delivery*> assigned(static_cast<size_t>(std::max(k, 0)), nullptr);
+  std::vector<size_t> idx(dels.size());
+  std::iota(idx.begin(), idx.end(), 0);
+  std::stable_sort(idx.begin(), idx.end(),
+                   [&](size_t a, size_t b) { return dels[a].time < dels[b].time; });
+  auto ignore = [&](size_t d, const std::string& why) {
+    warnings.push_back(fmt::format("order '{}': delivery {} (agv{}, t={:.2f}) ignored: {}",
+                                   order.id, d, dels[d].agv, dels[d].time, why));
+  };
+  // Explicit claims first (in time order), then the rest take the lowest free shipment.
+  for (size_t d : idx) {
+    const int sh = dels[d].shipment;
+    if (sh < 0) continue;
+    if (sh >= k)
+      ignore(d, fmt::format("shipment {} out of [0, {})", sh, k));
+    else if (assigned[static_cast<size_t>(sh)])
+      ignore(d, fmt::format("shipment {} was already delivered", sh));
+    else
+      assigned[static_cast<size_t>(sh)] = &dels[d];
+  }
+  for (size_t d : idx) {
+    if (dels[d].shipment >= 0) continue;
+    auto free = std::find(assigned.begin(), assigned.end(), nullptr);
+    if (free == assigned.end())
+      ignore(d, fmt::format("all {} shipments already delivered", k));
+    else
+      *free = &dels[d];
+  }
+  return assigned;
+}
+
+/// Sum the weighted orders into the trial; the collision rule of the year.
+void finish_trial(TrialScore& trial) {
+  trial.total = trial.max = 0;
+  for (const auto& os : trial.orders) {
+    trial.total += os.weighted();
+    trial.max += os.weighted_max();
+  }
+  if (!trial.arm_collision) return;
+  if (is_greedy_year(trial.rules))
+    trial.warnings.push_back(fmt::format(
+        "arm collision ignored: the {} rules have none (the cell had one arm)",
+        to_string(trial.rules)));
+  else
+    trial.total = 0;
+}
+
+}  // namespace
+
 TrialScore score_trial(const std::vector<orders::Order>& active_orders,
                        const std::vector<std::vector<Delivery>>& deliveries_per_order,
                        bool arm_collision, const ScoreOptions& opt) {
@@ -277,55 +498,208 @@ TrialScore score_trial(const std::vector<orders::Order>& active_orders,
 
   TrialScore trial;
   trial.arm_collision = arm_collision;
+  trial.rules = opt.rules;
   const std::vector<int> weights = order_weights(active_orders, opt);
   for (size_t i = 0; i < active_orders.size(); ++i) {
     const orders::Order& order = active_orders[i];
     OrderScore os;
     os.id = order.id;
     os.weight = weights[i];
-    const int k = order.shipment_count;
-    std::vector<const Delivery*> assigned(static_cast<size_t>(std::max(k, 0)), nullptr);
-    if (i < deliveries_per_order.size()) {
-      const auto& dels = deliveries_per_order[i];
-      std::vector<size_t> idx(dels.size());
-      std::iota(idx.begin(), idx.end(), 0);
-      std::stable_sort(idx.begin(), idx.end(),
-                       [&](size_t a, size_t b) { return dels[a].time < dels[b].time; });
-      auto ignore = [&](size_t d, const std::string& why) {
-        trial.warnings.push_back(
-            fmt::format("order '{}': delivery {} (agv{}, t={:.2f}) ignored: {}", order.id, d,
-                        dels[d].agv, dels[d].time, why));
-      };
-      // Explicit claims first (in time order), then the rest take the lowest free shipment.
-      for (size_t d : idx) {
-        const int sh = dels[d].shipment;
-        if (sh < 0) continue;
-        if (sh >= k)
-          ignore(d, fmt::format("shipment {} out of [0, {})", sh, k));
-        else if (assigned[static_cast<size_t>(sh)])
-          ignore(d, fmt::format("shipment {} was already delivered", sh));
-        else
-          assigned[static_cast<size_t>(sh)] = &dels[d];
-      }
-      for (size_t d : idx) {
-        if (dels[d].shipment >= 0) continue;
-        auto free = std::find(assigned.begin(), assigned.end(), nullptr);
-        if (free == assigned.end())
-          ignore(d, fmt::format("all {} shipments already delivered", k));
-        else
-          *free = &dels[d];
-      }
-    }
-    for (int s = 0; s < k; ++s) {
+    std::vector<const Delivery*> assigned(static_cast<size_t>(std::max(order.shipment_count, 0)),
+                                          nullptr);
+    if (i < deliveries_per_order.size())
+      assigned = assign_deliveries(order, deliveries_per_order[i], trial.warnings);
+    for (int s = 0; s < order.shipment_count; ++s) {
       const Delivery* d = assigned[static_cast<size_t>(s)];
       os.shipments.push_back(d ? score_shipment(order, s, *d, opt)
-                               : undelivered_shipment(order, s));
+                               : undelivered_shipment(order, s, opt));
     }
-    trial.total += os.weighted();
-    trial.max += os.weighted_max();
     trial.orders.push_back(std::move(os));
   }
-  if (arm_collision) trial.total = 0;
+  finish_trial(trial);
+  return trial;
+}
+
+namespace {
+
+/// One order of a game: its latest version and when that version started.
+struct GameOrder {
+  std::string id;      ///< the id it started with (ARIAC keys orders by it)
+  ScoredOrder order;   ///< latest version
+  double start = 0.0;  ///< latest update's time, else the start's
+  int priority = 1;
+};
+
+std::string submission_label(const Delivery& d, size_t i) {
+  return fmt::format("submission {} ('{}', agv{}, t={:.3f})", i, d.shipment_type, d.agv, d.time);
+}
+
+/// ARIAC 2019/2020: orders and updates by NotifyOrderStarted / NotifyOrderUpdated, then every
+/// wanted shipment takes the first submission of its type at or after its order's start.
+TrialScore score_game_2019(const std::vector<OrderEvent>& events,
+                           const std::vector<Delivery>& subs, const ScoreOptions& opt,
+                           TrialScore trial) {
+  std::vector<GameOrder> orders;
+  auto find = [&](const std::string& id) {
+    return std::find_if(orders.begin(), orders.end(), [&](const GameOrder& g) { return g.id == id; });
+  };
+  for (const auto& ev : events) {
+    if (ev.order.replaces.empty()) {
+      const int priority = orders.empty() ? opt.first_order_weight : opt.later_order_weight;
+      GameOrder g{ev.order.id, ev.order, ev.time, priority};
+      if (auto it = find(ev.order.id); it != orders.end()) {
+        trial.warnings.push_back(fmt::format("order '{}' started twice; the later replaces it",
+                                             ev.order.id));
+        *it = std::move(g);
+      } else {
+        orders.push_back(std::move(g));
+      }
+      continue;
+    }
+    if (find(ev.order.id) != orders.end()) {  // AriacScorer::NotifyOrderUpdated
+      trial.warnings.push_back(fmt::format(
+          "update of '{}' carries the id of a started order '{}'; ignored", ev.order.replaces,
+          ev.order.id));
+      continue;
+    }
+    auto it = find(base_id(ev.order.replaces));
+    if (it == orders.end()) {
+      trial.warnings.push_back(fmt::format("update '{}' of an order never started ('{}'); ignored",
+                                           ev.order.id, ev.order.replaces));
+      continue;
+    }
+    it->order = ev.order;
+    it->start = ev.time;
+  }
+
+  std::vector<bool> used(subs.size(), false);
+  for (const GameOrder& g : orders) {
+    OrderScore os;
+    os.id = g.order.id;
+    os.weight = g.priority;
+    os.start_time = g.start;
+    double last = g.start;
+    for (size_t k = 0; k < g.order.shipments.size(); ++k) {
+      const WantedShipment& w = g.order.shipments[k];
+      const Delivery* hit = nullptr;
+      for (size_t i = 0; i < subs.size(); ++i) {
+        if (subs[i].shipment_type != w.type) continue;
+        if (subs[i].time < g.start) {
+          if (!used[i])
+            trial.warnings.push_back(fmt::format("{} ignored: made before '{}' started at {:.3f}",
+                                                 submission_label(subs[i], i), g.order.id,
+                                                 g.start));
+          used[i] = true;  // reported once
+          continue;
+        }
+        if (hit) {
+          if (!used[i])
+            trial.warnings.push_back(fmt::format("{} ignored: '{}' was already submitted",
+                                                 submission_label(subs[i], i), w.type));
+          used[i] = true;
+          continue;
+        }
+        hit = &subs[i];
+        used[i] = true;
+      }
+      os.shipments.push_back(hit ? score_wanted(w, g.order.id, static_cast<int>(k), *hit, opt)
+                                 : undelivered_wanted(w, g.order.id, static_cast<int>(k), opt));
+      if (hit) last = std::max(last, hit->time);
+    }
+    if (os.all_submitted()) os.time_taken = last - g.start;
+    trial.orders.push_back(std::move(os));
+  }
+  for (size_t i = 0; i < subs.size(); ++i)
+    if (!used[i])
+      trial.warnings.push_back(fmt::format("{} ignored: no order has that shipment type",
+                                           submission_label(subs[i], i)));
+  return trial;
+}
+
+/// ARIAC 2017/2018: each submission, in turn, counts for the first order in progress (started by
+/// then, updates applied by then) with its shipment type; the first submission of a type per
+/// order counts.
+TrialScore score_game_greedy(const std::vector<OrderEvent>& events,
+                             const std::vector<Delivery>& subs, const ScoreOptions& opt,
+                             TrialScore trial) {
+  struct Slot {
+    GameOrder g;
+    std::vector<std::optional<ShipmentScore>> scored;  ///< by shipment index
+  };
+  std::vector<Slot> slots;
+  size_t next_event = 0;
+  auto announce_until = [&](double t) {
+    for (; next_event < events.size() && events[next_event].time <= t; ++next_event) {
+      const OrderEvent& ev = events[next_event];
+      const std::string root = base_id(ev.order.replaces.empty() ? ev.order.id : ev.order.replaces);
+      auto it = std::find_if(slots.begin(), slots.end(),
+                             [&](const Slot& s) { return s.g.id == root; });
+      if (it == slots.end()) {
+        slots.push_back({GameOrder{root, ev.order, ev.time, 1}, {}});
+        it = slots.end() - 1;
+      } else {
+        it->g.order = ev.order;  // UpdateOrder: what was submitted stays as scored
+        it->g.start = ev.time;
+      }
+      it->scored.resize(std::max(it->scored.size(), it->g.order.shipments.size()));
+    }
+  };
+  for (size_t i = 0; i < subs.size(); ++i) {
+    announce_until(subs[i].time);
+    bool counted = false;
+    for (Slot& s : slots) {
+      const auto& sh = s.g.order.shipments;
+      auto w = std::find_if(sh.begin(), sh.end(),
+                            [&](const WantedShipment& x) { return x.type == subs[i].shipment_type; });
+      if (w == sh.end()) continue;
+      const auto k = static_cast<size_t>(w - sh.begin());
+      if (s.scored[k]) {
+        trial.warnings.push_back(fmt::format("{} ignored: '{}' was already submitted",
+                                             submission_label(subs[i], i), w->type));
+      } else {
+        s.scored[k] = score_wanted(*w, s.g.order.id, static_cast<int>(k), subs[i], opt);
+      }
+      counted = true;
+      break;
+    }
+    if (!counted)
+      trial.warnings.push_back(fmt::format("{} ignored: no order in progress has that type",
+                                           submission_label(subs[i], i)));
+  }
+  announce_until(std::numeric_limits<double>::infinity());
+  for (const Slot& s : slots) {
+    OrderScore os;
+    os.id = s.g.order.id;
+    os.weight = 1;
+    os.start_time = s.g.start;
+    double last = s.g.start;
+    for (size_t k = 0; k < s.g.order.shipments.size(); ++k) {
+      if (k < s.scored.size() && s.scored[k]) {
+        os.shipments.push_back(*s.scored[k]);
+        last = std::max(last, s.scored[k]->delivery_time);
+      } else {
+        os.shipments.push_back(
+            undelivered_wanted(s.g.order.shipments[k], s.g.order.id, static_cast<int>(k), opt));
+      }
+    }
+    if (os.all_submitted()) os.time_taken = last - s.g.start;
+    trial.orders.push_back(std::move(os));
+  }
+  return trial;
+}
+
+}  // namespace
+
+TrialScore score_game(const std::vector<OrderEvent>& orders,
+                      const std::vector<Delivery>& submissions, bool arm_collision,
+                      const ScoreOptions& opt) {
+  opt.validate();
+  TrialScore trial;
+  trial.arm_collision = arm_collision;
+  trial.rules = opt.rules;
+  trial = is_greedy_year(opt.rules) ? score_game_greedy(orders, submissions, opt, std::move(trial))
+                                    : score_game_2019(orders, submissions, opt, std::move(trial));
+  finish_trial(trial);
   return trial;
 }
 
@@ -337,10 +711,12 @@ nlohmann::json to_json(const ShipmentScore& s) {
                       {"part", {m.part.x(), m.part.y(), m.part.z()}},
                       {"xy_error", m.xy_error},
                       {"yaw_error", m.yaw_error},
-                      {"tilt_error", m.tilt_error}});
+                      {"tilt_error", m.tilt_error},
+                      {"quaternion_dot", m.dot}});
   return nlohmann::json{
       {"order_id", s.order_id},
       {"shipment_index", s.shipment_index},
+      {"shipment_type", s.shipment_type},
       {"destination", s.destination},
       {"delivered", s.delivered},
       {"agv", s.agv},
@@ -351,6 +727,8 @@ nlohmann::json to_json(const ShipmentScore& s) {
       {"bonus_max", s.bonus_max},
       {"pose", s.pose},
       {"pose_max", s.pose_max},
+      {"type_presence", s.type_presence},
+      {"type_presence_max", s.type_presence_max},
       {"wrong_agv", s.wrong_agv},
       {"faulty_removed", s.faulty_removed},
       {"missing", s.missing},
@@ -375,15 +753,22 @@ nlohmann::json to_json(const OrderScore& s) {
                         {"raw_max", s.raw_max()},
                         {"weighted", s.weighted()},
                         {"weighted_max", s.weighted_max()},
+                        {"start_time", s.start_time},
+                        {"time_taken", s.time_taken},
+                        {"all_submitted", s.all_submitted()},
                         {"shipments", sh}};
 }
 
 nlohmann::json to_json(const TrialScore& s) {
   nlohmann::json o = nlohmann::json::array();
   for (const auto& x : s.orders) o.push_back(to_json(x));
-  return nlohmann::json{{"total", s.total},       {"max", s.max},
-                        {"arm_collision", s.arm_collision}, {"complete", s.complete()},
-                        {"warnings", s.warnings}, {"orders", o}};
+  return nlohmann::json{{"total", s.total},
+                        {"max", s.max},
+                        {"arm_collision", s.arm_collision},
+                        {"complete", s.complete()},
+                        {"scoring_rules", to_string(s.rules)},
+                        {"warnings", s.warnings},
+                        {"orders", o}};
 }
 
 }  // namespace raekit::metrics

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "raekit/common/error.hpp"
+#include "raekit/orders/ariac_names.hpp"
 
 namespace raekit::orders {
 namespace {
@@ -45,6 +46,7 @@ Name split_name(const Trial& t, const std::string& s) {
   if (digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), ::isdigit)) return {};
   Name n;
   n.type = s.substr(0, us);
+  if (n.type.size() > 6 && n.type.ends_with("_clone")) n.type.resize(n.type.size() - 6);  // 2017 belt
   if (auto it = t.aliases.find(n.type); it != t.aliases.end()) n.type = it->second;
   n.index = std::stol(digits);
   return n;
@@ -61,27 +63,41 @@ std::vector<PartInstance> nominal_parts(const Trial& t) {
     p.name = fmt::format("{}_{}", p.type, next[p.type]++);
     out.push_back(std::move(p));
   };
+  const AriacNames ariac = ariac_names(t);
   if (t.insert_models_over_bins) {
     for (int bin = 1; bin <= 6; ++bin)
-      for (const auto& g : t.bins) {
+      for (std::size_t gi = 0; gi < t.bins.size(); ++gi) {
+        const BinGrid& g = t.bins[gi];
         if (g.bin != bin) continue;
-        for (const Pose& pose : g.poses()) {
+        const std::vector<Pose> poses = g.poses();
+        for (std::size_t k = 0; k < poses.size(); ++k) {
           PartInstance p;
           p.type = g.type;
+          p.colour = g.colour;
           p.source = PartInstance::Source::Bin;
           p.bin = bin;
           p.frame = fmt::format("bin{}", bin);
-          p.pose = pose;
+          p.pose = poses[k];
+          p.grid_x = static_cast<int>(k) / std::max(1, g.num_y);  // poses(): x outer, y inner
+          p.grid_y = static_cast<int>(k) % std::max(1, g.num_y);
+          p.ariac_name = ariac.bins[gi][k];
           add(std::move(p));
         }
       }
   }
-  for (const auto& s : t.spawns) {
+  for (std::size_t si = 0; si < t.spawns.size(); ++si) {
+    const SpawnModel& s = t.spawns[si];
     PartInstance p;
     p.type = s.type;
+    p.colour = s.colour;
     p.source = PartInstance::Source::Spawn;
-    p.frame = s.frame;
-    p.pose = s.pose;
+    // Where the cell puts it (an ARIAC model's frame read as ours), and the frame as written.
+    const bool mapped = !s.cell_frame.empty();
+    p.frame = mapped ? s.cell_frame : s.frame;
+    p.pose = mapped ? s.cell_pose : s.pose;
+    p.spawn_frame = s.frame;
+    p.spawn = s.name;
+    p.ariac_name = ariac.spawns[si];
     add(std::move(p));
   }
   // Belt: cycle c repeats the sequence shifted by c periods; sorted by nominal time, ties in
@@ -97,13 +113,21 @@ std::vector<PartInstance> nominal_parts(const Trial& t) {
     for (const auto& a : t.belt) arr.push_back({a.time + c * period, arr.size(), &a});
   std::stable_sort(arr.begin(), arr.end(),
                    [](const Arrival& x, const Arrival& y) { return x.time < y.time; });
+  std::map<std::string, int> belt_next;  // ARIAC's belt pool objects, per type from 0
   for (const auto& a : arr) {
     PartInstance p;
     p.type = a.a->type;
+    p.colour = a.a->colour;
     p.source = PartInstance::Source::Belt;
     p.frame = "belt";
     p.pose = a.a->pose;
     p.spawn_time = a.time;
+    const std::string ariac = ariac_type(p.type, p.colour);
+    p.belt_index = belt_next[ariac]++;
+    // 2017's population plugin cloned belt parts as `<type>_clone_<n>` (scoring/README.md); n is
+    // taken per type from 0 like the later pools (no golden case pins it).
+    p.ariac_name = t.year == 2017 ? fmt::format("{}_clone_{}", ariac, p.belt_index)
+                                  : fmt::format("{}_{}", ariac, p.belt_index);
     add(std::move(p));
   }
   return out;
@@ -112,8 +136,13 @@ std::vector<PartInstance> nominal_parts(const Trial& t) {
 FaultyResolution resolve_faulty(const Trial& t) {
   FaultyResolution r;
   if (t.faulty.empty()) return r;
+  const std::vector<PartInstance> parts = nominal_parts(t);
   std::map<std::string, long> count;
-  for (const auto& p : nominal_parts(t)) ++count[p.type];
+  std::map<std::string, std::vector<const PartInstance*>> by_ariac;
+  for (const auto& p : parts) {
+    ++count[ariac_type(p.type, p.colour)];
+    if (!p.ariac_name.empty()) by_ariac[p.ariac_name].push_back(&p);
+  }
   auto line_at = [&](std::size_t i) {
     return i < t.faulty_locs.size() ? t.faulty_locs[i].line : 0;
   };
@@ -122,47 +151,36 @@ FaultyResolution resolve_faulty(const Trial& t) {
     r.warnings.push_back(l > 0 ? fmt::format("{}:{}: {}", t.file, l, msg)
                                : fmt::format("{}: {}", t.file, msg));
   };
-  std::vector<Name> names(t.faulty.size());
+  std::set<std::string> listed, marked;
   for (std::size_t i = 0; i < t.faulty.size(); ++i) {
-    names[i] = split_name(t, t.faulty[i]);
-    if (names[i].index < 0)
+    const std::string& f = t.faulty[i];
+    const Name n = split_name(t, f);
+    if (n.index < 0)
       throw InputError(t.file, line_at(i),
-                       fmt::format("faulty part '{}' is not a name like gear_part_3", t.faulty[i]));
-    if (count[names[i].type] == 0)
-      throw InputError(t.file, line_at(i),
-                       fmt::format("faulty part '{}': the trial has no {} (nothing to make faulty)",
-                                   t.faulty[i], names[i].type));
-  }
-  std::set<std::string> used;
-  // Pass 1: names that exist claim themselves, so a remapped name never steals them.
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i].index >= count[names[i].type]) continue;
-    const std::string n = fmt::format("{}_{}", names[i].type, names[i].index);
-    if (!used.insert(n).second) {
-      warn(i, fmt::format("faulty part '{}' is listed twice; counted once", t.faulty[i]));
+                       fmt::format("faulty part '{}' is not a name like gear_part_3", f));
+    if (!listed.insert(f).second) {
+      warn(i, fmt::format("faulty part '{}' is listed twice; counted once", f));
       continue;
     }
-    r.names.push_back(n);
-  }
-  // Pass 2: ARIAC randomises ids when random_seed is set; map them to index mod count, then the
-  // next unused index of the type (wrapping).
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    const long c = count[names[i].type];
-    if (names[i].index < c) continue;
-    const long k0 = names[i].index % c;
-    bool placed = false;
-    for (long d = 0; d < c && !placed; ++d) {
-      const std::string n = fmt::format("{}_{}", names[i].type, (k0 + d) % c);
-      if (used.count(n)) continue;
-      used.insert(n);
-      r.names.push_back(n);
-      warn(i, fmt::format("faulty part '{}' does not exist (only {} {}); using '{}'", t.faulty[i],
-                          c, names[i].type, n));
-      placed = true;
+    const auto it = by_ariac.find(f);
+    if (it == by_ariac.end() && count[n.type] == 0) {
+      // ARIAC accepts it (its 2020 qual_a_2 lists a gasket it has none of) and marks nothing.
+      warn(i, fmt::format("faulty part '{}' marks no part: the trial has no {}", f, n.type));
+      continue;
     }
-    if (!placed)
-      warn(i, fmt::format("faulty part '{}': every {} is already faulty; ignored", t.faulty[i],
-                          names[i].type));
+    if (it == by_ariac.end()) {
+      std::string known;
+      for (const auto& p : parts)
+        if (ariac_type(p.type, p.colour) == n.type && p.source != PartInstance::Source::Belt &&
+            !p.ariac_name.empty())
+          known += (known.empty() ? "" : ", ") + p.ariac_name;
+      warn(i, fmt::format("faulty part '{}' marks no part: ARIAC names this trial's {}s {}{}", f,
+                          n.type, known.empty() ? "(none in bins or spawns)" : known,
+                          t.random_seed ? fmt::format(" (random_seed {})", *t.random_seed) : ""));
+      continue;
+    }
+    for (const PartInstance* p : it->second)
+      if (marked.insert(p->name).second) r.names.push_back(p->name);
   }
   return r;
 }

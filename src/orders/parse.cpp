@@ -13,11 +13,13 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
 
 #include "raekit/common/error.hpp"
+#include "raekit/orders/ariac_names.hpp"
 #include "raekit/orders/expr.hpp"
 #include "raekit/orders/instances.hpp"
 
@@ -70,6 +72,11 @@ class Map {
   [[nodiscard]] const Entry& need(const std::string& key) const;
   [[nodiscard]] const std::vector<Entry>& entries() const { return entries_; }
   [[nodiscard]] int line() const { return line_; }
+  Entry* find_mut(const std::string& key) {
+    for (auto& e : entries_)
+      if (e.key == key) return &e;
+    return nullptr;
+  }
   [[nodiscard]] const std::string& what() const { return what_; }
   /// Unknown keys are errors; keys in `unmodelled` become warnings.
   void check_keys(const std::vector<std::string>& known,
@@ -141,14 +148,19 @@ class Ctx {
       fail(l, fmt::format("{} = {} is absurd (|value| at most {})", what, v, kMaxCoordinate));
     return v;
   }
-  [[nodiscard]] Eigen::Vector3d vec3(const Entry& e, const std::string& what) const {
+  /// `yaw_may_miss`: a list of 2 is [roll, pitch] with yaw 0 and a warning. ARIAC 2018's
+  /// final14 writes `rpy: [0, 0, ]`, which YAML reads as two numbers, and ran in the finals.
+  [[nodiscard]] Eigen::Vector3d vec3(const Entry& e, const std::string& what,
+                                     bool yaw_may_miss = false) const {
     if (!e.value.IsSequence())
       fail(e.vline(), fmt::format("{} must be a list of 3 numbers [x, y, z], not {}", what,
                                   kind(e.value)));
-    if (e.value.size() != 3)
+    const bool two = yaw_may_miss && e.value.size() == 2;
+    if (e.value.size() != 3 && !two)
       fail(e.vline(), fmt::format("{} must be a list of 3 numbers, got {}", what, e.value.size()));
-    Eigen::Vector3d v;
-    for (int i = 0; i < 3; ++i)
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    if (two) warn(e.vline(), fmt::format("{} has 2 numbers: read as [roll, pitch] with yaw 0", what));
+    for (int i = 0; i < (two ? 2 : 3); ++i)
       v[i] = coordinate(e.value[static_cast<std::size_t>(i)], e.vline(),
                         fmt::format("{}[{}]", what, i));
     return v;
@@ -159,22 +171,28 @@ class Ctx {
     m.check_keys({"xyz", "rpy"});
     Pose p;
     if (auto* x = m.find("xyz")) p.xyz = vec3(*x, what + ".xyz");
-    if (auto* r = m.find("rpy")) p.rpy = vec3(*r, what + ".rpy");
+    if (auto* r = m.find("rpy")) p.rpy = vec3(*r, what + ".rpy", true);
     return p;
   }
-  /// A part type, resolved through options.model_type_aliases.
-  [[nodiscard]] std::string part_type(const Entry& e, const std::string& what) const {
+  /// A part type, resolved through options.model_type_aliases, split into type and colour.
+  [[nodiscard]] PartKind part_type(const Entry& e, const std::string& what) const {
     return resolve_type(scalar(e, what), e.vline(), what);
   }
-  [[nodiscard]] std::string resolve_type(const std::string& name, int line,
-                                         const std::string& what) const {
+  [[nodiscard]] PartKind resolve_type(const std::string& name, int line,
+                                      const std::string& what) const {
     std::string type = name;
     if (auto it = t_.aliases.find(name); it != t_.aliases.end()) type = it->second;
-    if (!is_part_type(type))
-      fail(line, fmt::format("{}: unknown part type '{}' (known: {}{})", what, name,
-                             join(part_types()), t_.aliases.empty() ? "" : ", or an alias"));
-    return type;
+    const std::optional<PartKind> k = split_part_type(type);
+    if (!k)
+      fail(line, fmt::format("{}: unknown part type '{}' (known: {}, each also as 2020's "
+                             "<type>_red, _green or _blue{})",
+                             what, name, join(part_types()),
+                             t_.aliases.empty() ? "" : ", or an alias"));
+    if (!k->colour.empty() && colour_line_ == 0) colour_line_ = line;
+    return *k;
   }
+  /// The first line naming a coloured type (a 2020 file), 0 if none.
+  [[nodiscard]] int colour_line() const { return colour_line_; }
 
   static std::string kind(const YAML::Node& n) {
     if (n.IsMap()) return "a mapping";
@@ -186,6 +204,7 @@ class Ctx {
  private:
   std::string file_;
   Trial& t_;
+  mutable int colour_line_ = 0;
 };
 
 Map::Map(const Ctx& ctx, const YAML::Node& node, int line, std::string what)
@@ -199,9 +218,16 @@ Map::Map(const Ctx& ctx, const YAML::Node& node, int line, std::string what)
     if (!it->first.IsScalar()) ctx.fail(e.line, fmt::format("{}: keys must be plain names", what_));
     e.key = it->first.Scalar();
     e.value = it->second;
-    if (const Entry* prev = find(e.key))
-      ctx.fail(e.line, fmt::format("duplicate key '{}' in {} (first at line {})", e.key, what_,
-                                   prev->line));
+    if (Entry* prev = find_mut(e.key)) {
+      // ARIAC reads its files with PyYAML, which keeps the last value of a repeated key at the
+      // first key's place in the dict (2020's qual_a_2 repeats a belt_models type): so do we.
+      ctx.warn(e.line, fmt::format("duplicate key '{}' in {} (first at line {}): the later value "
+                                   "is used, as ARIAC's YAML reader does",
+                                   e.key, what_, prev->line));
+      prev->line = e.line;
+      prev->value = e.value;
+      continue;
+    }
     entries_.push_back(std::move(e));
   }
 }
@@ -239,12 +265,19 @@ class TrialParser {
   void parse(const YAML::Node& root) {
     if (root.IsNull() || !root.IsDefined()) c_.fail(1, "empty order file (no orders)");
     const Map top(c_, root, 1, "the top level");
+    // ARIAC numbers parts in the iteration order of these keys (orders/ariac_names.hpp).
+    for (const auto& e : top.entries()) t_.top_keys.push_back(e.key);
     top.check_keys({"time_limit", "options", "orders", "models_over_bins", "belt_models",
                     "belt_parts", "faulty_products", "faulty_parts", "drops", "sensor_blackout",
                     "random_seed", "models_to_spawn", "raekit"},
                    {"shelf_layout", "aisle_layout", "models_over_shelves", "models_over_stations",
                     "models_over_briefcases", "agv_infos", "stations", "shelves", "aisles",
-                    "gantry", "challenges", "kitting_trays", "robots_to_disable"});
+                    "gantry", "challenges", "kitting_trays", "robots_to_disable", "arm",
+                    "sensors"});
+    for (const char* k : {"shelf_layout", "aisle_layout", "models_over_shelves", "agv_infos"})
+      if (auto* e = top.find(k)) mark(2020, k, e->line);
+    if (auto* e = top.find("arm")) mark(2017, "arm", e->line);  // 2017 let teams pick the arm
+    if (auto* e = top.find("models_over_shelves")) shelf_parts(*e);
     // Aliases first: every part type in the file is resolved through them.
     if (auto* o = top.find("options")) options(*o);
     one_of(top, "belt_models", "belt_parts");
@@ -264,15 +297,95 @@ class TrialParser {
       else if (e.key == "raekit") settings(e);
     }
     if (!top.find("orders")) c_.fail(1, "no 'orders' key: an order file needs at least one order");
+    if (!top.find("time_limit")) t_.time_limit = kDefaultTimeLimit;  // as gear.py
+    if (c_.colour_line() > 0) mark(2020, "a coloured part type", c_.colour_line());
+    decide_year();
+    warn_missing_parts();
     if (!t_.belt.empty() && !cycles_given_) t_.belt_cycles = 1;
     if (!t_.belt.empty() && t_.belt_cycles == 0)
       c_.warn(cycles_line_, "belt_population_cycles is 0: the belt parts never arrive");
     // Resolve faulty names now so that a faulty type missing from the trial is a parse error.
     FaultyResolution fr = resolve_faulty(t_);
     t_.warnings.insert(t_.warnings.end(), fr.warnings.begin(), fr.warnings.end());
+    const AriacNames an = ariac_names(t_);
+    t_.warnings.insert(t_.warnings.end(), an.warnings.begin(), an.warnings.end());
   }
 
  private:
+  /// Record that `what` (at `line`) is a key of `year`'s format; the first of each year is kept.
+  void mark(int year, const std::string& what, int line) {
+    auto& m = markers_[year];
+    if (m.line == 0 || line < m.line) m = {what, line};
+  }
+  /// docs/orders.md, "Which year": 2020 before 2017 before 2018, else 2019. 2020 first because its
+  /// files keep older options (test_minimal_sample_unthrottled has 2018's fill_demo_shipment);
+  /// 2017 before 2018 because 2017's spellings were dropped in 2018 for good.
+  void decide_year() {
+    for (int y : {2020, 2017, 2018})
+      if (auto it = markers_.find(y); it != markers_.end()) {
+        t_.year = y;
+        t_.year_reason = fmt::format("{} (line {})", it->second.what, it->second.line);
+        return;
+      }
+    t_.year = 2019;
+  }
+
+  /// models_over_shelves (2020) is not modelled, but its parts are counted so that an order
+  /// wanting parts only the shelves have says so (warn_missing_parts). Malformed entries are
+  /// skipped: the key is ignored anyway.
+  void shelf_parts(const Entry& e) {
+    if (!e.value.IsMap()) return;
+    for (auto it = e.value.begin(); it != e.value.end(); ++it) {
+      const YAML::Node models = it->second.IsMap() ? it->second["models"] : YAML::Node();
+      if (!models.IsMap()) continue;
+      for (auto m = models.begin(); m != models.end(); ++m) {
+        if (!m->first.IsScalar() || !m->second.IsMap()) continue;
+        std::string type = m->first.Scalar();
+        if (auto a = t_.aliases.find(type); a != t_.aliases.end()) type = a->second;
+        long n = 1;
+        for (const char* k : {"num_models_x", "num_models_y"}) {
+          const YAML::Node v = m->second[k];
+          long x = 0;
+          const std::string sv = v.IsScalar() ? v.Scalar() : "";
+          const auto [end, ec] = std::from_chars(sv.data(), sv.data() + sv.size(), x);
+          n *= (ec == std::errc() && end == sv.data() + sv.size() && x > 0) ? x : 0;
+        }
+        shelf_count_[type] += n;
+      }
+    }
+  }
+
+  /// A warning for each order wanting more parts of a type (and colour) than the cell has:
+  /// ARIAC's "not enough products" trials do that on purpose, but here it also catches parts
+  /// that only an unmodelled area (2020's shelves) holds, which would otherwise vanish silently.
+  void warn_missing_parts() {
+    std::map<std::string, long> have;  // ARIAC type ("gear_part_red") -> parts in the cell
+    if (t_.insert_models_over_bins)
+      for (const auto& g : t_.bins)
+        have[ariac_type(g.type, g.colour)] += static_cast<long>(g.num_x) * g.num_y;
+    for (const auto& s : t_.spawns) ++have[ariac_type(s.type, s.colour)];
+    for (const auto& a : t_.belt) have[ariac_type(a.type, a.colour)] += t_.belt_cycles;
+    for (const auto& o : t_.orders) {
+      std::map<std::string, long> want;
+      for (const auto& p : o.products) want[ariac_type(p.type, p.colour)] += o.shipment_count;
+      for (const auto& [type, n] : want) {
+        // A product without a colour takes a part of any colour of its type.
+        long h = 0;
+        for (const auto& [ht, hn] : have)
+          if (ht == type || (split_part_type(ht) && split_part_type(ht)->type == type)) h += hn;
+        if (h >= n) continue;
+        const auto sh = shelf_count_.find(type);
+        c_.warn(o.loc.line,
+                fmt::format("orders.{} wants {} {} over its shipments but the cell has {}{}", o.id,
+                            n, type, h,
+                            sh != shelf_count_.end() && sh->second > 0
+                                ? fmt::format(" (models_over_shelves has {} more, not modelled)",
+                                              sh->second)
+                                : ""));
+      }
+    }
+  }
+
   void one_of(const Map& m, const char* a, const char* b) {
     if (m.find(a) && m.find(b))
       c_.fail(m.find(b)->line, fmt::format("both '{}' and '{}' given (same thing, different "
@@ -294,13 +407,26 @@ class TrialParser {
 
   void options(const Entry& e) {
     const Map m(c_, e.value, e.line, "options");
-    m.check_keys({"insert_models_over_bins", "spawn_extra_models", "belt_population_cycles",
-                  "model_type_aliases"},
-                 {"insert_models_over_shelves", "insert_models_over_stations", "fill_demo_shipment",
-                  "fill_demo_tray", "fill_demo_kit"},
-                 // Simulator display/logging switches: they do not change the task.
-                 {"gazebo_state_logging", "visualize_sensor_views", "visualize_drop_regions",
-                  "disable_shadows", "unthrottled_physics_update"});
+    // gear.py takes any option (it only updates a dict): an option we do not model is a warning
+    // naming it, never an error. Simulator display/logging switches do not change the task and
+    // pass silently.
+    static const std::vector<std::string> silent = {
+        "gazebo_state_logging", "visualize_sensor_views", "visualize_drop_regions",
+        "disable_shadows", "unthrottled_physics_update"};
+    static const std::vector<std::string> handled = {
+        "insert_models_over_bins", "spawn_extra_models", "belt_population_cycles",
+        "model_type_aliases"};
+    for (const auto& o : m.entries()) {
+      if (o.key == "fill_demo_tray") mark(2017, "options.fill_demo_tray", o.line);
+      if (o.key == "fill_demo_shipment" || o.key == "insert_shipping_boxes")
+        mark(2018, "options." + o.key, o.line);  // 2018's shipping boxes
+      if (o.key == "insert_models_over_shelves") mark(2020, "options." + o.key, o.line);
+      if (std::find(silent.begin(), silent.end(), o.key) != silent.end()) continue;
+      if (std::find(handled.begin(), handled.end(), o.key) == handled.end())
+        c_.warn(o.line, fmt::format("option '{}' is not modelled by raekit (2019 kitting cell); "
+                                    "ignored",
+                                    o.key));
+    }
     for (const auto& o : m.entries()) {
       if (o.key == "insert_models_over_bins") {
         t_.insert_models_over_bins = c_.boolean(o, "options.insert_models_over_bins");
@@ -315,10 +441,13 @@ class TrialParser {
         const Map a(c_, o.value, o.line, "options.model_type_aliases");
         for (const auto& al : a.entries()) {
           const std::string target = c_.scalar(al, "alias " + al.key);
-          if (!is_part_type(target))
-            c_.fail(al.vline(), fmt::format("alias '{}' names unknown part type '{}' (known: {})",
+          if (!split_part_type(target))
+            c_.fail(al.vline(), fmt::format("alias '{}' names unknown part type '{}' (known: {}, "
+                                            "each also as 2020's <type>_red, _green or _blue)",
                                             al.key, target, join(part_types())));
-          if (is_part_type(al.key) && al.key != target)
+          if (split_part_type(target)->colour.size() > 0) mark(2020, "a coloured part type",
+                                                               al.vline());
+          if (split_part_type(al.key) && al.key != target)
             c_.fail(al.line, fmt::format("alias '{}' would rename a real part type", al.key));
           t_.aliases[al.key] = target;
         }
@@ -358,6 +487,8 @@ class TrialParser {
                   "assembly_robot_health", "priority"});
     one_of(m, "shipment_count", "kit_count");
     one_of(m, "products", "parts");
+    for (const char* k : {"kit_count", "parts"})
+      if (auto* x = m.find(k)) mark(2017, fmt::format("{}.{}", w, k), x->line);
     Order o;
     o.id = oe.key;
     o.loc.line = oe.line;
@@ -372,6 +503,8 @@ class TrialParser {
       c_.fail(ce.vline(), fmt::format("{}.announcement_condition: unknown condition '{}' (expected "
                                       "time, wanted_products or unwanted_products)",
                                       w, cond));
+    if (cond == "wanted_parts" || cond == "unwanted_parts")
+      mark(2017, fmt::format("announcement_condition {}", cond), ce.vline());
     const Entry& ve = m.need("announcement_condition_value");
     if (o.condition == AnnouncementCondition::Time) {
       o.condition_value = c_.number(ve, w + ".announcement_condition_value");
@@ -421,7 +554,9 @@ class TrialParser {
       Product prod;
       prod.name = p.key;
       prod.loc.line = p.line;
-      prod.type = c_.part_type(pmap.need("type"), pw + ".type");
+      const PartKind k = c_.part_type(pmap.need("type"), pw + ".type");
+      prod.type = k.type;
+      prod.colour = k.colour;
       prod.pose = c_.pose(pmap.need("pose"), pw + ".pose");
       o.products.push_back(std::move(prod));
     }
@@ -431,20 +566,48 @@ class TrialParser {
   void bins(const Entry& e) {
     const Map m(c_, e.value, e.line, "models_over_bins");
     static const std::regex bin_re("bin([0-9]+)");
+    // ARIAC 2017 had 8 bins and 2020 16; the cell has 6. A bin above 6 takes the lowest bin the
+    // file leaves empty, the bins above 6 in number order, so that its parts stay in the cell
+    // (2017's files fill mostly bins 5 to 8). The grid's own offsets are kept: all bins are
+    // 0.6 m square. More bins than the cell's six cannot be placed: an error.
+    std::set<int> used;
+    std::vector<int> high;
+    for (const auto& be : m.entries()) {
+      std::smatch sm;
+      if (!std::regex_match(be.key, sm, bin_re)) continue;  // reported below
+      const int n = std::stoi(sm[1].str().substr(0, 3));
+      if (n >= 1 && n <= 6) used.insert(n);
+      else if (n > 6 && n <= 16) high.push_back(n);
+    }
+    std::sort(high.begin(), high.end());
+    std::map<int, int> moved;  // ARIAC bin -> cell bin
+    for (int n : high) {
+      int free_bin = 0;
+      for (int b = 1; b <= 6 && free_bin == 0; ++b)
+        if (!used.count(b)) free_bin = b;
+      if (free_bin == 0)
+        c_.fail(m.find(fmt::format("bin{}", n))->line,
+                fmt::format("models_over_bins.bin{}: the cell has six bins and the file already "
+                            "fills all six; no bin is left for it",
+                            n));
+      used.insert(free_bin);
+      moved[n] = free_bin;
+    }
     for (const auto& be : m.entries()) {
       std::smatch sm;
       if (!std::regex_match(be.key, sm, bin_re))
         c_.fail(be.line, fmt::format("models_over_bins: '{}' is not a bin name (bin1..bin6)",
                                      be.key));
       const int n = std::stoi(sm[1].str().substr(0, 3));
-      if (n >= 7 && n <= 16) {  // ARIAC 2020 had 16 bins
-        c_.warn(be.line, fmt::format("models_over_bins.{} is not modelled by raekit (the 2019 "
-                                     "cell has bin1..bin6); ignored",
-                                     be.key));
-        continue;
-      }
       if (n < 1 || n > 16)
         c_.fail(be.line, fmt::format("models_over_bins: no bin '{}' (bin1..bin6)", be.key));
+      t_.bin_keys.push_back(be.key);
+      const int cell_bin = n <= 6 ? n : moved.at(n);
+      if (n > 6)
+        c_.warn(be.line, fmt::format("models_over_bins.{}: the cell has bin1..bin6 (ARIAC 2017 had "
+                                     "8, 2020 16); its parts are put in bin{}, which the file "
+                                     "leaves empty",
+                                     be.key, cell_bin));
       const std::string bw = "models_over_bins." + be.key;
       const Map bm(c_, be.value, be.line, bw);
       bm.check_keys({"models"});
@@ -453,9 +616,12 @@ class TrialParser {
       for (const auto& ge : mm.entries()) {
         const std::string gw = bw + ".models." + ge.key;
         BinGrid g;
-        g.bin = n;
+        g.bin = cell_bin;
+        g.key = be.key;
         g.loc.line = ge.line;
-        g.type = c_.resolve_type(ge.key, ge.line, gw);
+        const PartKind k = c_.resolve_type(ge.key, ge.line, gw);
+        g.type = k.type;
+        g.colour = k.colour;
         const Map gm(c_, ge.value, ge.line, gw);
         gm.check_keys({"xyz_start", "xyz_end", "rpy", "num_models_x", "num_models_y"});
         g.xyz_start = c_.vec3(gm.need("xyz_start"), gw + ".xyz_start");
@@ -473,8 +639,9 @@ class TrialParser {
   void belt(const Entry& e) {
     const Map m(c_, e.value, e.line, e.key);
     t_.belt_loc.line = e.line;
+    if (e.key == "belt_parts") mark(2017, "belt_parts", e.line);
     for (const auto& te : m.entries()) {
-      const std::string type = c_.resolve_type(te.key, te.line, e.key + "." + te.key);
+      const PartKind kind = c_.resolve_type(te.key, te.line, e.key + "." + te.key);
       const Map times(c_, te.value, te.line, e.key + "." + te.key);
       for (const auto& at : times.entries()) {
         const std::string aw = fmt::format("{}.{}.{}", e.key, te.key, at.key);
@@ -490,7 +657,8 @@ class TrialParser {
         am.check_keys({"pose"});
         BeltArrival a;
         a.time = time;
-        a.type = type;
+        a.type = kind.type;
+        a.colour = kind.colour;
         a.loc.line = at.line;
         a.pose = c_.pose(am.need("pose"), aw + ".pose");
         t_.belt.push_back(std::move(a));
@@ -506,6 +674,7 @@ class TrialParser {
   void faulty(const Entry& e) {
     if (!e.value.IsSequence())
       c_.fail(e.vline(), fmt::format("{} must be a list of part names like gear_part_3", e.key));
+    if (e.key == "faulty_parts") mark(2017, "faulty_parts", e.line);
     static const std::regex name_re("(.+)_([0-9]{1,9})");
     for (std::size_t i = 0; i < e.value.size(); ++i) {
       const YAML::Node n = e.value[i];
@@ -515,7 +684,10 @@ class TrialParser {
       if (!std::regex_match(s, sm, name_re))
         c_.fail(l, fmt::format("{}[{}]: {} is not a part name like gear_part_3", e.key, i,
                                Ctx::kind(n)));
-      (void)c_.resolve_type(sm[1], l, fmt::format("{}[{}]", e.key, i));
+      // 2017 named belt parts `<type>_clone_<n>`.
+      std::string type = sm[1];
+      if (type.size() > 6 && type.ends_with("_clone")) type.resize(type.size() - 6);
+      (void)c_.resolve_type(type, l, fmt::format("{}[{}]", e.key, i));
       t_.faulty.push_back(s);
       t_.faulty_locs.push_back(SourceLoc{l});
     }
@@ -523,7 +695,12 @@ class TrialParser {
 
   void drops(const Entry& e) {
     const Map m(c_, e.value, e.line, "drops");
-    m.check_keys({"drop_regions"});
+    // 2020's qual_a_2 nests its sensor_blackout here by mistake; gear.py reads only
+    // drops.drop_regions, so in ARIAC that trial has no blackout. Same here, with a warning.
+    if (auto* sb = m.find("sensor_blackout"))
+      c_.warn(sb->line, "drops.sensor_blackout is ignored, as ARIAC's gear.py ignores it (it reads "
+                        "only drops.drop_regions; a blackout belongs at the top level)");
+    m.check_keys({"drop_regions"}, {}, {"sensor_blackout"});
     const Entry& re = m.need("drop_regions");
     const Map rm(c_, re.value, re.line, "drops.drop_regions");
     for (const auto& de : rm.entries()) {
@@ -533,6 +710,7 @@ class TrialParser {
       dm.check_keys({"frame", "min", "max", "destination", "product_type_to_drop",
                      "part_type_to_drop"});
       one_of(dm, "product_type_to_drop", "part_type_to_drop");
+      if (auto* pt = dm.find("part_type_to_drop")) mark(2017, w + ".part_type_to_drop", pt->line);
       DropRegion d;
       d.name = de.key;
       d.loc.line = de.line;
@@ -540,6 +718,19 @@ class TrialParser {
       if (auto* f = dm.find("frame")) {
         d.frame = c_.scalar(*f, w + ".frame");
         if (d.frame.empty()) c_.fail(f->vline(), w + ".frame is empty");
+        // ARIAC 2018 filled shipments in shipping boxes 0, 1, ... passing on its belt; the cell
+        // fills them on two trays, so box N is read as the tray of AGV N mod 2 + 1.
+        static const std::regex box_re("shipping_box_([0-9]{1,3})::box_base");
+        std::smatch bm;
+        if (std::regex_match(d.frame, bm, box_re)) {
+          const int agv = std::stoi(bm[1].str()) % 2 + 1;
+          const std::string tray = fmt::format("agv{}::kit_tray_{}", agv, agv);
+          if (warned_frames_.insert(d.frame).second)  // once per box, not per region
+            c_.warn(f->vline(), fmt::format("{}.frame {} (ARIAC 2018's shipping box) is read as "
+                                            "{}, the cell's trays taking the boxes in turn",
+                                            w, d.frame, tray));
+          d.frame = tray;
+        }
       }
       auto box = [&](const char* key) {
         const Entry& be = dm.need(key);
@@ -547,18 +738,22 @@ class TrialParser {
         bm.check_keys({"xyz"});
         return c_.vec3(bm.need("xyz"), w + "." + key + ".xyz");
       };
-      d.min = box("min");
-      d.max = box("max");
+      const Eigen::Vector3d a = box("min"), b = box("max");
+      // Gazebo's box takes its corners in either order (ignition Box sorts them): so do we.
+      d.min = a.cwiseMin(b);
+      d.max = a.cwiseMax(b);
       for (int i = 0; i < 3; ++i)
-        if (d.min[i] >= d.max[i])
-          c_.fail(dm.need("max").line, fmt::format("{}: max.xyz[{}] = {} must exceed min.xyz[{}] "
-                                                   "= {}",
-                                                   w, i, d.max[i], i, d.min[i]));
+        if (d.min[i] == d.max[i])
+          c_.warn(dm.need("max").line, fmt::format("{}: min.xyz[{}] = max.xyz[{}] = {}: the region "
+                                                   "has no volume and never drops a part",
+                                                   w, i, i, d.min[i]));
       d.destination = c_.pose(dm.need("destination"), w + ".destination");
       const Entry* te = dm.find("product_type_to_drop");
       if (!te) te = dm.find("part_type_to_drop");
       if (!te) c_.fail(de.line, fmt::format("{}: missing key 'product_type_to_drop'", w));
-      d.type = c_.part_type(*te, w + "." + te->key);
+      const PartKind k = c_.part_type(*te, w + "." + te->key);
+      d.type = k.type;
+      d.colour = k.colour;
       t_.drops.push_back(std::move(d));
     }
   }
@@ -594,11 +789,41 @@ class TrialParser {
         s.frame = fe.key;
         s.name = se.key;
         s.loc.line = se.line;
-        s.type = c_.part_type(sm.need("type"), sw + ".type");
+        const PartKind k = c_.part_type(sm.need("type"), sw + ".type");
+        s.type = k.type;
+        s.colour = k.colour;
         s.pose = c_.pose(sm.need("pose"), sw + ".pose");
+        spawn_frame(s, fe);
         t_.spawns.push_back(std::move(s));
       }
     }
+  }
+
+  /// models_to_spawn frames of ARIAC's own models, read as the cell's frames (with a warning):
+  /// `agvN::kit_tray::tray` (2017) is the tray, `binN::link` (the bin model, origin at the
+  /// centre of its base; its floor is layout's bin floor height above) the bin, so the pose
+  /// moves by half a bin in x and y and down by the floor height, kept on the floor.
+  void spawn_frame(SpawnModel& s, const Entry& fe) {
+    s.cell_frame = s.frame;
+    s.cell_pose = s.pose;
+    static const std::regex tray_re("agv([12])::kit_tray::tray");
+    static const std::regex bin_re("bin([1-6])::link");
+    constexpr double kHalfBin = 0.3, kBinFloor = 0.72;  // sim/layout.hpp's kBinSize / 2, kBinFloorZ
+    std::smatch m;
+    std::string to;
+    if (std::regex_match(s.frame, m, tray_re)) {
+      to = fmt::format("agv{}::kit_tray_{}", m[1].str(), m[1].str());
+    } else if (std::regex_match(s.frame, m, bin_re)) {
+      to = "bin" + m[1].str();
+      s.cell_pose.xyz += Eigen::Vector3d(kHalfBin, kHalfBin, -kBinFloor);
+      s.cell_pose.xyz.z() = std::max(0.0, s.cell_pose.xyz.z());
+    } else {
+      return;
+    }
+    if (warned_frames_.insert(s.frame).second)
+      c_.warn(fe.line,
+              fmt::format("models_to_spawn.{} (an ARIAC model's frame) is read as {}", s.frame, to));
+    s.cell_frame = to;
   }
 
   void settings(const Entry& e) {
@@ -626,8 +851,15 @@ class TrialParser {
     s.validate(c_.file(), e.line);
   }
 
+  struct Marker {
+    std::string what;
+    int line = 0;
+  };
   Ctx c_;
   Trial& t_;
+  std::map<int, Marker> markers_;             // year -> its first key in the file
+  std::set<std::string> warned_frames_;        // models_to_spawn frames already warned about
+  std::map<std::string, long> shelf_count_;   // ARIAC type -> parts on 2020's shelves
   bool cycles_given_ = false;
   int cycles_line_ = 0;
 };

@@ -15,6 +15,22 @@ bool is_part_type(const std::string& type) {
   return std::find(t.begin(), t.end(), type) != t.end();
 }
 
+std::optional<PartKind> split_part_type(const std::string& name) {
+  if (is_part_type(name)) return PartKind{name, ""};
+  for (const auto& c : part_colours()) {
+    const std::string suffix = "_" + c;
+    if (name.size() > suffix.size() && name.ends_with(suffix)) {
+      std::string base = name.substr(0, name.size() - suffix.size());
+      if (is_part_type(base)) return PartKind{std::move(base), c};
+    }
+  }
+  return std::nullopt;
+}
+
+std::string ariac_type(const std::string& type, const std::string& colour) {
+  return colour.empty() ? type : type + "_" + colour;
+}
+
 bool Product::flipped() const {
   auto near_pi = [](double a) {
     return std::abs(std::abs(wrap_angle(a)) - std::numbers::pi) < 0.1;

@@ -30,10 +30,10 @@ int validate_files(const std::vector<std::string>& paths, std::ostream& out, std
       }
       if (!opts.quiet) {
         for (const auto& w : t.warnings) err << "warning: " << w << "\n";
-        out << fmt::format("{}: ok ({}, {}, {} wanted, {} on the belt, {} faulty, {})\n", path,
-                           plural(t.orders.size(), "order"), plural(parts.size(), "part"),
+        out << fmt::format("{}: ok ({}, {}, {} wanted, {} on the belt, {} faulty, {}, ARIAC {})\n",
+                           path, plural(t.orders.size(), "order"), plural(parts.size(), "part"),
                            plural(products, "product"), belt, faulty,
-                           plural(t.warnings.size(), "warning"));
+                           plural(t.warnings.size(), "warning"), t.year);
       }
     } catch (const InputError& e) {
       err << e.what() << "\n";

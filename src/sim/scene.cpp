@@ -40,19 +40,23 @@ std::string quat_text(const Pose& p) {
   return fmt::format("{:.9g} {:.9g} {:.9g} {:.9g}", q.w(), q.x(), q.y(), q.z());
 }
 
-std::string part_geoms(const std::string& name, const std::string& type) {
+std::string part_geoms(const std::string& name, const std::string& type,
+                       const std::string& colour) {
   using namespace layout;
+  // A geom's explicit rgba takes precedence over its material's colour in MuJoCo, so a coloured
+  // part keeps its type's material (specular, shininess) in its own colour.
+  const std::string rgba = colour.empty() ? "" : fmt::format(" rgba=\"{}\"", colour_rgba(colour));
   const auto cyl = [&](int k, double r, double h, double z, double mass) {
     return fmt::format(
         "      <geom name=\"{}_g{}\" class=\"part\" type=\"cylinder\" size=\"{:g} {:g}\" "
-        "pos=\"0 0 {:g}\" mass=\"{:g}\" material=\"{}\"/>\n",
-        name, k, r, h / 2, z, mass, type.substr(0, type.size() - 5));
+        "pos=\"0 0 {:g}\" mass=\"{:g}\" material=\"{}\"{}/>\n",
+        name, k, r, h / 2, z, mass, type.substr(0, type.size() - 5), rgba);
   };
   const auto box = [&](double x, double y, double h, double mass) {
     return fmt::format(
         "      <geom name=\"{}_g0\" class=\"part\" type=\"box\" size=\"{:g} {:g} {:g}\" "
-        "pos=\"0 0 {:g}\" mass=\"{:g}\" material=\"{}\"/>\n",
-        name, x / 2, y / 2, h / 2, h / 2, mass, type.substr(0, type.size() - 5));
+        "pos=\"0 0 {:g}\" mass=\"{:g}\" material=\"{}\"{}/>\n",
+        name, x / 2, y / 2, h / 2, h / 2, mass, type.substr(0, type.size() - 5), rgba);
   };
   if (type == "gear_part") return cyl(0, kGearRadius, kGearHeight, kGearHeight / 2, 0.08);
   if (type == "piston_rod_part") return box(kPistonRodX, kPistonRodY, kPistonRodHeight, 0.1);
@@ -69,6 +73,14 @@ std::string part_geoms(const std::string& name, const std::string& type) {
 }
 
 }  // namespace
+
+std::string colour_rgba(const std::string& colour) {
+  // ARIAC 2020's part colours, saturated enough to tell apart in the overview camera.
+  if (colour == "red") return "0.85 0.12 0.1 1";
+  if (colour == "green") return "0.15 0.7 0.2 1";
+  if (colour == "blue") return "0.12 0.3 0.85 1";
+  throw std::invalid_argument(fmt::format("unknown part colour '{}' (red, green or blue)", colour));
+}
 
 SceneOptions SceneOptions::auto_sizes(std::size_t n_parts) const {
   // Measured peaks (maxuse_con / maxuse_efc / maxuse_stack over whole runs): at most ~7
@@ -106,6 +118,20 @@ Pose frame_to_world(const std::string& frame, const Pose& pose) {
   return Pose::from_isometry(f.isometry() * pose.isometry());
 }
 
+Pose in_bin(const std::string& type, const Pose& pose) {
+  // The part's footprint radius, capped at 0.1 m: 2019's grids put pulleys (0.1125) 0.1 m from
+  // the wall and run as they are; 2017/2018's bins had other sizes and some grids start at 0,
+  // which put parts inside our bin walls (MuJoCo went unstable within seconds).
+  double r = 0.1;
+  if (type == "gear_part") r = layout::kGearRadius;
+  else if (type == "piston_rod_part") r = layout::kPistonRodX / 2;
+  else if (type == "gasket_part") r = layout::kGasketY / 2;
+  else if (type == "disk_part") r = layout::kDiskRadius;
+  Pose out = pose;
+  for (int i = 0; i < 2; ++i) out.xyz[i] = std::clamp(out.xyz[i], r, layout::kBinSize - r);
+  return out;
+}
+
 std::vector<PartSpec> parts_from_instances(const std::vector<orders::PartInstance>& instances) {
   std::vector<PartSpec> out;
   out.reserve(instances.size());
@@ -113,13 +139,14 @@ std::vector<PartSpec> parts_from_instances(const std::vector<orders::PartInstanc
     PartSpec p;
     p.name = in.name;
     p.type = in.type;
+    p.colour = in.colour;
     p.faulty = in.faulty;
     p.spawn_time = in.spawn_time;
     switch (in.source) {
       case orders::PartInstance::Source::Bin: {
         Pose f;
         f.xyz = layout::bin_corner(in.bin);
-        p.pose = Pose::from_isometry(f.isometry() * in.pose.isometry());
+        p.pose = Pose::from_isometry(f.isometry() * in_bin(in.type, in.pose).isometry());
         break;
       }
       case orders::PartInstance::Source::Belt:
@@ -142,12 +169,13 @@ Pose park_pose(int index) {
   return p;
 }
 
-std::string part_body_xml(const std::string& name, const std::string& type, const Pose& pose) {
+std::string part_body_xml(const std::string& name, const std::string& type, const Pose& pose,
+                          const std::string& colour) {
   return fmt::format(
       "    <body name=\"{}\" pos=\"{:.9g} {:.9g} {:.9g}\" quat=\"{}\">\n"
       "      <freejoint name=\"{}_joint\"/>\n{}    </body>\n",
       name, pose.xyz.x(), pose.xyz.y(), pose.xyz.z(), quat_text(pose), name,
-      part_geoms(name, type));
+      part_geoms(name, type, colour));
 }
 
 Scene build_scene(const std::vector<PartSpec>& parts, const SceneOptions& options) {
@@ -179,13 +207,15 @@ Scene build_scene(const std::vector<PartSpec>& parts, const SceneOptions& option
     PartEntry e;
     e.name = p.name;
     e.type = p.type;
+    e.colour = p.colour;
     e.spawn_pose = p.pose;
     e.park_pose = park_pose(static_cast<int>(i));
     e.spawn_time = p.spawn_time;
     e.from_belt = p.from_belt;
     e.faulty = p.faulty;
     e.starts_parked = p.from_belt && p.spawn_time > 0.0;
-    bodies += part_body_xml(p.name, p.type, e.starts_parked ? e.park_pose : e.spawn_pose);
+    bodies += part_body_xml(p.name, p.type, e.starts_parked ? e.park_pose : e.spawn_pose,
+                            p.colour);
     scene.parts.parts.push_back(std::move(e));
   }
 

@@ -155,14 +155,17 @@ std::optional<SensorReport> FrustumSensor::tick(double sim_time,
     Eigen::Matrix3d R = T.linear();
     if (w.norm() > 0.0) R = R * Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
     Detection d;
-    if (!qc) d.type = p.type;
+    if (!qc) {
+      d.type = p.type;
+      d.colour = p.colour;
+    }
     d.pose.xyz = pos;
     d.pose.rpy = rpy_from_rotation(R);
     r.detections.push_back(std::move(d));
   }
   std::sort(r.detections.begin(), r.detections.end(), [](const Detection& a, const Detection& b) {
-    return std::tie(a.type, a.pose.xyz.x(), a.pose.xyz.y(), a.pose.xyz.z()) <
-           std::tie(b.type, b.pose.xyz.x(), b.pose.xyz.y(), b.pose.xyz.z());
+    return std::tie(a.type, a.colour, a.pose.xyz.x(), a.pose.xyz.y(), a.pose.xyz.z()) <
+           std::tie(b.type, b.colour, b.pose.xyz.x(), b.pose.xyz.y(), b.pose.xyz.z());
   });
   return r;
 }

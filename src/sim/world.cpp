@@ -80,6 +80,15 @@ World::World(ModelPtr model, PartRegistry parts, const orders::Trial& trial, Wor
   belt_dadr_ = m->jnt_dofadr[id_of(m, mjOBJ_JOINT, "belt_drive")];
   belt_act_ = id_of(m, mjOBJ_ACTUATOR, "belt_motor");
 
+  // Tray geoms: the colliding geoms of each AGV body (the tray floor and rims; the chassis and
+  // wheels are visual only).
+  geom_tray_.assign(m->ngeom, 0);
+  for (int g = 0; g < 2; ++g) {
+    const int body = id_of(m, mjOBJ_BODY, fmt::format("agv{}", g + 1));
+    for (int k = 0; k < m->ngeom; ++k)
+      if (m->geom_bodyid[k] == body && (m->geom_contype[k] || m->geom_conaffinity[k]))
+        geom_tray_[k] = g + 1;
+  }
   geom_part_.assign(m->ngeom, -1);
   part_.resize(parts_.parts.size());
   for (std::size_t i = 0; i < parts_.parts.size(); ++i) {
@@ -157,6 +166,7 @@ void World::init_state(const orders::Trial& trial) {
   for (Agv& G : agvs_) {
     G.phase = AgvPhase::AtStation;
     G.phase_start = 0.0;
+    G.locked.clear();
   }
   d_->qvel[belt_dadr_] = -belt_speed_;
   for (std::size_t i = 0; i < parts_.parts.size(); ++i) {
@@ -225,9 +235,51 @@ Pose World::tray_pose(int agv) const {
 bool World::deliver(int agv) {
   Agv& G = agvs_.at(agv - 1);
   if (G.phase != AgvPhase::AtStation) return false;
+  // The contacts in d_ were found at the start of the last substep, before its integration:
+  // evaluate the positions (contacts included) of the current state. Harmless to the
+  // trajectory: the next mj_step1 recomputes all of it from qpos.
+  mj_fwdPosition(model_.get(), d_.get());
+  Delivery del = read_tray(agv);
+  G.locked.clear();
+  for (const DeliveredPart& p : del.parts) G.locked.push_back(parts_.find(p.name));
+  spdlog::info("sim: t={:.2f} agv{} delivers {} parts", del.time, agv, del.parts.size());
+  deliveries_.push_back(std::move(del));
   G.phase = AgvPhase::Departing;
   G.phase_start = time();
   return true;
+}
+
+bool World::touches_tray(int part, int agv) const {
+  for (int c = 0; c < d_->ncon; ++c) {
+    const mjContact& con = d_->contact[c];
+    if (con.exclude != 0) continue;  // in the margin gap: not touching
+    const bool a = geom_part_[con.geom1] == part && geom_tray_[con.geom2] == agv;
+    const bool b = geom_part_[con.geom2] == part && geom_tray_[con.geom1] == agv;
+    if (a || b) return true;
+  }
+  return false;
+}
+
+Pose World::in_tray_frame(int part, int agv) const {
+  Pose w = body_pose(part_[part].body);
+  w.xyz -= tray_pose(agv).xyz;  // trays are world-aligned: only the origin moves
+  return w;
+}
+
+Delivery World::read_tray(int agv) const {
+  const Agv& G = agvs_.at(agv - 1);
+  Delivery del;
+  del.agv = agv;
+  del.time = time();
+  for (std::size_t i = 0; i < part_.size(); ++i) {
+    const int k = static_cast<int>(i);
+    if (part_[i].parked) continue;
+    const bool locked = std::find(G.locked.begin(), G.locked.end(), k) != G.locked.end();
+    if (!locked && !touches_tray(k, agv)) continue;
+    del.parts.push_back(
+        {parts_.parts[i].name, parts_.parts[i].type, in_tray_frame(k, agv), parts_.parts[i].faulty});
+  }
+  return del;
 }
 
 int World::cup_other(const Arm& A, const mjContact& con) const {
@@ -452,7 +504,7 @@ std::vector<PartState> World::visible_parts() const {
   for (std::size_t i = 0; i < part_.size(); ++i) {
     if (part_[i].parked) continue;
     out.push_back({parts_.parts[i].name, parts_.parts[i].type, body_pose(part_[i].body),
-                   parts_.parts[i].faulty});
+                   parts_.parts[i].faulty, parts_.parts[i].colour});
   }
   return out;
 }
@@ -492,18 +544,16 @@ void World::after_period() {
   for (int g = 1; g <= 2; ++g) {
     Agv& G = agvs_[g - 1];
     if (G.phase == AgvPhase::Departing && t - G.phase_start >= layout::kAgvDriveOff) {
-      Delivery del;
-      del.agv = g;
-      del.time = t;
+      // Off-stage: the tray is cleared (the delivery was recorded at the deliver() call). The
+      // locked parts go wherever they are, and so does anything else on the tray (a part
+      // resting on another part was not delivered, but it leaves with the tray all the same).
       for (std::size_t i = 0; i < part_.size(); ++i) {
-        Pose in_tray;
-        if (part_[i].parked || !on_tray(static_cast<int>(i), g, &in_tray)) continue;
-        del.parts.push_back(
-            {parts_.parts[i].name, parts_.parts[i].type, in_tray, parts_.parts[i].faulty});
-        park(static_cast<int>(i));
+        const int k = static_cast<int>(i);
+        if (part_[i].parked) continue;
+        const bool locked = std::find(G.locked.begin(), G.locked.end(), k) != G.locked.end();
+        if (locked || on_tray(k, g, nullptr)) park(k);
       }
-      spdlog::info("sim: t={:.2f} agv{} delivered {} parts", t, g, del.parts.size());
-      deliveries_.push_back(std::move(del));
+      G.locked.clear();
       G.phase = AgvPhase::Returning;
       G.phase_start = t;
       moved = true;

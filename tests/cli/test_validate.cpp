@@ -31,12 +31,14 @@ TEST(CliValidate, ValidFilesExitZero) {
       << out.output;
   EXPECT_NE(out.output.find("default.yaml: ok (1 order, 8 parts"), std::string::npos)
       << out.output;
-  // Warnings (the remapped faulty ids) go to stderr, not stdout.
+  // Warnings go to stderr, not stdout. Both faulty names of sample_not_enough mark a part (ARIAC's
+  // naming), so none is about them.
   EXPECT_EQ(out.output.find("warning: "), std::string::npos);
   const Outcome err = run(q(kBin) + " validate " + files + " 2>&1 >/dev/null");
-  EXPECT_NE(err.output.find("warning: " + ariac("sample_not_enough_products") + ":78: "),
+  EXPECT_NE(err.output.find("warning: " + ariac("sample_not_enough_products") + ":"),
             std::string::npos)
       << err.output;
+  EXPECT_EQ(err.output.find("faulty part"), std::string::npos) << err.output;
   const Outcome quiet = run(q(kBin) + " validate --quiet " + files + " 2>&1");
   EXPECT_EQ(quiet.rc, 0);
   EXPECT_EQ(quiet.output, "");

@@ -84,10 +84,38 @@ TEST(ScorerPose, FlippedTargetNeedsAFlippedPart) {
   EXPECT_EQ(pose_points(pose_xy_yaw(0.0, 0.0, 0.3), pose_xy_yaw(0.0, 0.0, 0.3, M_PI)), 0);
 }
 
-TEST(ScorerPose, SmallTiltIsTolerated) {
+TEST(ScorerPose, TiltIsToleratedWhileTheQuaternionDotHolds) {
+  // |q_t . q_p| = cos(angle / 2) >= 0.95: up to 2 acos(0.95) = 0.6351 rad of relative rotation.
   const Pose t = pose_xy_yaw(0.0, 0.0, 0.5);
   EXPECT_EQ(pose_points(t, pose_xy_yaw(0.0, 0.0, 0.5, 0.1, -0.1)), 1);
-  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.0, 0.0, 0.5, 0.5, 0.0)), 0);  // beyond 0.3 rad tilt
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.0, 0.0, 0.5, 0.63, 0.0)), 1);  // cos(0.315) = 0.9508
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.0, 0.0, 0.5, 0.64, 0.0)), 0);  // cos(0.32) = 0.9492
+  EXPECT_EQ(pose_points(t, pose_xy_yaw(0.0, 0.0, 0.5, 0.0, -0.64)), 0);
+}
+
+TEST(ScorerPose, DotAndYawAreArIacsNumbers) {
+  const PoseMiss e = pose_error(pose_xy_yaw(0, 0, 0.0), pose_xy_yaw(0, 0, 0.2, 0.3, 0.0));
+  EXPECT_NEAR(e.dot, std::cos(0.1) * std::cos(0.15), 1e-12);  // q = Rz(0.2) Rx(0.3)
+  EXPECT_NEAR(e.yaw_error, 0.2, 1e-12);
+  EXPECT_NEAR(e.tilt_error, 0.3, 1e-12);
+  // ignition's Yaw(): 0 at exact gimbal lock (pitch pi/2), the raw atan2 otherwise.
+  Pose g = pose_xy_yaw(0, 0, 0.7, 0.0, M_PI / 2);
+  EXPECT_EQ(ariac_yaw(ariac_quaternion(g), ScoreRules::Ariac2019), 0.0);
+  EXPECT_NEAR(ariac_yaw(ariac_quaternion(pose_xy_yaw(0, 0, -2.5)), ScoreRules::Ariac2019), -2.5,
+              1e-12);
+  EXPECT_NEAR(ariac_yaw(ariac_quaternion(pose_xy_yaw(0, 0, 5.0)), ScoreRules::Ariac2019),
+              5.0 - 2 * M_PI, 1e-12);
+}
+
+TEST(ScorerPose, YawToleranceIsStrictIn2019AndNotIn2017) {
+  // 2019: |dyaw| < tol; 2017/2018: a yaw fails only when |dyaw| > tol. Exactly 0.1 apart:
+  const Pose t = pose_xy_yaw(0.0, 0.0, 0.0);
+  const Pose p = pose_xy_yaw(0.0, 0.0, 0.1);
+  ScoreOptions o19, o17;
+  o17.rules = ScoreRules::Ariac2017;
+  o19.yaw_tolerance = o17.yaw_tolerance = std::abs(ariac_yaw(ariac_quaternion(p), o19.rules));
+  EXPECT_FALSE(pose_matches(t, p, o19));
+  EXPECT_TRUE(pose_matches(t, p, o17));
 }
 
 TEST(ScorerPose, BestAssignmentBeatsGreedy) {

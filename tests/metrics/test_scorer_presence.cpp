@@ -113,12 +113,30 @@ TEST(ScorerPresence, BadInputThrows) {
   EXPECT_THROW((void)score_shipment(o, -1, d), std::invalid_argument);
   d.agv = 3;
   EXPECT_THROW((void)score_shipment(o, 0, d), std::invalid_argument);
-  auto bad = three_part_order("order_0", 1, "agv7");
-  EXPECT_THROW((void)score_shipment(bad, 0, perfect_delivery(bad)), std::invalid_argument);
   ScoreOptions opt;
   opt.xy_tolerance = 0.0;
   EXPECT_THROW(opt.validate(), std::invalid_argument);
   opt = {};
-  opt.tilt_tolerance = 2.0;
+  opt.min_quaternion_dot = 1.5;
   EXPECT_THROW(opt.validate(), std::invalid_argument);
+  opt.min_quaternion_dot = 0.0;
+  EXPECT_THROW(opt.validate(), std::invalid_argument);
+  opt = {};
+  opt.later_order_weight = 0;
+  EXPECT_THROW(opt.validate(), std::invalid_argument);
+}
+
+TEST(ScorerPresence, UnknownDestinationScoresZero) {
+  // ARIAC logs "desired shipment destination invalid" and scores the shipment as wrong.
+  auto bad = three_part_order("order_0", 1, "agv7");
+  const ShipmentScore s = score_shipment(bad, 0, perfect_delivery(bad));
+  EXPECT_TRUE(s.wrong_agv);
+  EXPECT_EQ(s.destination, "agv7");
+  EXPECT_EQ(s.total(), 0);
+  EXPECT_EQ(s.max(), 9);
+  // A tray that is neither AGV's (agv 0) suits "any" only.
+  Delivery elsewhere = perfect_delivery(bad);
+  elsewhere.agv = 0;
+  EXPECT_EQ(score_shipment(three_part_order("order_0", 1, "any"), 0, elsewhere).total(), 9);
+  EXPECT_EQ(score_shipment(three_part_order("order_0", 1, "agv1"), 0, elsewhere).total(), 0);
 }

@@ -24,12 +24,11 @@ inline const BadCase kBadCases[] = {
     {"unknown_condition", 5, "unknown condition 'sometimes'"},
     {"time_not_number", 2, "time_limit must be a number, got 'soon'"},
     {"grip_slip_prob", 26, "raekit.grip_slip_prob = 1.5 is a probability"},
-    {"faulty_type_absent", 26, "the trial has no pulley_part"},
     {"key_typo", 7, "unknown key 'shipment_cont' in orders.order_0"},
     {"update_unknown_order", 4, "updates order 'order_1', which is not in the file"},
     {"bad_alias", 5, "unknown part type 'sprocket_part'"},
-    {"drop_min_above_max", 30, "max.xyz[0] = -0.4 must exceed min.xyz[0] = 0.4"},
-    {"duplicate_key", 8, "duplicate key 'shipment_count' in orders.order_0 (first at line 7)"},
+    // A repeated key is a warning and the later value wins (as PyYAML): shipment_count 3.
+    {"duplicate_key", 9, "destinations has 2 entries but shipment_count is 3"},
     {"blackout_negative_duration", 26, "sensor_blackout.duration = -5 s"},
     {"no_orders", 1, "no 'orders' key"},
 };

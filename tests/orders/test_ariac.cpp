@@ -185,7 +185,7 @@ TEST(Ariac2019, QualB2UpdateDropsBlackout) {
 
 TEST(Ariac2019, NotEnoughProductsFaultyResolved) {
   const Trial t = ariac("sample_not_enough_products");
-  EXPECT_EQ(t.time_limit, -1.0);
+  EXPECT_EQ(t.time_limit, kDefaultTimeLimit);  // no time_limit key: ARIAC's 500 s
   EXPECT_FALSE(t.spawn_extra_models);
   ASSERT_EQ(t.orders.size(), 1u);
   EXPECT_EQ(t.orders[0].products.size(), 6u);
@@ -193,14 +193,11 @@ TEST(Ariac2019, NotEnoughProductsFaultyResolved) {
   EXPECT_EQ(t.faulty, (std::vector<std::string>{"disk_part_126", "disk_part_72"}));
   ASSERT_EQ(t.faulty_locs.size(), 2u);
   EXPECT_EQ(t.faulty_locs[1].line, 79);
-  // Two warnings, one per remapped id, located at the list items.
-  ASSERT_EQ(t.warnings.size(), 2u);
-  EXPECT_NE(t.warnings[0].find("ariac2019_sample_not_enough_products.yaml:78: "),
-            std::string::npos);
-  EXPECT_NE(t.warnings[1].find("disk_part_1"), std::string::npos);
-  // 126 mod 6 = 0 -> disk_part_0; 72 mod 6 = 0 is taken -> next unused, disk_part_1.
+  // random_seed 1: ARIAC's disk_part_126 is bin1's second disk, disk_part_72 bin2's first
+  // (raekit's disk_part_1 and disk_part_4); both exist, so no faulty warning.
+  for (const auto& w : t.warnings) EXPECT_EQ(w.find("faulty"), std::string::npos) << w;
   const FaultyResolution fr = resolve_faulty(t);
-  EXPECT_EQ(fr.names, (std::vector<std::string>{"disk_part_0", "disk_part_1"}));
+  EXPECT_EQ(fr.names, (std::vector<std::string>{"disk_part_1", "disk_part_4"}));
   const auto parts = plan_parts(t, 123);
   int disks = 0, faulty = 0;
   for (const auto& p : parts) {
@@ -209,11 +206,12 @@ TEST(Ariac2019, NotEnoughProductsFaultyResolved) {
   }
   EXPECT_EQ(disks, 6);
   EXPECT_EQ(faulty, 2);
-  EXPECT_TRUE(find_part(parts, "disk_part_0")->faulty);
+  EXPECT_FALSE(find_part(parts, "disk_part_0")->faulty);
   EXPECT_TRUE(find_part(parts, "disk_part_1")->faulty);
   EXPECT_EQ(find_part(parts, "disk_part_1")->bin, 1);
+  EXPECT_TRUE(find_part(parts, "disk_part_4")->faulty);
+  EXPECT_EQ(find_part(parts, "disk_part_4")->bin, 2);
   EXPECT_FALSE(find_part(parts, "disk_part_5")->faulty);
-  EXPECT_EQ(find_part(parts, "disk_part_5")->bin, 2);
 }
 
 TEST(Ariac2019, AllFourValidate) {
@@ -226,5 +224,5 @@ TEST(Ariac2019, AllFourValidate) {
       << out.str();
   EXPECT_NE(out.str().find("ariac2019_qual_b_2.yaml: ok (2 orders, 18 parts"), std::string::npos)
       << out.str();
-  EXPECT_NE(err.str().find("warning: "), std::string::npos);  // the remapped faulty ids
+  EXPECT_NE(err.str().find("warning: "), std::string::npos);  // e.g. too few piston rods
 }

@@ -105,9 +105,10 @@ TEST(Instances, ListedFaultyPartsStayFaultyWithExtraDraws) {
   Trial t =
       load_trial(std::string(RAEKIT_ARIAC_DIR) + "/ariac2019_sample_not_enough_products.yaml");
   t.raekit.faulty_fraction = 0.2;
+  // ARIAC's disk_part_126 and disk_part_72 (random_seed 1) are raekit's disk_part_1 and _4.
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     const auto parts = plan_parts(t, seed);
-    EXPECT_TRUE(parts[0].faulty && parts[0].name == "disk_part_0");
-    EXPECT_TRUE(parts[1].faulty && parts[1].name == "disk_part_1");
+    EXPECT_TRUE(parts[1].faulty && parts[1].ariac_name == "disk_part_126");
+    EXPECT_TRUE(parts[4].faulty && parts[4].ariac_name == "disk_part_72");
   }
 }

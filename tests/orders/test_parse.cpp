@@ -51,10 +51,19 @@ TEST(Parse, Ariac2017Keys) {
                                              "gear_part_5", "pulley_part_1"}));
   EXPECT_EQ(parts[3].source, PartInstance::Source::Spawn);
   EXPECT_EQ(parts[6].spawn_time, 7.5);
-  // faulty_parts [gear_part_2, gear_part_2, gear_part_9]: duplicate warned, 9 mod 6 = 3.
+  // faulty_parts [gear_part_2, gear_part_2, gear_part_9]: ARIAC's gear_part_2 is the first bin
+  // gear (its spawned gear comes first in Python 2.7's dict order, as gear_part_1); the duplicate
+  // is warned, and no gear is ARIAC's gear_part_9.
   const FaultyResolution fr = resolve_faulty(t);
-  EXPECT_EQ(fr.names, (std::vector<std::string>{"gear_part_2", "gear_part_3"}));
+  EXPECT_EQ(fr.names, (std::vector<std::string>{"gear_part_0"}));
+  EXPECT_EQ(parts[0].ariac_name, "gear_part_2");
+  EXPECT_EQ(parts[3].ariac_name, "gear_part_1");
+  EXPECT_EQ(parts[4].ariac_name, "gear_part_clone_0");  // a 2017 file: belt parts are clones
   ASSERT_EQ(fr.warnings.size(), 2u);
+  EXPECT_NE(fr.warnings[1].find("ariac2017_style.yaml:57: faulty part 'gear_part_9' marks no "
+                                "part"),
+            std::string::npos)
+      << fr.warnings[1];
   EXPECT_NE(fr.warnings[0].find("ariac2017_style.yaml:56: faulty part 'gear_part_2' is listed "
                                 "twice"),
             std::string::npos)
@@ -64,17 +73,20 @@ TEST(Parse, Ariac2017Keys) {
 TEST(Parse, UnmodelledKeysWarn) {
   const std::string path = data("tests/data/orders/warn_2020_keys.yaml");
   const Trial t = load_trial(path);
-  ASSERT_EQ(t.warnings.size(), 3u);
-  auto has = [&](const std::string& s) {
-    for (const auto& w : t.warnings)
-      if (w.find(s) != std::string::npos) return true;
-    return false;
-  };
-  EXPECT_TRUE(has(path + ":7: key 'shelf_layout'"));
-  EXPECT_TRUE(has(path + ":5: key 'insert_models_over_shelves'"));
-  EXPECT_TRUE(has(path + ":29: models_over_bins.bin9"));
+  EXPECT_EQ(t.warnings,
+            (std::vector<std::string>{
+                path + ":7: key 'shelf_layout' in the top level is not modelled by raekit (2019 "
+                       "kitting cell); ignored",
+                path + ":5: option 'insert_models_over_shelves' is not modelled by raekit (2019 "
+                       "kitting cell); ignored",
+                path + ":29: models_over_bins.bin9: the cell has bin1..bin6 (ARIAC 2017 had 8, "
+                       "2020 16); its parts are put in bin1, which the file leaves empty"}));
   EXPECT_EQ(t.time_limit, -1.0);
-  ASSERT_EQ(t.bins.size(), 1u);  // bin9 skipped
+  EXPECT_EQ(t.year, 2020);
+  EXPECT_EQ(t.year_reason, "options.insert_models_over_shelves (line 5)");
+  ASSERT_EQ(t.bins.size(), 2u);  // bin9 moved to bin1, the lowest bin the file leaves empty
+  EXPECT_EQ(t.bins[1].bin, 1);
+  EXPECT_EQ(t.bins[1].key, "bin9");
   EXPECT_EQ(t.bins[0].rpy, Eigen::Vector3d::Zero());  // rpy defaults
   EXPECT_EQ(t.orders[0].condition, AnnouncementCondition::WantedProducts);
   EXPECT_EQ(t.orders[0].products[0].pose.rpy.x(), 0.0);
@@ -82,8 +94,8 @@ TEST(Parse, UnmodelledKeysWarn) {
   std::ostringstream out, err;
   EXPECT_EQ(validate_files({path}, out, err), 0);
   EXPECT_NE(err.str().find("warning: " + path + ":7: key 'shelf_layout'"), std::string::npos);
-  EXPECT_EQ(out.str().rfind(path + ": ok (1 order, 3 parts, 1 product wanted", 0), 0u)
-      << out.str();
+  EXPECT_EQ(out.str(), path + ": ok (1 order, 7 parts, 1 product wanted, 0 on the belt, 0 faulty, "
+                              "3 warnings, ARIAC 2020)\n");
   std::ostringstream qout, qerr;
   EXPECT_EQ(validate_files({path}, qout, qerr, ValidateOptions{.quiet = true}), 0);
   EXPECT_EQ(qout.str(), "");

@@ -110,3 +110,22 @@ TEST(Scene, ExportedSceneLoadsInMujocoCompile) {
   EXPECT_GT(std::filesystem::file_size(mjb), 10000u);
   std::filesystem::remove_all(dir);
 }
+
+TEST(Scene, BinPartsAreKeptInsideTheBin) {
+  // A 2018 grid starting at the bin corner: the centre moves its footprint radius inside.
+  Pose corner;
+  corner.xyz = Eigen::Vector3d(0.0, 0.0, 0.05);
+  const Pose gear = raekit::sim::in_bin("gear_part", corner);
+  EXPECT_DOUBLE_EQ(gear.xyz.x(), raekit::sim::layout::kGearRadius);
+  EXPECT_DOUBLE_EQ(gear.xyz.y(), raekit::sim::layout::kGearRadius);
+  EXPECT_DOUBLE_EQ(gear.xyz.z(), 0.05);
+  Pose far;
+  far.xyz = Eigen::Vector3d(0.7, 0.55, 0.0);
+  const Pose pulley = raekit::sim::in_bin("pulley_part", far);  // capped at 0.1 m
+  EXPECT_DOUBLE_EQ(pulley.xyz.x(), 0.5);
+  EXPECT_DOUBLE_EQ(pulley.xyz.y(), 0.5);
+  // 2019's grids are inside already: qual_b_1's pulleys at 0.1 m do not move.
+  Pose inside;
+  inside.xyz = Eigen::Vector3d(0.1, 0.4, 0.0);
+  EXPECT_EQ(raekit::sim::in_bin("pulley_part", inside).xyz, inside.xyz);
+}

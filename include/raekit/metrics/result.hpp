@@ -23,6 +23,7 @@ struct RunResult {
   int score = 0;                ///< weighted trial score
   int max_score = 0;            ///< weighted maximum
   bool arm_collision = false;
+  std::string scoring_rules;    ///< which ARIAC year's rules scored it ("ariac2019"); "" unknown
   double sim_time = 0.0;        ///< s of simulated time
   double wall_time = 0.0;       ///< s of wall-clock time
   double cost = 0.0;            ///< the engine's cost of the run (domain-defined, > 0)

@@ -25,6 +25,9 @@ struct PartSpec {
   double spawn_time = 0.0;     ///< seconds; parts with from_belt && spawn_time > 0 start parked
   bool from_belt = false;      ///< a belt arrival (spawned onto the moving belt)
   bool faulty = false;         ///< hidden ground truth
+  /// 2020's "red", "green", "blue", or "" (the type's own colour). Last, so that positional
+  /// initialisers of the fields above stay valid.
+  std::string colour;
 };
 
 /// One part of a built scene (what the World needs to know about it).
@@ -36,6 +39,7 @@ struct PartEntry {
   bool from_belt = false;
   bool starts_parked = false;  ///< in the staging area at t = 0 (spawned later)
   bool faulty = false;
+  std::string colour;          ///< "" = none (PartSpec::colour)
 };
 
 /// The parts of a built scene, in body order.
@@ -79,15 +83,22 @@ struct Cell {
 /// "world", "agvN::kit_tray_N" / "kit_tray_N" (tray at its station). Throws InputError for an
 /// unknown frame.
 [[nodiscard]] Pose frame_to_world(const std::string& frame, const Pose& pose);
-/// The world-frame specs of orders::plan_parts() instances.
+/// A bin part's pose (bin-corner frame) moved, where needed, so that its centre lies at least its
+/// footprint radius (at most 0.1 m) inside the 0.6 m bin: 2017/2018 grids written for other bins
+/// can start on the wall. 2019's grids are all inside already and do not move.
+[[nodiscard]] Pose in_bin(const std::string& type, const Pose& pose);
+/// The world-frame specs of orders::plan_parts() instances; bin parts kept inside by in_bin().
 [[nodiscard]] std::vector<PartSpec> parts_from_instances(
     const std::vector<orders::PartInstance>& instances);
 /// Staging spot number `index` (world, on the floor).
 [[nodiscard]] Pose park_pose(int index);
-/// The MJCF body text of one part (used by build_scene; exposed for tests).
-/// Throws std::invalid_argument for an unknown type.
+/// The MJCF body text of one part (used by build_scene; exposed for tests). A colour ("red",
+/// "green", "blue") overrides the type's material colour; "" keeps it.
+/// Throws std::invalid_argument for an unknown type or colour.
 [[nodiscard]] std::string part_body_xml(const std::string& name, const std::string& type,
-                                        const Pose& pose);
+                                        const Pose& pose, const std::string& colour = "");
+/// The RGBA MJCF text of a part colour ("0.8 0.1 0.1 1" for red); throws for an unknown one.
+[[nodiscard]] std::string colour_rgba(const std::string& colour);
 
 /// The populated cell. Throws std::invalid_argument (bad options, unknown part type, duplicate
 /// names) or std::runtime_error (scene files unreadable).

@@ -28,6 +28,7 @@ struct PartState {
   std::string type;  ///< "gear_part", ...
   Pose pose;         ///< world frame
   bool faulty = false;
+  std::string colour;  ///< 2020's "red", "green", "blue", or "" (none)
 };
 
 /// A portable Gaussian generator: std::mt19937_64 (its output sequence is fixed by the standard)
@@ -109,6 +110,9 @@ struct BreakBeamSpec {
 struct Detection {
   std::string type;  ///< part type; always "" for quality-control sensors
   Pose pose;         ///< part pose in the sensor frame, with noise
+  /// The part's colour as ARIAC 2020's logical camera reports it in the model type
+  /// ("gear_part_red"); "" for an uncoloured part and always for quality-control sensors.
+  std::string colour;
 };
 
 enum class SensorKind { LogicalCamera, QualityControl, BreakBeam };
@@ -119,7 +123,7 @@ struct SensorReport {
   SensorKind kind = SensorKind::LogicalCamera;
   double time = 0.0;   ///< sim time of the report
   Pose sensor_pose;    ///< the sensor's world pose (world = sensor_pose * detection.pose)
-  /// Cameras and QC sensors: the parts seen, sorted by (type, noisy x, y, z) so that the order
+  /// Cameras and QC sensors: the parts seen, sorted by (type, colour, noisy x, y, z) so the order
   /// reveals nothing about ground-truth instances. May be empty (a report that nothing is seen).
   std::vector<Detection> detections;
   bool object_detected = false;  ///< BreakBeam only: the new beam state (true = broken)

@@ -67,10 +67,14 @@ struct DeliveredPart {
   bool faulty = false;
 };
 
-/// One AGV delivery: the tray contents when it arrived off-stage.
+/// One AGV delivery: the tray contents when deliver() was called (ARIAC reads the tray and
+/// time-stamps the submission at the deliver call, ROSAriacTaskManagerPlugin.cc:1117, 1136).
 struct Delivery {
   int agv = 0;  ///< 1..2
-  double time = 0.0;
+  double time = 0.0;  ///< sim time of the deliver() call
+  /// Parts touching the tray (MuJoCo contacts of part geoms with the tray's geoms), plus parts
+  /// locked to it by a delivery under way, in part-registry order. A part resting only on another
+  /// part does not count (ARIAC's tray plugin counts contacts with the tray link).
   std::vector<DeliveredPart> parts;
 };
 
@@ -119,9 +123,18 @@ class World {
 
   // ---- AGVs (1..2) ----
   /// Send the AGV off with its tray; false (nothing happens) when it is not at its station.
+  /// The tray is read now (read_tray, after refreshing the contacts for the current state) and
+  /// recorded as a delivery time-stamped now; those parts are locked to the tray for the trip.
+  /// At the end of the drive-off the locked parts and anything else on the tray are removed.
   bool deliver(int agv);
+  /// What a delivery of `agv` would read now: the parts touching its tray in the contacts of the
+  /// last physics evaluation, plus the parts locked to it by a delivery under way (ARIAC's tray
+  /// plugin: contacting models plus locked models), poses in the tray frame. The scorer's view;
+  /// never the agent's.
+  [[nodiscard]] Delivery read_tray(int agv) const;
   [[nodiscard]] AgvPhase agv_phase(int agv) const { return agvs_.at(agv - 1).phase; }
-  /// Trays that have arrived off-stage so far (their contents: ground_truth(), scorer only).
+  /// Deliveries made so far, counted at the deliver() call (contents: ground_truth(), scorer
+  /// only).
   [[nodiscard]] std::size_t delivery_count() const { return deliveries_.size(); }
   /// The kit tray frame's current world pose.
   [[nodiscard]] Pose tray_pose(int agv) const;
@@ -170,6 +183,7 @@ class World {
     AgvPhase phase = AgvPhase::AtStation;
     double phase_start = 0.0;
     double dir = 1.0;  ///< +1 drives toward +y
+    std::vector<int> locked;  ///< parts read at deliver(): they count until the tray is cleared
   };
   struct Part {
     int body = -1, qadr = -1, dadr = -1;
@@ -189,6 +203,9 @@ class World {
   void park(int part);
   void set_part_state(int part, const Pose& world, const Eigen::Vector3d& v);
   [[nodiscard]] bool on_tray(int part, int agv, Pose* in_tray) const;
+  /// A contact of one of `part`'s geoms with one of `agv`'s tray geoms (d_->contact).
+  [[nodiscard]] bool touches_tray(int part, int agv) const;
+  [[nodiscard]] Pose in_tray_frame(int part, int agv) const;
   [[nodiscard]] std::vector<TrayContents> tray_contents(int* placed) const;
   [[nodiscard]] std::vector<PartState> visible_parts() const;
   [[nodiscard]] Pose body_pose(int body) const;
@@ -204,6 +221,7 @@ class World {
   std::array<Agv, 2> agvs_{};
   std::vector<Part> part_;
   std::vector<int> geom_part_;  ///< geom id -> part index or -1
+  std::vector<int> geom_tray_;  ///< geom id -> AGV (1..2) whose tray it is part of, or 0
   int belt_qadr_ = -1, belt_dadr_ = -1, belt_act_ = -1;
   std::vector<double> vec_, res_;
   std::mt19937_64 rng_;

@@ -1,4 +1,4 @@
-# bad order: a faulty part of a type not in the trial
+# A drop box whose corners are given max-first: Gazebo sorts them, so do we (was a bad case).
 time_limit: 500
 orders:
   order_0:
@@ -21,6 +21,15 @@ models_over_bins:
         rpy: [0, 0, 0]
         num_models_x: 2
         num_models_y: 2
-faulty_products:
-  - gear_part_1
-  - pulley_part_0
+drops:
+  drop_regions:
+    box:
+      frame: agv1::kit_tray_1
+      min:
+        xyz: [0.4, -0.4, 0.0]
+      max:
+        xyz: [-0.4, 0.4, 0.5]
+      destination:
+        xyz: [1, 1, 0.15]
+        rpy: [0, 0, 0]
+      product_type_to_drop: gear_part
