@@ -235,10 +235,6 @@ Pose World::tray_pose(int agv) const {
 bool World::deliver(int agv) {
   Agv& G = agvs_.at(agv - 1);
   if (G.phase != AgvPhase::AtStation) return false;
-  // The contacts in d_ were found at the start of the last substep, before its integration:
-  // evaluate the positions (contacts included) of the current state. Harmless to the
-  // trajectory: the next mj_step1 recomputes all of it from qpos.
-  mj_fwdPosition(model_.get(), d_.get());
   Delivery del = read_tray(agv);
   G.locked.clear();
   for (const DeliveredPart& p : del.parts) G.locked.push_back(parts_.find(p.name));
@@ -249,9 +245,9 @@ bool World::deliver(int agv) {
   return true;
 }
 
-bool World::touches_tray(int part, int agv) const {
-  for (int c = 0; c < d_->ncon; ++c) {
-    const mjContact& con = d_->contact[c];
+bool World::touches_tray(const mjData& d, int part, int agv) const {
+  for (int c = 0; c < d.ncon; ++c) {
+    const mjContact& con = d.contact[c];
     if (con.exclude != 0) continue;  // in the margin gap: not touching
     const bool a = geom_part_[con.geom1] == part && geom_tray_[con.geom2] == agv;
     const bool b = geom_part_[con.geom2] == part && geom_tray_[con.geom1] == agv;
@@ -267,6 +263,11 @@ Pose World::in_tray_frame(int part, int agv) const {
 }
 
 Delivery World::read_tray(int agv) const {
+  // The contacts in d_ were found at the start of the last substep, before its integration:
+  // evaluate those of the current state, on a copy. Not on d_ itself: that changes the steps
+  // after it (measured: ARIAC qual_b_1 seed 1 went from 12 to 10 points, sim time 340 -> 420 s).
+  const DataPtr now = copy_data(model_.get(), d_.get());
+  mj_fwdPosition(model_.get(), now.get());
   const Agv& G = agvs_.at(agv - 1);
   Delivery del;
   del.agv = agv;
@@ -275,7 +276,7 @@ Delivery World::read_tray(int agv) const {
     const int k = static_cast<int>(i);
     if (part_[i].parked) continue;
     const bool locked = std::find(G.locked.begin(), G.locked.end(), k) != G.locked.end();
-    if (!locked && !touches_tray(k, agv)) continue;
+    if (!locked && !touches_tray(*now, k, agv)) continue;
     del.parts.push_back(
         {parts_.parts[i].name, parts_.parts[i].type, in_tray_frame(k, agv), parts_.parts[i].faulty});
   }

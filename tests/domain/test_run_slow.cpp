@@ -96,19 +96,12 @@ TEST(DomainAriacSlow, SampleNotEnoughReachesItsBestAndSaysWhy) {
 
 // One flipped pulley per shipment: without flipping the best is 12/24 (the other three products
 // of each shipment with presence and pose, no all-correct bonus), and the lost lines say so.
-// Since the issue-14 commit (ARIAC fidelity), seeds 1 and 2 reach 10: shipment 1's last pulley
-// is lost to "no good part of this type available" (as seed 3 was at 3ec3df6), while pulleys
-// still come on the belt. Not traced yet: it is the scarce-part loss of issue 19. The test pins
-// today's result so that a fix (or a further change) shows.
-TEST(DomainAriacSlow, QualB1WithoutFlippingSaysWhy) {
+TEST(DomainAriacSlow, QualB1ReachesItsBestWithoutFlippingAndSaysWhy) {
   const auto r = run(ariac("ariac2019_qual_b_1.yaml"));
   expect_runs_to_the_end(r);
   EXPECT_EQ(r.max_score, 24);
-  EXPECT_EQ(r.score, 10) << describe(r);
+  EXPECT_EQ(r.score, 12) << describe(r);
   EXPECT_TRUE(lost_mentions(r, "flipping not supported")) << describe(r);
-  EXPECT_TRUE(lost_mentions(r, "shipment 1 part_3 (pulley_part): no good part of this type "
-                               "available"))
-      << describe(r);
 }
 
 // ---- our challenge orders ----

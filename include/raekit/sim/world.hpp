@@ -123,12 +123,13 @@ class World {
 
   // ---- AGVs (1..2) ----
   /// Send the AGV off with its tray; false (nothing happens) when it is not at its station.
-  /// The tray is read now (read_tray, after refreshing the contacts for the current state) and
+  /// The tray is read now (read_tray) and
   /// recorded as a delivery time-stamped now; those parts are locked to the tray for the trip.
   /// At the end of the drive-off the locked parts and anything else on the tray are removed.
   bool deliver(int agv);
   /// What a delivery of `agv` would read now: the parts touching its tray in the contacts of the
-  /// last physics evaluation, plus the parts locked to it by a delivery under way (ARIAC's tray
+  /// current state (evaluated on a copy of the mjData, so the simulation is untouched), plus the
+  /// parts locked to it by a delivery under way (ARIAC's tray
   /// plugin: contacting models plus locked models), poses in the tray frame. The scorer's view;
   /// never the agent's.
   [[nodiscard]] Delivery read_tray(int agv) const;
@@ -203,8 +204,8 @@ class World {
   void park(int part);
   void set_part_state(int part, const Pose& world, const Eigen::Vector3d& v);
   [[nodiscard]] bool on_tray(int part, int agv, Pose* in_tray) const;
-  /// A contact of one of `part`'s geoms with one of `agv`'s tray geoms (d_->contact).
-  [[nodiscard]] bool touches_tray(int part, int agv) const;
+  /// A contact of one of `part`'s geoms with one of `agv`'s tray geoms in `d`'s contacts.
+  [[nodiscard]] bool touches_tray(const mjData& d, int part, int agv) const;
   [[nodiscard]] Pose in_tray_frame(int part, int agv) const;
   [[nodiscard]] std::vector<TrayContents> tray_contents(int* placed) const;
   [[nodiscard]] std::vector<PartState> visible_parts() const;
