@@ -92,12 +92,14 @@ raekit_module(planning DEPS raekit_acting Threads::Threads)
 # The execution platform: commands (move, approach, suction, deliver, sense) over the World.
 raekit_module(exec DEPS raekit_motion raekit_acting)
 raekit_module(domain DEPS raekit_planning raekit_exec raekit_metrics)
+# Trial generation (`raekit generate`): ARIAC-format trials drawn per profile, reach from domain.
+raekit_module(gen DEPS raekit_domain)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
 add_executable(raekit ${app_srcs})
-target_link_libraries(raekit PRIVATE raekit_domain raekit_render CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(raekit PRIVATE raekit_gen raekit_domain raekit_render CLI11::CLI11 spdlog::spdlog)
 
-foreach(m common orders sim render metrics motion acting planning exec domain)
+foreach(m common orders sim render metrics motion acting planning exec domain gen)
   raekit_tests(${m} DEPS raekit_${m})
 endforeach()
 # The CLI tests run the binary itself.

@@ -15,6 +15,8 @@
 #include "raekit/domain/trace.hpp"
 #include "raekit/exec/platform.hpp"
 #include "raekit/exec/run_loop.hpp"
+#include "raekit/metrics/achievable.hpp"
+#include "raekit/metrics/lost.hpp"
 #include "raekit/metrics/scorer.hpp"
 #include "raekit/orders/parse.hpp"
 #include "raekit/sim/events.hpp"
@@ -50,15 +52,6 @@ struct CostListener : acting::Listener {
 
 std::string root_of(const orders::Order& o) { return o.replaces.empty() ? o.id : o.replaces; }
 
-/// The scoring rules of the trial's ARIAC year (orders::Trial::year).
-metrics::ScoreRules rules_of(const orders::Trial& t) {
-  switch (t.year) {
-    case 2017: return metrics::ScoreRules::Ariac2017;
-    case 2018: return metrics::ScoreRules::Ariac2018;
-    case 2020: return metrics::ScoreRules::Ariac2020;
-    default: return metrics::ScoreRules::Ariac2019;
-  }
-}
 
 /// Scores the deliveries so far as ARIAC's game scorer does (metrics::score_game): the orders as
 /// the World announced them, with their times (an update restarts its order's clock, so earlier
@@ -72,7 +65,7 @@ metrics::TrialScore score_deliveries(const sim::World& world, const Belief& beli
                                      std::vector<orders::Order>& announced,
                                      std::vector<std::string>* warnings) {
   metrics::ScoreOptions so;
-  so.rules = rules_of(trial);
+  so.rules = metrics::rules_of_year(trial.year);
   announced.clear();
   std::vector<metrics::OrderEvent> events;
   for (const auto& a : world.announcements()) {
@@ -415,6 +408,11 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   r.engine = opt.engine;
   r.seed = opt.seed;
   metrics::apply_score(r, score);
+  // The yardstick: the same parts the cell was built from (sim::build_cell's plan_parts).
+  const metrics::Achievable perfect =
+      metrics::achievable_score(trial, orders::plan_parts(trial, opt.seed));
+  r.achievable_score = perfect.score;
+  r.lost_by_cause = metrics::lost_by_cause(score, perfect.game, belief.notes, unstable);
   std::vector<std::string> lost = belief.notes;
   for (const auto& o : trial.orders) {
     bool seen = false;

@@ -93,6 +93,7 @@ void to_json(nlohmann::json& j, const RunResult& r) {
       {"success", r.success},
       {"score", r.score},
       {"max_score", r.max_score},
+      {"achievable_score", r.achievable_score},
       {"arm_collision", r.arm_collision},
       {"scoring_rules", r.scoring_rules},
       {"sim_time", r.sim_time},
@@ -107,6 +108,7 @@ void to_json(nlohmann::json& j, const RunResult& r) {
       {"threads", r.threads},
       {"shipments", r.shipments},
       {"lost", r.lost},
+      {"lost_by_cause", r.lost_by_cause},
       {"warnings", r.warnings},
   };
 }
@@ -126,6 +128,7 @@ void from_json(const nlohmann::json& j, RunResult& r) {
     j.at("score").get_to(x.score);
     j.at("max_score").get_to(x.max_score);
     j.at("arm_collision").get_to(x.arm_collision);
+    x.achievable_score = j.value("achievable_score", -1);  // added later, like scoring_rules
     // Added after schema 1 was fixed: results written before it have none.
     x.scoring_rules = j.value("scoring_rules", std::string());
     j.at("sim_time").get_to(x.sim_time);
@@ -141,6 +144,7 @@ void from_json(const nlohmann::json& j, RunResult& r) {
     x.shipments = j.at("shipments");
     if (!x.shipments.is_array()) throw std::invalid_argument("result JSON: shipments not an array");
     j.at("lost").get_to(x.lost);
+    if (const auto it = j.find("lost_by_cause"); it != j.end()) it->get_to(x.lost_by_cause);
     j.at("warnings").get_to(x.warnings);
     r = std::move(x);
   } catch (const nlohmann::json::exception& e) {

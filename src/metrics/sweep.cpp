@@ -8,7 +8,8 @@ namespace raekit::metrics {
 namespace {
 
 struct GroupAcc {
-  int runs = 0, successes = 0, collisions = 0;
+  int runs = 0, successes = 0, collisions = 0, achievable_runs = 0, full_score = 0;
+  long achieved = 0, achievable = 0;
   Accumulator score, normalized, efficiency, cost, sim_time, wall_time, planning_time, retries,
       failed_commands;
 };
@@ -33,6 +34,12 @@ std::vector<GroupStats> aggregate_runs(const std::vector<RunResult>& runs) {
     g.planning_time.add(r.planning_time);
     g.retries.add(r.retries);
     g.failed_commands.add(r.failed_commands);
+    if (r.achievable_score >= 0) {
+      ++g.achievable_runs;
+      g.achieved += r.score;
+      g.achievable += r.achievable_score;
+      g.full_score += r.score >= r.achievable_score;
+    }
   }
   std::vector<GroupStats> out;
   for (const auto& [key, g] : groups) {
@@ -52,9 +59,47 @@ std::vector<GroupStats> aggregate_runs(const std::vector<RunResult>& runs) {
     s.retries = g.retries.summary();
     s.failed_commands = g.failed_commands.summary();
     s.arm_collisions = g.collisions;
+    s.achievable_runs = g.achievable_runs;
+    s.achieved_points = g.achieved;
+    s.achievable_points = g.achievable;
+    s.full_score = g.full_score;
     out.push_back(std::move(s));
   }
   return out;
+}
+
+std::vector<EngineTotals> totals_by_engine(const std::vector<GroupStats>& groups) {
+  std::map<std::string, EngineTotals> by;
+  for (const auto& g : groups) {
+    EngineTotals& t = by[g.engine];
+    t.engine = g.engine;
+    ++t.orders;
+    t.runs += g.runs;
+    t.successes += g.successes;
+    t.achievable_runs += g.achievable_runs;
+    t.full_score += g.full_score;
+    t.achieved_points += g.achieved_points;
+    t.achievable_points += g.achievable_points;
+    t.sim_time += g.sim_time.mean * g.sim_time.n;
+    t.wall_time += g.wall_time.mean * g.wall_time.n;
+  }
+  std::vector<EngineTotals> out;
+  for (auto& [e, t] : by) out.push_back(std::move(t));
+  return out;
+}
+
+nlohmann::json to_json(const EngineTotals& t) {
+  return nlohmann::json{{"engine", t.engine},
+                        {"orders", t.orders},
+                        {"runs", t.runs},
+                        {"successes", t.successes},
+                        {"achievable_runs", t.achievable_runs},
+                        {"achieved_points", t.achieved_points},
+                        {"achievable_points", t.achievable_points},
+                        {"score_over_achievable", t.score_over_achievable()},
+                        {"full_score", t.full_score},
+                        {"sim_time", t.sim_time},
+                        {"wall_time", t.wall_time}};
 }
 
 nlohmann::json to_json(const GroupStats& g) {
@@ -73,7 +118,12 @@ nlohmann::json to_json(const GroupStats& g) {
                         {"planning_time", to_json(g.planning_time)},
                         {"retries", to_json(g.retries)},
                         {"failed_commands", to_json(g.failed_commands)},
-                        {"arm_collisions", g.arm_collisions}};
+                        {"arm_collisions", g.arm_collisions},
+                        {"achievable_runs", g.achievable_runs},
+                        {"achieved_points", g.achieved_points},
+                        {"achievable_points", g.achievable_points},
+                        {"score_over_achievable", g.score_over_achievable()},
+                        {"full_score", g.full_score}};
 }
 
 nlohmann::json to_json(const std::vector<GroupStats>& groups) {

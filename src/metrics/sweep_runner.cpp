@@ -399,6 +399,14 @@ bool same_outcome(const RunResult& a, const RunResult& b) {
     ja.erase(k);
     jb.erase(k);
   }
+  // A result written before achievable_score existed (-1) agrees with any value of it (and
+  // of lost_by_cause, added with it).
+  if (a.achievable_score < 0 || b.achievable_score < 0) {
+    for (const char* k : {"achievable_score", "lost_by_cause"}) {
+      ja.erase(k);
+      jb.erase(k);
+    }
+  }
   return ja == jb;
 }
 
@@ -615,7 +623,10 @@ std::vector<GroupStats> summarize_runs(std::vector<RunResult> runs) {
 nlohmann::json summary_json(const std::vector<GroupStats>& groups) {
   int n = 0;
   for (const auto& g : groups) n += g.runs;
-  return nlohmann::json{{"schema", kSweepSchema}, {"runs", n}, {"groups", to_json(groups)}};
+  nlohmann::json overall = nlohmann::json::array();
+  for (const auto& t : totals_by_engine(groups)) overall.push_back(to_json(t));
+  return nlohmann::json{
+      {"schema", kSweepSchema}, {"runs", n}, {"groups", to_json(groups)}, {"overall", overall}};
 }
 
 std::string summary_csv(const std::vector<GroupStats>& groups) {
@@ -623,7 +634,8 @@ std::string summary_csv(const std::vector<GroupStats>& groups) {
       "order,engine,n,successes,success_rate,success_ci_lo,success_ci_hi,score_mean,score_se,"
       "cost_n,cost_mean,cost_se,efficiency_mean,efficiency_se,sim_time_mean,sim_time_se,"
       "wall_time_mean,wall_time_se,retries_mean,retries_se,planning_time_mean,planning_time_se,"
-      "arm_collisions\n";
+      "arm_collisions,achievable_runs,achieved_points,achievable_points,score_over_achievable,"
+      "full_score\n";
   for (const auto& g : groups) {
     out += fmt::format("{},{},{},{},{},{},{}", csv_field(g.order), csv_field(g.engine), g.runs,
                        g.successes, g.success_rate(), g.success_ci.lo, g.success_ci.hi);
@@ -632,27 +644,50 @@ std::string summary_csv(const std::vector<GroupStats>& groups) {
     for (const Summary* s : {&g.efficiency, &g.sim_time, &g.wall_time, &g.retries,
                              &g.planning_time})
       out += fmt::format(",{},{}", s->mean, s->stderr_);
-    out += fmt::format(",{}\n", g.arm_collisions);
+    out += fmt::format(",{},{},{},{},{},{}\n", g.arm_collisions, g.achievable_runs,
+                       g.achieved_points, g.achievable_points, g.score_over_achievable(),
+                       g.full_score);
   }
   return out;
 }
 
+namespace {
+/// "0.62 (322/522)", or "n/a" when no run records its achievable score.
+std::string fraction_cell(long achieved, long achievable, int runs) {
+  if (runs == 0 || achievable <= 0) return "n/a";
+  return fmt::format("{:.2f} ({}/{})", double(achieved) / achievable, achieved, achievable);
+}
+}  // namespace
+
 std::string summary_markdown(const std::vector<GroupStats>& groups) {
   std::string out =
-      "| order | engine | n | success [95% CI] | score | cost (successes) | efficiency | "
-      "sim time (s) | wall time (s) | retries | planning (s) |\n"
-      "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|\n";
+      "| order | engine | n | success [95% CI] | score | score / achievable | cost (successes) | "
+      "efficiency | sim time (s) | wall time (s) | retries | planning (s) |\n"
+      "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& g : groups) {
     out += fmt::format("| {} | {} | {} | {:.1f}% [{:.1f}, {:.1f}] | {} | {} | {} | {} | {} | {} | "
-                       "{} |\n",
+                       "{} | {} |\n",
                        md_cell(g.order), md_cell(g.engine), g.runs, 100.0 * g.success_rate(),
                        100.0 * g.success_ci.lo, 100.0 * g.success_ci.hi, mean_se(g.score, 2),
+                       fraction_cell(g.achieved_points, g.achievable_points, g.achievable_runs),
                        mean_se(g.cost, 2), mean_se(g.efficiency, 4), mean_se(g.sim_time, 2),
                        mean_se(g.wall_time, 2), mean_se(g.retries, 2),
                        mean_se(g.planning_time, 3));
   }
+  const auto totals = totals_by_engine(groups);
+  if (!totals.empty()) {
+    out += "\n| engine | orders | runs | full score | score / achievable | sim time (s) | "
+           "wall time (s) |\n|---|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& t : totals)
+      out += fmt::format("| {} | {} | {} | {} of {} | {} | {:.0f} | {:.0f} |\n", md_cell(t.engine),
+                         t.orders, t.runs, t.full_score, t.achievable_runs,
+                         fraction_cell(t.achieved_points, t.achievable_points, t.achievable_runs),
+                         t.sim_time, t.wall_time);
+  }
   out += "\nMean ± standard error; cost over successful runs only; efficiency is 1/cost on "
-         "success, 0 otherwise.\n";
+         "success, 0 otherwise. Score / achievable: summed scores over summed achievable scores "
+         "(what a perfect agent could reach with the parts that exist), over the runs that "
+         "record it; full score: runs that reached it.\n";
   return out;
 }
 
@@ -681,6 +716,11 @@ GroupStats group_stats_from_json(const nlohmann::json& j) {
     g.retries = summary_from_json(j.at("retries"));
     g.failed_commands = summary_from_json(j.at("failed_commands"));
     j.at("arm_collisions").get_to(g.arm_collisions);
+    // Added later: summaries written before have none.
+    g.achievable_runs = j.value("achievable_runs", 0);
+    g.achieved_points = j.value("achieved_points", 0L);
+    g.achievable_points = j.value("achievable_points", 0L);
+    g.full_score = j.value("full_score", 0);
     if (g.runs < 0 || g.successes < 0 || g.successes > g.runs)
       throw std::invalid_argument("successes not in 0..runs");
     return g;
@@ -811,6 +851,7 @@ RunResult fake_result(const RunSpec& spec) {
   r.engine = spec.engine;
   r.seed = spec.seed;
   r.max_score = 6 + int(fnv1a(spec.order) % 10);
+  r.achievable_score = r.max_score;
   r.success = unit(st) < (plan ? 0.85 : 0.7);
   r.score = r.success ? r.max_score : int(unit(st) * r.max_score);
   r.cost = (plan ? 36.0 : 40.0) + 20.0 * unit(st);

@@ -31,6 +31,16 @@ TEST(CliValidate, ValidFilesExitZero) {
       << out.output;
   EXPECT_NE(out.output.find("default.yaml: ok (1 order, 8 parts"), std::string::npos)
       << out.output;
+  // Each valid file's achievable score: ARIAC's stated 18 for final_01; sample_not_enough has
+  // 4 good disks and 4 piston rods for 2 x 3 of each (one shipment complete, 1 + 1 on the other).
+  EXPECT_NE(out.output.find("24 parts, 6 products wanted, 0 on the belt, 0 faulty, 0 warnings, "
+                            "ARIAC 2019)\n  achievable: 18 of 18\n"),
+            std::string::npos)
+      << out.output;
+  EXPECT_NE(out.output.find("  achievable: 22 of 36 (disk_part: 6 wanted, 4 good; "
+                            "piston_rod_part: 6 wanted, 4 good)\n"),
+            std::string::npos)
+      << out.output;
   // Warnings go to stderr, not stdout. Both faulty names of sample_not_enough mark a part (ARIAC's
   // naming), so none is about them.
   EXPECT_EQ(out.output.find("warning: "), std::string::npos);

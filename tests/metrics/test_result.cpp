@@ -99,7 +99,9 @@ TEST(Result, MisplacedSaysWhichPartAndByHowMuch) {
 }
 
 TEST(Result, JsonRoundTrip) {
-  const RunResult r = sample();
+  RunResult r = sample();
+  r.achievable_score = 6;
+  r.lost_by_cause = {{"out of time", 2}, {"pose miss", 1}};
   const nlohmann::json j = to_json(r);
   const RunResult b = run_result_from_json(nlohmann::json::parse(j.dump()));
   EXPECT_EQ(b.order, r.order);
@@ -121,8 +123,17 @@ TEST(Result, JsonRoundTrip) {
   EXPECT_EQ(b.threads, r.threads);
   EXPECT_EQ(b.shipments, r.shipments);
   EXPECT_EQ(b.lost, r.lost);
+  EXPECT_EQ(b.achievable_score, 6);
+  EXPECT_EQ(b.lost_by_cause, r.lost_by_cause);
   EXPECT_EQ(b.warnings, r.warnings);
   EXPECT_EQ(to_json(b), j);
+  // Results written before achievable_score and lost_by_cause existed read as unknown / none.
+  nlohmann::json old = j;
+  old.erase("achievable_score");
+  old.erase("lost_by_cause");
+  const RunResult o = run_result_from_json(old);
+  EXPECT_EQ(o.achievable_score, -1);
+  EXPECT_TRUE(o.lost_by_cause.empty());
   // ADL hooks.
   const nlohmann::json j2 = r;
   EXPECT_EQ(j2.get<RunResult>().seed, r.seed);

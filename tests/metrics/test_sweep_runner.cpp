@@ -228,6 +228,8 @@ TEST(SweepSummary, WritersFromKnownRuns) {
   runs.push_back(known("a.yaml", "rae", 3, true, 10, 30.0));
   runs.push_back(known("a.yaml", "rae", 4, false, 6, 99.0));
   runs.push_back(known("x,\"y\".yaml", "rae-plan", 1, false, 0, 5.0));
+  // a.yaml's runs record an achievable score of 10 (36 of 40 reached, 3 in full); x's does not.
+  for (int i = 0; i < 4; ++i) runs[i].achievable_score = 10;
   const auto groups = summarize_runs(runs);
   ASSERT_EQ(groups.size(), 2u);
 
@@ -237,7 +239,10 @@ TEST(SweepSummary, WritersFromKnownRuns) {
             "order,engine,n,successes,success_rate,success_ci_lo,success_ci_hi,score_mean,"
             "score_se,cost_n,cost_mean,cost_se,efficiency_mean,efficiency_se,sim_time_mean,"
             "sim_time_se,wall_time_mean,wall_time_se,retries_mean,retries_se,"
-            "planning_time_mean,planning_time_se,arm_collisions");
+            "planning_time_mean,planning_time_se,arm_collisions,achievable_runs,achieved_points,"
+            "achievable_points,score_over_achievable,full_score");
+  EXPECT_NE(csv[1].find(",4,36,40,0.9,3"), std::string::npos) << csv[1];
+  EXPECT_NE(csv[2].find(",0,0,0,0,0"), std::string::npos) << csv[2];
   const auto ci = wilson_interval(3, 4);
   EXPECT_EQ(csv[1].rfind(fmt::format("a.yaml,rae,4,3,0.75,{},{},9,1,3,20,{},", ci.lo, ci.hi,
                                      10.0 / std::sqrt(3.0)),
@@ -249,16 +254,24 @@ TEST(SweepSummary, WritersFromKnownRuns) {
 
   const auto md = lines_of(summary_markdown(groups));
   ASSERT_GE(md.size(), 4u);
-  EXPECT_EQ(md[0].rfind("| order | engine | n | success [95% CI] | score | cost", 0), 0u);
+  EXPECT_EQ(md[0].rfind("| order | engine | n | success [95% CI] | score | score / achievable "
+                        "| cost",
+                        0),
+            0u);
   EXPECT_EQ(md[2].rfind(fmt::format("| a.yaml | rae | 4 | 75.0% [{:.1f}, {:.1f}] | 9.00 ± 1.00 "
-                                    "| 20.00 ± 5.77 |",
+                                    "| 0.90 (36/40) | 20.00 ± 5.77 |",
                                     100 * ci.lo, 100 * ci.hi),
                         0),
             0u)
       << md[2];
-  EXPECT_NE(md[3].find("| rae-plan | 1 | 0.0% [0.0, 79.3] | 0.00 ± 0.00 | - |"),
+  EXPECT_NE(md[3].find("| rae-plan | 1 | 0.0% [0.0, 79.3] | 0.00 ± 0.00 | n/a | - |"),
             std::string::npos)
       << md[3];
+  // The per-engine lines over all orders.
+  const std::string all = summary_markdown(groups);
+  EXPECT_NE(all.find("| rae | 1 | 4 | 3 of 4 | 0.90 (36/40) | 318 | 4 |"), std::string::npos)
+      << all;
+  EXPECT_NE(all.find("| rae-plan | 1 | 1 | 0 of 0 | n/a | 10 | 1 |"), std::string::npos) << all;
 
   const auto j = summary_json(groups);
   EXPECT_EQ(j["schema"], kSweepSchema);
@@ -271,6 +284,11 @@ TEST(SweepSummary, WritersFromKnownRuns) {
   EXPECT_DOUBLE_EQ(j["groups"][0]["cost"]["stderr"].get<double>(), 10.0 / std::sqrt(3.0));
   EXPECT_DOUBLE_EQ(j["groups"][0]["efficiency"]["mean"].get<double>(),
                    (0.1 + 0.05 + 1.0 / 30.0) / 4.0);
+  EXPECT_DOUBLE_EQ(j["groups"][0]["score_over_achievable"].get<double>(), 0.9);
+  ASSERT_EQ(j["overall"].size(), 2u);
+  EXPECT_EQ(j["overall"][0]["engine"], "rae");
+  EXPECT_EQ(j["overall"][0]["achieved_points"], 36);
+  EXPECT_EQ(j["overall"][0]["full_score"], 3);
   // Round trip through group_stats_from_json and read_summary.
   TempDir t;
   write_summaries(t.path, groups);

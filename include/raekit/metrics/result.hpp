@@ -2,6 +2,7 @@
 /// The record of one run (one trial, one engine, one seed): what the CLI writes as result JSON.
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct RunResult {
   bool success = false;         ///< every shipment delivered with full score (and no collision)
   int score = 0;                ///< weighted trial score
   int max_score = 0;            ///< weighted maximum
+  /// What a perfect agent could score with the parts that exist (metrics/achievable.hpp); -1:
+  /// unknown (results written before the field existed).
+  int achievable_score = -1;
   bool arm_collision = false;
   std::string scoring_rules;    ///< which ARIAC year's rules scored it ("ariac2019"); "" unknown
   double sim_time = 0.0;        ///< s of simulated time
@@ -36,6 +40,8 @@ struct RunResult {
   int threads = 1;
   nlohmann::json shipments = nlohmann::json::array();  ///< to_json(ShipmentScore) of each
   std::vector<std::string> lost;      ///< what was lost and why, one line each
+  /// Points short of achievable_score by cause (metrics/lost.hpp); empty when unknown or none.
+  std::map<std::string, int> lost_by_cause;
   std::vector<std::string> warnings;
 
   /// efficiency = success && cost > 0 ? 1 / cost : 0.
