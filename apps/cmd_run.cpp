@@ -131,6 +131,9 @@ RAEKIT_COMMAND(
                      "rae-plan: deterministic cap on rollouts per decision (0 = none)")
           ->capture_default_str()
           ->check(raekit::app::at_least(0));
+      sub.add_flag("--sleep", a->opts.sleep,
+                   "Parts at rest sleep (stop colliding until something nears them): faster; "
+                   "docs/physics.md");
       sub.add_flag("--no-belt-prior", [a](std::int64_t) { a->opts.rollout_arrivals = false; },
                    "rae-plan: rollouts do not sample future belt arrivals (an ablation)");
       sub.add_option("--drop-prior", a->opts.drop_region_prior,

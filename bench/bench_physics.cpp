@@ -40,11 +40,16 @@ void BM_RawMjStep(benchmark::State& state) {
 }
 BENCHMARK(BM_RawMjStep)->Unit(benchmark::kMicrosecond);
 
+/// Arg 0: sensors on/off; arg 1: sleeping parts on/off (WorldOptions::sleep; the cell settles
+/// for 1 s first, so with sleep the resting parts are asleep as they are most of a run).
 void BM_WorldStep(benchmark::State& state) {
   auto& f = fixture();
   sim::WorldOptions o;
   o.sensors = state.range(0) != 0;
+  o.sleep = state.range(1) != 0;
   sim::World w(f.cell.model, f.cell.parts, f.trial, o);
+  (void)w.run_for(1.0);
+  state.counters["asleep"] = w.asleep_count();
   const int nsub = static_cast<int>(std::lround(o.control_period / f.cell.model->opt.timestep));
   for (auto _ : state) {
     w.step();
@@ -56,7 +61,12 @@ void BM_WorldStep(benchmark::State& state) {
   state.counters["realtime_x"] = benchmark::Counter(state.iterations() * o.control_period,
                                                     benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_WorldStep)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WorldStep)
+    ->Args({1, 0})
+    ->Args({0, 0})
+    ->Args({1, 1})
+    ->Args({0, 1})
+    ->Unit(benchmark::kMicrosecond);
 
 /// mj_steps per second of World::step over `seconds` of simulated time.
 double world_steps_per_second(double seconds) {

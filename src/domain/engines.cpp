@@ -177,6 +177,7 @@ EngineSelector make_rae_plan(const SelectorContext& c) {
     throw InputError("engine", 0, "rae-plan needs the cell, the trial and the method library");
   KittingRolloutOptions ro;  // rollouts use the run's library (built with c.methods)
   ro.world.sample_arrivals = c.rollout_arrivals;
+  ro.world.world.sleep = c.sleep;
   ro.world.drop_region_prior = c.drop_region_prior;
   planning::RaePlanOptions po = c.plan;
   if (!po.plan_task) {

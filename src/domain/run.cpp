@@ -90,7 +90,14 @@ metrics::TrialScore score_deliveries(const sim::World& world, const Belief& beli
     const orders::Order* order = nullptr;
     for (const auto& o : announced)
       if (root_of(o) == r.root) order = &o;
-    if (!order) continue;  // a record names an announced order; defensive
+    if (!order) {  // a record always names an announced order: a bug if not, so say it
+      if (warnings)
+        warnings->push_back(fmt::format(
+            "delivery on agv{} at {:.1f} s: its record names order '{}', never announced; "
+            "not scored",
+            d.agv, d.time, r.root));
+      continue;
+    }
     metrics::Delivery md;
     md.agv = d.agv;
     md.time = d.time;
@@ -175,6 +182,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   const sim::Cell cell = sim::build_cell(trial, opt.seed);
   sim::WorldOptions wopt;
   wopt.seed = opt.seed;
+  wopt.sleep = opt.sleep;
   sim::World world(cell.model, cell.parts, trial, wopt);
   std::map<std::string, std::string> colour_of;  // 2020's part colours, for its scoring rules
   for (const auto& p : cell.parts.parts)
@@ -198,6 +206,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   sctx.methods = &opt.methods;
   sctx.plan = opt.plan;
   sctx.rollout_arrivals = opt.rollout_arrivals;
+  sctx.sleep = opt.sleep;
   sctx.drop_region_prior = opt.drop_region_prior;
   if (trace.enabled())
     sctx.trace = [&trace](const std::string& name, nlohmann::json fields) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 
 #include "raekit/sim/layout.hpp"
@@ -23,6 +24,18 @@ std::pair<double, double> cosine_profile(double t, double duration, double dist)
   const double w = kPi / duration;
   return {dist * (1 - std::cos(w * t)) / 2, dist * w * std::sin(w * t) / 2};
 }
+
+// Sleeping parts (WorldOptions::sleep). A part is at rest below these speeds (its free joint's
+// linear m/s, angular rad/s); it may sleep after kSleepAfter periods at rest (0.5 s). A part
+// moving faster than the mover speeds wakes sleepers it nears. Margins are between bounding
+// shapes: wide enough for an arm at 2 m/s to be seen two periods before it can touch.
+constexpr double kStillV = 0.002, kStillW = 0.02;
+constexpr double kMoverV = 0.01, kMoverW = 0.1;
+constexpr int kSleepAfter = 50;
+constexpr double kWakeMargin = 0.05, kTouchMargin = 0.01;
+
+/// The World stepping on this thread (set by World::step): the contact filter's context.
+thread_local const void* tl_stepping = nullptr;
 
 /// The AGV number (1..2) of a tray frame name ("agv2::kit_tray_2", "kit_tray_2"), or 0.
 int tray_of_frame(const std::string& frame) {
@@ -89,6 +102,15 @@ World::World(ModelPtr model, PartRegistry parts, const orders::Trial& trial, Wor
       if (m->geom_bodyid[k] == body && (m->geom_contype[k] || m->geom_conaffinity[k]))
         geom_tray_[k] = g + 1;
   }
+  for (int k = 0; k < m->ngeom; ++k)
+    if (geom_tray_[k]) tray_geoms_[geom_tray_[k] - 1].push_back(k);
+  // Arm geoms: every colliding geom of a body named armN... (links, carriage, cup and pads).
+  for (int k = 0; k < m->ngeom; ++k) {
+    if (!m->geom_contype[k] && !m->geom_conaffinity[k]) continue;
+    const char* bn = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[k]);
+    const std::string b = bn ? bn : "";
+    if (b.rfind("arm1", 0) == 0 || b.rfind("arm2", 0) == 0) arm_geoms_.push_back(k);
+  }
   geom_part_.assign(m->ngeom, -1);
   part_.resize(parts_.parts.size());
   for (std::size_t i = 0; i < parts_.parts.size(); ++i) {
@@ -105,6 +127,7 @@ World::World(ModelPtr model, PartRegistry parts, const orders::Trial& trial, Wor
       if (m->geom_bodyid[g] == p.body) {
         p.geoms.push_back(g);
         geom_part_[g] = static_cast<int>(i);
+        p.radius = std::max(p.radius, mju_norm3(m->geom_pos + 3 * g) + m->geom_rbound[g]);
       }
   }
   init_state(trial);
@@ -172,6 +195,15 @@ void World::init_state(const orders::Trial& trial) {
   for (std::size_t i = 0; i < parts_.parts.size(); ++i) {
     part_[i].parked = parts_.parts[i].starts_parked;
     part_[i].spawned = !parts_.parts[i].starts_parked;
+    part_[i].asleep = false;
+    part_[i].still = 0;
+  }
+  n_asleep_ = 0;
+  if (opts_.sleep) {
+    // One filter for the process (a global of MuJoCo's): it applies the built-in test to every
+    // World's collisions and drops asleep parts' pairs only for the World stepping on the thread.
+    static std::once_flag installed;
+    std::call_once(installed, [] { mjcb_contactfilter = &World::contact_filter; });
   }
   sensors_.reset();
   if (opts_.sensors)
@@ -398,11 +430,17 @@ StepStatus World::step() {
   const mjModel* m = model_.get();
   mjData* d = d_.get();
   if (unstable_) return StepStatus::Unstable;
+  struct Stepping {  // this World's collisions are the filter's for the period
+    const void* prev;
+    explicit Stepping(const void* w) : prev(tl_stepping) { tl_stepping = w; }
+    ~Stepping() { tl_stepping = prev; }
+  } stepping(this);
   for (int k = 0; k < nsub_; ++k) {
     const double t_before = d->time;
     mj_step1(m, d);
     substep_control();
     mj_step2(m, d);
+    if (n_asleep_ > 0) hold_sleepers();
     const bool bad = d->warning[mjWARN_BADQPOS].number > 0 ||
                      d->warning[mjWARN_BADQVEL].number > 0 ||
                      d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADCTRL].number;
@@ -435,6 +473,7 @@ StepStatus World::run_for(double seconds) {
 }
 
 void World::set_part_state(int part, const Pose& world, const Eigen::Vector3d& v) {
+  wake(part);  // a teleported part starts awake wherever it lands
   const Part& p = part_[part];
   const Eigen::Quaterniond q = world.quaternion().normalized();
   mjtNum* qp = d_->qpos + p.qadr;
@@ -588,6 +627,7 @@ void World::after_period() {
     }
   }
   if (moved) mj_forward(model_.get(), d_.get());
+  if (opts_.sleep) update_sleep();
   // Announcements, blackout, sensors.
   int placed = 0;
   const auto trays = tray_contents(&placed);
@@ -597,6 +637,126 @@ void World::after_period() {
     auto reps = sensors_->tick(t, visible_parts(), blackout_.active());
     for (auto& r : reps) reports_.push_back(std::move(r));
   }
+}
+
+// ---- sleeping parts ----
+
+int World::contact_filter(const mjModel* m, mjData* d, int g1, int g2) {
+  // MuJoCo's own test, which a user filter replaces (engine_collision_driver.c).
+  if (!(m->geom_contype[g1] & m->geom_conaffinity[g2]) &&
+      !(m->geom_contype[g2] & m->geom_conaffinity[g1]))
+    return 1;
+  const auto* w = static_cast<const World*>(tl_stepping);
+  if (!w || w->n_asleep_ == 0 || w->d_.get() != d) return 0;
+  const int p1 = w->geom_part_[g1], p2 = w->geom_part_[g2];
+  return (p1 >= 0 && w->part_[p1].asleep) || (p2 >= 0 && w->part_[p2].asleep);
+}
+
+void World::hold_sleepers() {
+  for (const Part& p : part_) {
+    if (!p.asleep) continue;
+    std::copy(p.rest_qpos.begin(), p.rest_qpos.end(), d_->qpos + p.qadr);
+    std::fill(d_->qvel + p.dadr, d_->qvel + p.dadr + 6, 0.0);
+  }
+}
+
+void World::wake(int part) {
+  Part& p = part_[part];
+  p.still = 0;
+  if (!p.asleep) return;
+  p.asleep = false;
+  --n_asleep_;
+}
+
+double World::mover_distance(int g, const Eigen::Vector3d& p) const {
+  const mjModel* m = model_.get();
+  const Eigen::Map<const Eigen::Vector3d> x(d_->geom_xpos + 3 * g);
+  const int type = m->geom_type[g];
+  if (type == mjGEOM_CAPSULE || type == mjGEOM_CYLINDER) {
+    const mjtNum* R = d_->geom_xmat + 9 * g;
+    const Eigen::Vector3d axis(R[2], R[5], R[8]);
+    const double half = m->geom_size[3 * g + 1];
+    const double t = std::clamp((p - x).dot(axis), -half, half);
+    return std::max(0.0, (p - (x + t * axis)).norm() - m->geom_size[3 * g]);
+  }
+  return std::max(0.0, (p - x).norm() - m->geom_rbound[g]);
+}
+
+void World::update_sleep() {
+  const std::size_t n = part_.size();
+  std::vector<char> moving(n, 0), held(n, 0), cand(n, 0);
+  for (const Arm& A : arms_)
+    if (A.held >= 0) held[static_cast<std::size_t>(A.held)] = 1;
+  auto centre = [&](std::size_t i) {
+    return Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(d_->xpos + 3 * part_[i].body));
+  };
+  std::vector<Eigen::Vector3d> c(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    c[i] = centre(i);
+    Part& p = part_[i];
+    if (p.asleep) continue;
+    const mjtNum* v = d_->qvel + p.dadr;
+    const double lin = mju_norm3(v), ang = mju_norm3(v + 3);
+    moving[i] = held[i] || lin > kMoverV || ang > kMoverW;
+    p.still = (!held[i] && lin < kStillV && ang < kStillW) ? p.still + 1 : 0;
+  }
+  auto near = [&](std::size_t i, std::size_t j, double margin) {
+    return (c[i] - c[j]).norm() < part_[i].radius + part_[j].radius + margin;
+  };
+  // Something that moves within the wake margin: an arm, a driving AGV's tray, a moving part.
+  auto mover_near = [&](std::size_t i) {
+    const double reach = part_[i].radius + kWakeMargin;
+    for (const int g : arm_geoms_)
+      if (mover_distance(g, c[i]) < reach) return true;
+    for (int a = 0; a < 2; ++a)
+      if (agvs_[a].phase != AgvPhase::AtStation)
+        for (const int g : tray_geoms_[a])
+          if (mover_distance(g, c[i]) < reach) return true;
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i && moving[j] && near(i, j, kWakeMargin)) return true;
+    return false;
+  };
+  // Wake: a mover near, or any awake part almost touching (it may be settling against this one).
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!part_[i].asleep) continue;
+    bool w = mover_near(i);
+    for (std::size_t j = 0; j < n && !w; ++j)
+      w = j != i && !part_[j].asleep && near(i, j, kTouchMargin);
+    if (w) wake(static_cast<int>(i));
+  }
+  // Sleep: at rest long enough, nothing moving near, and every awake part almost touching it
+  // falls asleep with it (a group sleeps at once, or not at all: no sleeper beside an awake
+  // neighbour that would wake it the next period).
+  for (std::size_t i = 0; i < n; ++i)
+    cand[i] = !part_[i].asleep && !held[i] && part_[i].still >= kSleepAfter && !mover_near(i);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!cand[i]) continue;
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != i && !cand[j] && !part_[j].asleep && near(i, j, kTouchMargin)) {
+          cand[i] = 0;
+          changed = true;
+          break;
+        }
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!cand[i]) continue;
+    Part& p = part_[i];
+    std::copy(d_->qpos + p.qadr, d_->qpos + p.qadr + 7, p.rest_qpos.begin());
+    std::fill(d_->qvel + p.dadr, d_->qvel + p.dadr + 6, 0.0);
+    p.asleep = true;
+    ++n_asleep_;
+  }
+}
+
+int World::asleep_count() const { return n_asleep_; }
+
+bool World::asleep(const std::string& name) const {
+  const int i = parts_.find(name);
+  if (i < 0) throw std::out_of_range("no part named " + name);
+  return part_[static_cast<std::size_t>(i)].asleep;
 }
 
 std::vector<SensorReport> World::take_sensor_reports() {

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "raekit/domain/run.hpp"
+#include "raekit/sim/world.hpp"
 
 using namespace raekit;
 using raekit::domain::RunOptions;
@@ -47,6 +48,39 @@ bool lost_mentions(const metrics::RunResult& r, const std::string& needle) {
 }
 
 }  // namespace
+
+// ---- sleeping parts against full physics ----
+
+// Whole runs with resting parts asleep (WorldOptions::sleep) against full physics: the same
+// outcome, and every part ends where full physics leaves it, within ARIAC's pose tolerance.
+TEST(DomainSleepSlow, WholeRunsEndAsInFullPhysics) {
+  for (const char* trial : {"ariac2019_final_01.yaml", "ariac2019_qual_b_2.yaml"}) {
+    std::map<std::string, Pose> last[2];
+    metrics::RunResult r[2];
+    for (int sleep = 0; sleep < 2; ++sleep) {
+      RunOptions o;
+      o.order = ariac(trial);
+      o.quiet = true;
+      o.sleep = sleep == 1;
+      domain::RunHooks hooks;
+      hooks.on_tick = [&last, sleep](const sim::World& w, const domain::RunStatus&) {
+        for (const auto& p : w.registry().parts) last[sleep][p.name] = w.part_pose(p.name);
+      };
+      r[sleep] = domain::run_order(o, hooks);
+    }
+    SCOPED_TRACE(trial);
+    EXPECT_EQ(r[1].score, r[0].score) << describe(r[1]);
+    EXPECT_EQ(r[1].success, r[0].success);
+    EXPECT_NEAR(r[1].sim_time, r[0].sim_time, 0.05 * r[0].sim_time);
+    ASSERT_EQ(last[0].size(), last[1].size());
+    for (const auto& [name, p] : last[0]) {
+      const Pose& q = last[1].at(name);
+      EXPECT_LT((p.xyz - q.xyz).head<2>().norm(), 0.03) << name;
+      EXPECT_LT(std::abs(p.xyz.z() - q.xyz.z()), 0.03) << name;
+      EXPECT_GT(std::abs(p.quaternion().dot(q.quaternion())), 0.95) << name;
+    }
+  }
+}
 
 // ---- the shared ARIAC 2019 trials ----
 
@@ -89,6 +123,8 @@ TEST(DomainAriacSlow, SampleNotEnoughReachesItsBestAndSaysWhy) {
   expect_runs_to_the_end(r);
   EXPECT_EQ(r.max_score, 36);
   EXPECT_EQ(r.score, 22) << describe(r);
+  EXPECT_EQ(r.achievable_score, 22);  // what exists: nothing is lost by the agent
+  EXPECT_TRUE(r.lost_by_cause.empty()) << describe(r);
   EXPECT_TRUE(lost_mentions(r, "no good part of this type available")) << describe(r);
   ASSERT_FALSE(r.shipments.empty());
   EXPECT_TRUE(r.shipments[0].value("complete", false)) << describe(r);
@@ -102,6 +138,9 @@ TEST(DomainAriacSlow, QualB1ReachesItsBestWithoutFlippingAndSaysWhy) {
   EXPECT_EQ(r.max_score, 24);
   EXPECT_EQ(r.score, 12) << describe(r);
   EXPECT_TRUE(lost_mentions(r, "flipping not supported")) << describe(r);
+  // All 12 points short of the achievable 24 are the two flipped pulleys' (and the bonuses).
+  EXPECT_EQ(r.achievable_score, 24);
+  EXPECT_EQ(r.lost_by_cause, (std::map<std::string, int>{{"flipping", 12}})) << describe(r);
 }
 
 // ---- our challenge orders ----

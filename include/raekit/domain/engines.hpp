@@ -34,6 +34,7 @@ struct SelectorContext {
   const MethodOptions* methods = nullptr;  ///< the tunables `library` was built with
   planning::RaePlanOptions plan = {};      ///< look-ahead options (--threads, --samples, ...)
   bool rollout_arrivals = true;    ///< rollouts sample belt arrivals (RunOptions)
+  bool sleep = false;              ///< rollout worlds let resting parts sleep (RunOptions)
   double drop_region_prior = 0.5;  ///< rollouts' drop-region prior (RunOptions)
   /// Writes a domain event to the run's trace ({"k":"event","event":name,...}); empty: no trace.
   std::function<void(const std::string& name, nlohmann::json fields)> trace;

@@ -29,6 +29,8 @@ struct RunOptions {
   bool rollout_arrivals = true;
   /// rae-plan: probability that a spot where a grip was lost is a drop region in a rollout.
   double drop_region_prior = 0.5;
+  /// Parts at rest sleep in the World and in rollouts (sim::WorldOptions::sleep).
+  bool sleep = false;
   /// Throws InputError for an empty order path, negative max_time or order_retries, a
   /// drop_region_prior outside [0, 1], or invalid look-ahead options.
   void validate() const;

@@ -42,6 +42,11 @@ struct WorldOptions {
   /// Vacuum pull on a held part as a multiple of its weight (the adhesion actuator's ctrl is
   /// scaled per part: a soft contact pulled much harder than needed sinks the part into the cup).
   double suction_hold_g = 20.0;
+  /// Let parts at rest sleep (docs/physics.md, "Sleeping parts"): a part still for
+  /// kSleepAfter periods with nothing moving near it stops colliding and is held where it rests;
+  /// it wakes when an arm, a moving AGV tray or a moving part comes within a margin of it, or
+  /// when it is teleported (belt arrival, park, drop region). Off: every part is integrated.
+  bool sleep = false;
   /// Throws std::invalid_argument on a non-positive period or gains.
   void validate() const;
 };
@@ -166,6 +171,10 @@ class World {
   [[nodiscard]] const mjModel* model() const { return model_.get(); }
   [[nodiscard]] const mjData* data() const { return d_.get(); }
   [[nodiscard]] const PartRegistry& registry() const { return parts_; }
+  /// Parts asleep now (always 0 without WorldOptions::sleep).
+  [[nodiscard]] int asleep_count() const;
+  /// Whether the part `name` is asleep now.
+  [[nodiscard]] bool asleep(const std::string& name) const;
 
  private:
   struct Arm {
@@ -191,6 +200,10 @@ class World {
     double mass = 0.0;
     std::vector<int> geoms;
     bool parked = false, spawned = false;
+    double radius = 0.0;  ///< bounding sphere about the body origin (every geom inside)
+    bool asleep = false;
+    int still = 0;        ///< consecutive periods at rest (sleep candidates need kSleepAfter)
+    std::array<mjtNum, 7> rest_qpos{};  ///< where an asleep part is held
   };
 
   /// Everything but the model lookups: the state a fresh World starts in (ctor and reset).
@@ -201,6 +214,18 @@ class World {
   /// The geom touching the cup body in `con`, or -1 when the contact does not involve the cup.
   [[nodiscard]] int cup_other(const Arm& A, const mjContact& con) const;
   void after_period();
+  /// Sleeping parts: wake those a mover nears, put to sleep those at rest with nothing near.
+  void update_sleep();
+  /// Hold asleep parts where they rest (after each substep's integration).
+  void hold_sleepers();
+  void wake(int part);
+  /// The distance from `p` to the surface of the moving geom `g` (capsule/cylinder: its axis
+  /// segment less the radius; other types: the bounding sphere), 0 inside.
+  [[nodiscard]] double mover_distance(int g, const Eigen::Vector3d& p) const;
+  /// MuJoCo's contact filter while sleep is on (mjcb_contactfilter replaces the built-in
+  /// contype/conaffinity test, so it does that test too): also drops pairs with an asleep part
+  /// of the World stepping on this thread.
+  static int contact_filter(const mjModel* m, mjData* d, int g1, int g2);
   void park(int part);
   void set_part_state(int part, const Pose& world, const Eigen::Vector3d& v);
   [[nodiscard]] bool on_tray(int part, int agv, Pose* in_tray) const;
@@ -223,6 +248,9 @@ class World {
   std::vector<Part> part_;
   std::vector<int> geom_part_;  ///< geom id -> part index or -1
   std::vector<int> geom_tray_;  ///< geom id -> AGV (1..2) whose tray it is part of, or 0
+  std::vector<int> arm_geoms_;  ///< colliding geoms of both arms (movers for sleeping parts)
+  std::array<std::vector<int>, 2> tray_geoms_;  ///< each AGV's tray geoms (movers while it drives)
+  int n_asleep_ = 0;
   int belt_qadr_ = -1, belt_dadr_ = -1, belt_act_ = -1;
   std::vector<double> vec_, res_;
   std::mt19937_64 rng_;
