@@ -101,7 +101,6 @@ metrics::TrialScore score_deliveries(const sim::World& world, const Belief& beli
     metrics::Delivery md;
     md.agv = d.agv;
     md.time = d.time;
-    md.shipment = r.shipment;
     md.shipment_type = metrics::shipment_type_name(*order, r.shipment, so.rules);
     for (const auto& p : d.parts) {
       const auto c = colour_of.find(p.name);

@@ -400,69 +400,7 @@ ShipmentScore score_shipment(const orders::Order& order, int shipment_index,
                       shipment_index, delivery, opt);
 }
 
-std::vector<int> order_weights(const std::vector<orders::Order>& active_orders,
-                               const ScoreOptions& opt) {
-  std::vector<int> w;
-  if (active_orders.empty()) return w;
-  const std::string first = root_id(active_orders.front());
-  for (const auto& o : active_orders)
-    w.push_back(is_greedy_year(opt.rules) ? 1
-                : root_id(o) == first     ? opt.first_order_weight
-                                          : opt.later_order_weight);
-  return w;
-}
-
-std::vector<orders::Order> apply_updates(const std::vector<orders::Order>& announced) {
-  std::vector<orders::Order> active;
-  for (const auto& o : announced) {
-    auto it = std::find_if(active.begin(), active.end(), [&](const orders::Order& a) {
-      return root_id(a) == root_id(o);
-    });
-    if (it != active.end())
-      *it = o;
-    else
-      active.push_back(o);
-  }
-  return active;
-}
-
 namespace {
-
-/// score_trial's assignment of deliveries to shipments (see the header).
-std::vector<const Delivery*> assign_deliveries(const orders::Order& order,
-                                               const std::vector<Delivery>& dels,
-                                               std::vector<std::string>& warnings) {
-  const int k = order.shipment_count;
-  std::vector<const Delivery*> assigned(static_cast<size_t>(std::max(k, 0)), nullptr);
-  std::vector<size_t> idx(dels.size());
-  std::iota(idx.begin(), idx.end(), 0);
-  std::stable_sort(idx.begin(), idx.end(),
-                   [&](size_t a, size_t b) { return dels[a].time < dels[b].time; });
-  auto ignore = [&](size_t d, const std::string& why) {
-    warnings.push_back(fmt::format("order '{}': delivery {} (agv{}, t={:.2f}) ignored: {}",
-                                   order.id, d, dels[d].agv, dels[d].time, why));
-  };
-  // Explicit claims first (in time order), then the rest take the lowest free shipment.
-  for (size_t d : idx) {
-    const int sh = dels[d].shipment;
-    if (sh < 0) continue;
-    if (sh >= k)
-      ignore(d, fmt::format("shipment {} out of [0, {})", sh, k));
-    else if (assigned[static_cast<size_t>(sh)])
-      ignore(d, fmt::format("shipment {} was already delivered", sh));
-    else
-      assigned[static_cast<size_t>(sh)] = &dels[d];
-  }
-  for (size_t d : idx) {
-    if (dels[d].shipment >= 0) continue;
-    auto free = std::find(assigned.begin(), assigned.end(), nullptr);
-    if (free == assigned.end())
-      ignore(d, fmt::format("all {} shipments already delivered", k));
-    else
-      *free = &dels[d];
-  }
-  return assigned;
-}
 
 /// Sum the weighted orders into the trial; the collision rule of the year.
 void finish_trial(TrialScore& trial) {
@@ -481,44 +419,6 @@ void finish_trial(TrialScore& trial) {
 }
 
 }  // namespace
-
-TrialScore score_trial(const std::vector<orders::Order>& active_orders,
-                       const std::vector<std::vector<Delivery>>& deliveries_per_order,
-                       bool arm_collision, const ScoreOptions& opt) {
-  opt.validate();
-  if (deliveries_per_order.size() > active_orders.size())
-    throw std::invalid_argument(fmt::format("score_trial: deliveries for {} orders, only {} active",
-                                            deliveries_per_order.size(), active_orders.size()));
-  std::set<std::string> roots;
-  for (const auto& o : active_orders)
-    if (!roots.insert(root_id(o)).second)
-      throw std::invalid_argument(fmt::format(
-          "score_trial: order '{}' and another active order are versions of '{}' (apply_updates)",
-          o.id, root_id(o)));
-
-  TrialScore trial;
-  trial.arm_collision = arm_collision;
-  trial.rules = opt.rules;
-  const std::vector<int> weights = order_weights(active_orders, opt);
-  for (size_t i = 0; i < active_orders.size(); ++i) {
-    const orders::Order& order = active_orders[i];
-    OrderScore os;
-    os.id = order.id;
-    os.weight = weights[i];
-    std::vector<const Delivery*> assigned(static_cast<size_t>(std::max(order.shipment_count, 0)),
-                                          nullptr);
-    if (i < deliveries_per_order.size())
-      assigned = assign_deliveries(order, deliveries_per_order[i], trial.warnings);
-    for (int s = 0; s < order.shipment_count; ++s) {
-      const Delivery* d = assigned[static_cast<size_t>(s)];
-      os.shipments.push_back(d ? score_shipment(order, s, *d, opt)
-                               : undelivered_shipment(order, s, opt));
-    }
-    trial.orders.push_back(std::move(os));
-  }
-  finish_trial(trial);
-  return trial;
-}
 
 namespace {
 

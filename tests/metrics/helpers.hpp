@@ -1,5 +1,6 @@
 #pragma once
 // Builders shared by the metrics tests.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,25 @@ inline Delivery perfect_delivery(const orders::Order& o, int agv = 1, double tim
   d.time = time;
   for (const auto& p : o.products) d.parts.push_back(on_tray(p.type, p.pose));
   return d;
+}
+
+/// score_game over `orders` started in turn (order i at time i; updates need `replaces`), where
+/// subs[i][k] is submitted as shipment k of orders[i] (at its own time, at least the start).
+inline TrialScore game(const std::vector<orders::Order>& orders,
+                       const std::vector<std::vector<Delivery>>& subs, bool arm_collision = false,
+                       const ScoreOptions& opt = {}) {
+  std::vector<OrderEvent> events;
+  std::vector<Delivery> all;
+  for (std::size_t i = 0; i < orders.size(); ++i)
+    events.push_back({double(i), scored_order(orders[i], opt.rules)});
+  for (std::size_t i = 0; i < subs.size() && i < orders.size(); ++i)
+    for (std::size_t k = 0; k < subs[i].size(); ++k) {
+      Delivery d = subs[i][k];
+      d.shipment_type = shipment_type_name(orders[i], int(k), opt.rules);
+      d.time = std::max(d.time, double(i));
+      all.push_back(std::move(d));
+    }
+  return score_game(events, all, arm_collision, opt);
 }
 
 }  // namespace raekit::metrics::testing

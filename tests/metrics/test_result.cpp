@@ -30,7 +30,7 @@ RunResult sample() {
   r.threads = 2;
   r.warnings = {"a warning"};
   const auto o = three_part_order("order_0");
-  apply_score(r, score_trial({o}, {{perfect_delivery(o)}}, false));
+  apply_score(r, game({o}, {{perfect_delivery(o)}}, false));
   return r;
 }
 
@@ -53,7 +53,7 @@ TEST(Result, FailureGivesZeroEfficiency) {
   Delivery d = perfect_delivery(o, 1);
   d.parts.pop_back();
   Delivery wrong = perfect_delivery(o, 2, 20.0);
-  apply_score(r, score_trial({o}, {{d, wrong}}, false));
+  apply_score(r, game({o}, {{d, wrong}}, false));
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.score, 4);
   EXPECT_EQ(r.max_score, 18);
@@ -64,7 +64,7 @@ TEST(Result, FailureGivesZeroEfficiency) {
   EXPECT_NE(r.lost[1].find("agv2"), std::string::npos);
   // A collision also fails the run, whatever the trays hold.
   const auto o0 = three_part_order("order_0");
-  apply_score(r, score_trial({o0}, {{perfect_delivery(o0)}}, true));
+  apply_score(r, game({o0}, {{perfect_delivery(o0)}}, true));
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.score, 0);
   EXPECT_DOUBLE_EQ(r.efficiency, 0.0);
@@ -80,7 +80,7 @@ TEST(Result, FailureGivesZeroEfficiency) {
 TEST(Result, UndeliveredIsExplained) {
   RunResult r;
   const auto o = three_part_order("order_0");
-  apply_score(r, score_trial({o}, {}, false));
+  apply_score(r, game({o}, {}, false));
   ASSERT_EQ(r.lost.size(), 1u);
   EXPECT_NE(r.lost[0].find("never delivered"), std::string::npos);
 }
@@ -90,7 +90,7 @@ TEST(Result, MisplacedSaysWhichPartAndByHowMuch) {
   const auto o = three_part_order("order_0");
   Delivery d = perfect_delivery(o);
   d.parts[0].pose.rpy.z() += 0.5;
-  apply_score(r, score_trial({o}, {{d}}, false));
+  apply_score(r, game({o}, {{d}}, false));
   ASSERT_EQ(r.lost.size(), 1u);
   const std::string& l = r.lost[0];
   EXPECT_NE(l.find("outside the pose tolerance"), std::string::npos) << l;

@@ -1,4 +1,5 @@
-// Trial scoring: order weights, updates, delivery -> shipment assignment, collision, JSON.
+// Game scoring (score_game) at the trial level: order weights, updates, undelivered shipments,
+// collision, JSON.
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
@@ -11,7 +12,7 @@ TEST(ScorerTrial, LaterOrderCountsThreeTimes) {
   const auto o0 = three_part_order("order_0");
   auto o1 = three_part_order("order_1");
   o1.products.pop_back();  // 2 products: max 6 raw
-  const TrialScore t = score_trial({o0, o1}, {{perfect_delivery(o0)}, {perfect_delivery(o1)}},
+  const TrialScore t = game({o0, o1}, {{perfect_delivery(o0)}, {perfect_delivery(o1)}},
                                    false);
   ASSERT_EQ(t.orders.size(), 2u);
   EXPECT_EQ(t.orders[0].weight, 1);
@@ -29,7 +30,7 @@ TEST(ScorerTrial, PartialLaterOrderIsWeightedToo) {
   const auto o1 = three_part_order("order_1");
   Delivery d1 = perfect_delivery(o1);
   d1.parts.pop_back();  // raw 2 + 0 + 2 = 4
-  const TrialScore t = score_trial({o0, o1}, {{}, {d1}}, false);
+  const TrialScore t = game({o0, o1}, {{}, {d1}}, false);
   EXPECT_EQ(t.orders[0].raw(), 0);
   EXPECT_EQ(t.orders[1].raw(), 4);
   EXPECT_EQ(t.total, 12);
@@ -44,21 +45,19 @@ TEST(ScorerTrial, UpdateReplacesAndInheritsWeight) {
   u0.replaces = "order_0";
   auto u1 = three_part_order("order_1_update_0");
   u1.replaces = "order_1";
-  const auto active = apply_updates({o0, o1, u1, u0});
-  ASSERT_EQ(active.size(), 2u);
-  EXPECT_EQ(active[0].id, "order_0_update_0");
-  EXPECT_EQ(active[1].id, "order_1_update_0");
-  EXPECT_EQ(order_weights(active), (std::vector<int>{1, 3}));
-  // The update of the first order keeps weight 1 wherever it sits in the list.
-  EXPECT_EQ(order_weights({o1, u0}), (std::vector<int>{1, 3}));
-  EXPECT_EQ(order_weights({u0, o1}), (std::vector<int>{1, 3}));
-  // Two versions of one order cannot both be active.
-  EXPECT_THROW((void)score_trial({o0, u0}, {}, false), std::invalid_argument);
+  // Each update takes its order's place and keeps its weight, in whatever order they come.
+  const TrialScore t = game({o0, o1, u1, u0}, {});
+  ASSERT_EQ(t.orders.size(), 2u);
+  EXPECT_EQ(t.orders[0].id, "order_0_update_0");
+  EXPECT_EQ(t.orders[0].weight, 1);
+  EXPECT_EQ(t.orders[1].id, "order_1_update_0");
+  EXPECT_EQ(t.orders[1].weight, 3);
+  EXPECT_EQ(t.max, 9 + 27);
 }
 
 TEST(ScorerTrial, ArmCollisionZeroesTheTrial) {
   const auto o0 = three_part_order("order_0");
-  const TrialScore t = score_trial({o0}, {{perfect_delivery(o0)}}, /*arm_collision=*/true);
+  const TrialScore t = game({o0}, {{perfect_delivery(o0)}}, /*arm_collision=*/true);
   EXPECT_TRUE(t.arm_collision);
   EXPECT_EQ(t.total, 0);
   EXPECT_EQ(t.max, 9);
@@ -68,54 +67,24 @@ TEST(ScorerTrial, ArmCollisionZeroesTheTrial) {
 
 TEST(ScorerTrial, UndeliveredShipmentsCountInTheMaximum) {
   const auto o0 = three_part_order("order_0", 2);
-  const TrialScore t = score_trial({o0}, {{perfect_delivery(o0)}}, false);
+  const TrialScore t = game({o0}, {{perfect_delivery(o0)}}, false);
   ASSERT_EQ(t.orders[0].shipments.size(), 2u);
   EXPECT_TRUE(t.orders[0].shipments[0].delivered);
   EXPECT_FALSE(t.orders[0].shipments[1].delivered);
   EXPECT_EQ(t.orders[0].shipments[1].missing, 3);
   EXPECT_EQ(t.total, 9);
   EXPECT_EQ(t.max, 18);
-  // No deliveries vector at all for an order is fine too.
-  const TrialScore none = score_trial({o0}, {}, false);
+  // No submission at all: nothing scored, the whole maximum.
+  const TrialScore none = game({o0}, {}, false);
   EXPECT_EQ(none.total, 0);
   EXPECT_EQ(none.max, 18);
-  EXPECT_THROW((void)score_trial({o0}, {{}, {}}, false), std::invalid_argument);
-}
-
-TEST(ScorerTrial, DeliveriesFillShipmentsInTimeOrder) {
-  auto o = three_part_order("order_0", 2);
-  o.destinations = {"agv1", "agv2"};
-  Delivery late = perfect_delivery(o, 2, 50.0);
-  Delivery early = perfect_delivery(o, 1, 20.0);
-  const TrialScore t = score_trial({o}, {{late, early}}, false);
-  EXPECT_EQ(t.orders[0].shipments[0].agv, 1);
-  EXPECT_DOUBLE_EQ(t.orders[0].shipments[0].delivery_time, 20.0);
-  EXPECT_EQ(t.orders[0].shipments[1].agv, 2);
-  EXPECT_EQ(t.total, 18);
-  EXPECT_TRUE(t.warnings.empty());
-}
-
-TEST(ScorerTrial, ExplicitShipmentClaimsAndExtraDeliveries) {
-  auto o = three_part_order("order_0", 2);
-  o.destinations = {"agv1", "agv2"};
-  Delivery first = perfect_delivery(o, 2, 20.0);
-  first.shipment = 1;  // claims shipment 1 although it comes first
-  Delivery second = perfect_delivery(o, 1, 30.0);  // takes shipment 0
-  Delivery third = perfect_delivery(o, 1, 40.0);   // nothing left: ignored
-  const TrialScore t = score_trial({o}, {{third, second, first}}, false);
-  EXPECT_EQ(t.orders[0].shipments[0].agv, 1);
-  EXPECT_EQ(t.orders[0].shipments[1].agv, 2);
-  EXPECT_DOUBLE_EQ(t.orders[0].shipments[0].delivery_time, 30.0);
-  EXPECT_EQ(t.total, 18);
-  ASSERT_EQ(t.warnings.size(), 1u);
-  EXPECT_NE(t.warnings[0].find("ignored"), std::string::npos);
 }
 
 TEST(ScorerTrial, JsonHasTheDetails) {
   const auto o0 = three_part_order("order_0");
   Delivery d = perfect_delivery(o0, 2);
   d.parts[0].faulty = true;
-  const auto j = to_json(score_trial({o0}, {{d}}, false));
+  const auto j = to_json(game({o0}, {{d}}, false));
   EXPECT_EQ(j.at("total").get<int>(), 4);
   EXPECT_EQ(j.at("max").get<int>(), 9);
   EXPECT_FALSE(j.at("arm_collision").get<bool>());

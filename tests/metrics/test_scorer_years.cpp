@@ -66,7 +66,6 @@ TEST(ScorerYears, GreedyYearsHaveNoAgvCheckNorPriority) {
   EXPECT_FALSE(s.wrong_agv);
   EXPECT_EQ(s.total(), 9);
   const auto o1 = three_part_order("order_1");
-  EXPECT_EQ(order_weights({o0, o1}, rules(ScoreRules::Ariac2018)), (std::vector<int>{1, 1}));
   const TrialScore t = score_game(
       {started(o0, 0, ScoreRules::Ariac2018), started(o1, 1, ScoreRules::Ariac2018)},
       {submission(o1, "order_1_shipment_0", 5), submission(o0, "order_0_shipment_0", 9)}, false,

@@ -34,11 +34,6 @@
 /// a resubmission is ignored.
 /// 2020: 2019 plus a colour-blind type-presence point per wanted product (sum over base types of
 /// min(wanted, delivered non-faulty)), so a perfect product is worth 4.
-///
-/// score_trial() is the older per-order entry point (no announcement times): deliveries are given
-/// per active order; a delivery with `shipment >= 0` claims that shipment, the others take, in
-/// time order (ties: vector order), the lowest shipment index not claimed yet; only the first
-/// delivery of a shipment counts.
 #include <map>
 #include <string>
 #include <vector>
@@ -73,7 +68,6 @@ struct Delivery {
   int agv = 1;
   std::vector<TrayPart> parts;  ///< in the order the tray reports them (2017/2018 greedy order)
   double time = 0.0;   ///< sim time of the submission (s): when deliver was called
-  int shipment = -1;   ///< score_trial: which shipment of the order this claims; -1: the next one
   std::string shipment_type;  ///< score_game: ARIAC's shipment_type ("order_0_shipment_0")
 };
 
@@ -135,8 +129,7 @@ struct OrderScore {
   std::string id;
   int weight = 1;                ///< ARIAC's priority
   double start_time = 0.0;       ///< score_game: the (latest update's) announcement time
-  /// score_game: last counted submission - start_time once every shipment is submitted, else -1
-  /// (always -1 from score_trial, which knows no start times).
+  /// score_game: last counted submission - start_time once every shipment is submitted, else -1.
   double time_taken = -1.0;
   std::vector<ShipmentScore> shipments;
   [[nodiscard]] int raw() const;
@@ -222,22 +215,6 @@ struct OrderEvent {
 [[nodiscard]] ShipmentScore undelivered_wanted(const WantedShipment& wanted,
                                                const std::string& order_id, int shipment_index,
                                                const ScoreOptions& opt = {});
-
-/// The weight of each active order (see the priority rule above), aligned with `active_orders`
-/// (all 1 under the 2017/2018 rules).
-[[nodiscard]] std::vector<int> order_weights(const std::vector<orders::Order>& active_orders,
-                                             const ScoreOptions& opt = {});
-
-/// Apply updates: each order whose `replaces` names an earlier order takes that order's place
-/// (announcement order in, active orders out).
-[[nodiscard]] std::vector<orders::Order> apply_updates(const std::vector<orders::Order>& announced);
-
-/// Score a trial. `deliveries_per_order[i]` are the trays delivered for `active_orders[i]` (a
-/// shorter vector means no deliveries for the remaining orders). Throws std::invalid_argument when
-/// `deliveries_per_order` is longer than `active_orders` or two active orders share a root id.
-[[nodiscard]] TrialScore score_trial(const std::vector<orders::Order>& active_orders,
-                                     const std::vector<std::vector<Delivery>>& deliveries_per_order,
-                                     bool arm_collision, const ScoreOptions& opt = {});
 
 /// Score a game as ARIAC's scorer does (see the top of this file): the order announcements in the
 /// order they happened, the submissions in the order they were made (each names its
