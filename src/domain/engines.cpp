@@ -198,6 +198,7 @@ EngineSelector make_rae_plan(const SelectorContext& c) {
   });
   e.planning_time = [raw] { return raw->stats().planning_time_s; };
   e.rollouts = [raw] { return static_cast<long>(raw->stats().rollouts); };
+  e.planned_decisions = [raw] { return static_cast<long>(raw->stats().decisions); };
   if (c.trace) {
     e.attach = [outcomes](acting::Engine& engine) {
       outcomes->set_engine(&engine);

@@ -8,6 +8,7 @@
 #include <set>
 
 #include <fmt/format.h>
+#include <sys/resource.h>
 
 #include "raekit/acting/engine.hpp"
 #include "raekit/common/error.hpp"
@@ -110,6 +111,13 @@ metrics::TrialScore score_deliveries(const sim::World& world, const Belief& beli
     submissions.push_back(std::move(md));
   }
   return metrics::score_game(events, submissions, false, so);
+}
+
+/// The process's peak resident set (MiB): Linux reports ru_maxrss in KiB.
+double peak_rss_mb() {
+  rusage u{};
+  if (getrusage(RUSAGE_SELF, &u) != 0) return 0.0;
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
 /// Arm (1 or 2) a command drives, or 0 (deliver, sense, wait).
@@ -439,6 +447,8 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   r.decisions = static_cast<long>(engine.stats().decisions);
   r.planning_time = selector.planning_time ? selector.planning_time() : 0.0;
   r.rollouts = selector.rollouts ? selector.rollouts() : 0;
+  r.planned_decisions = selector.planned_decisions ? selector.planned_decisions() : 0;
+  r.peak_rss_mb = peak_rss_mb();
   r.finalize();
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   trace.event("end", {{"score", r.score}, {"max_score", r.max_score}, {"success", r.success}});

@@ -105,6 +105,8 @@ void to_json(nlohmann::json& j, const RunResult& r) {
       {"planning_time", r.planning_time},
       {"rollouts", r.rollouts},
       {"decisions", r.decisions},
+      {"planned_decisions", r.planned_decisions},
+      {"peak_rss_mb", r.peak_rss_mb},
       {"threads", r.threads},
       {"shipments", r.shipments},
       {"lost", r.lost},
@@ -140,6 +142,8 @@ void from_json(const nlohmann::json& j, RunResult& r) {
     j.at("planning_time").get_to(x.planning_time);
     j.at("rollouts").get_to(x.rollouts);
     j.at("decisions").get_to(x.decisions);
+    x.planned_decisions = j.value("planned_decisions", 0L);  // added later
+    x.peak_rss_mb = j.value("peak_rss_mb", 0.0);
     j.at("threads").get_to(x.threads);
     x.shipments = j.at("shipments");
     if (!x.shipments.is_array()) throw std::invalid_argument("result JSON: shipments not an array");

@@ -395,9 +395,13 @@ std::vector<RunSpec> plan_runs(const SweepOptions& opts) {
 
 bool same_outcome(const RunResult& a, const RunResult& b) {
   auto ja = to_json(a), jb = to_json(b);
-  for (const char* k : {"wall_time", "planning_time"}) {
+  for (const char* k : {"wall_time", "planning_time", "peak_rss_mb"}) {  // machine-dependent
     ja.erase(k);
     jb.erase(k);
+  }
+  if (a.planned_decisions == 0 || b.planned_decisions == 0) {  // 0: also "written before it"
+    ja.erase("planned_decisions");
+    jb.erase("planned_decisions");
   }
   // A result written before achievable_score existed (-1) agrees with any value of it (and
   // of lost_by_cause, added with it).

@@ -86,4 +86,8 @@ TEST(RunCliSlow, PlanningOptionsReachTheResult) {
   // The first get_part has 9 candidates: breadth 2, 3 samples each, capped at 2 rollouts.
   EXPECT_EQ(r["rollouts"].get<int>(), 2) << r.dump();
   EXPECT_GT(r["planning_time"].get<double>(), 0.0);
+  // That one planned decision, and the process's peak memory (a run must stay under 1 GiB).
+  EXPECT_EQ(r["planned_decisions"].get<int>(), 1) << r.dump();
+  EXPECT_GT(r["peak_rss_mb"].get<double>(), 10.0);
+  EXPECT_LT(r["peak_rss_mb"].get<double>(), 1024.0);
 }

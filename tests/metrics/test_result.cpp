@@ -102,6 +102,8 @@ TEST(Result, JsonRoundTrip) {
   RunResult r = sample();
   r.achievable_score = 6;
   r.lost_by_cause = {{"out of time", 2}, {"pose miss", 1}};
+  r.planned_decisions = 5;
+  r.peak_rss_mb = 212.5;
   const nlohmann::json j = to_json(r);
   const RunResult b = run_result_from_json(nlohmann::json::parse(j.dump()));
   EXPECT_EQ(b.order, r.order);
@@ -124,6 +126,8 @@ TEST(Result, JsonRoundTrip) {
   EXPECT_EQ(b.shipments, r.shipments);
   EXPECT_EQ(b.lost, r.lost);
   EXPECT_EQ(b.achievable_score, 6);
+  EXPECT_EQ(b.planned_decisions, 5);
+  EXPECT_DOUBLE_EQ(b.peak_rss_mb, 212.5);
   EXPECT_EQ(b.lost_by_cause, r.lost_by_cause);
   EXPECT_EQ(b.warnings, r.warnings);
   EXPECT_EQ(to_json(b), j);
@@ -131,7 +135,11 @@ TEST(Result, JsonRoundTrip) {
   nlohmann::json old = j;
   old.erase("achievable_score");
   old.erase("lost_by_cause");
+  old.erase("planned_decisions");
+  old.erase("peak_rss_mb");
   const RunResult o = run_result_from_json(old);
+  EXPECT_EQ(o.planned_decisions, 0);
+  EXPECT_DOUBLE_EQ(o.peak_rss_mb, 0.0);
   EXPECT_EQ(o.achievable_score, -1);
   EXPECT_TRUE(o.lost_by_cause.empty());
   // ADL hooks.

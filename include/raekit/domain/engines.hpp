@@ -45,6 +45,7 @@ struct EngineSelector {
   std::unique_ptr<acting::MethodSelector> selector;
   std::function<double()> planning_time;  ///< wall s spent planning (empty: 0)
   std::function<long()> rollouts;         ///< simulated rollouts (empty: 0)
+  std::function<long()> planned_decisions;  ///< decisions that ran rollouts (empty: 0)
   /// Called once with the run's engine before its first step (empty: nothing), e.g. to add a
   /// listener that traces what became of the planned decisions.
   std::function<void(acting::Engine&)> attach;

@@ -37,6 +37,9 @@ struct RunResult {
   double planning_time = 0.0;   ///< s of wall time spent planning
   long rollouts = 0;
   long decisions = 0;
+  long planned_decisions = 0;   ///< decisions that ran rollouts (more than one candidate)
+  /// Peak resident memory of the process that ran it (MiB; getrusage's ru_maxrss); 0 unknown.
+  double peak_rss_mb = 0.0;
   int threads = 1;
   nlohmann::json shipments = nlohmann::json::array();  ///< to_json(ShipmentScore) of each
   std::vector<std::string> lost;      ///< what was lost and why, one line each
