@@ -190,6 +190,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   sim::WorldOptions wopt;
   wopt.seed = opt.seed;
   wopt.sleep = opt.sleep;
+  wopt.recover = true;  // a bad acceleration re-seats the part (rollout worlds: off, as before)
   sim::World world(cell.model, cell.parts, trial, wopt);
   std::map<std::string, std::string> colour_of;  // 2020's part colours, for its scoring rules
   for (const auto& p : cell.parts.parts)
@@ -449,6 +450,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   r.rollouts = selector.rollouts ? selector.rollouts() : 0;
   r.planned_decisions = selector.planned_decisions ? selector.planned_decisions() : 0;
   r.peak_rss_mb = peak_rss_mb();
+  if (world.recoveries() > 0) r.recoveries["physics re-seat"] = world.recoveries();
   r.finalize();
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   trace.event("end", {{"score", r.score}, {"max_score", r.max_score}, {"success", r.success}});

@@ -111,6 +111,7 @@ void to_json(nlohmann::json& j, const RunResult& r) {
       {"shipments", r.shipments},
       {"lost", r.lost},
       {"lost_by_cause", r.lost_by_cause},
+      {"recoveries", r.recoveries},
       {"warnings", r.warnings},
   };
 }
@@ -149,6 +150,7 @@ void from_json(const nlohmann::json& j, RunResult& r) {
     if (!x.shipments.is_array()) throw std::invalid_argument("result JSON: shipments not an array");
     j.at("lost").get_to(x.lost);
     if (const auto it = j.find("lost_by_cause"); it != j.end()) it->get_to(x.lost_by_cause);
+    if (const auto it = j.find("recoveries"); it != j.end()) it->get_to(x.recoveries);
     j.at("warnings").get_to(x.warnings);
     r = std::move(x);
   } catch (const nlohmann::json::exception& e) {

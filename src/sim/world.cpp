@@ -33,6 +33,8 @@ constexpr double kStillV = 0.002, kStillW = 0.02;
 constexpr double kMoverV = 0.01, kMoverW = 0.1;
 constexpr int kSleepAfter = 50;
 constexpr double kWakeMargin = 0.05, kTouchMargin = 0.01;
+/// Re-seatings of one substep before a bad acceleration makes the World unstable.
+constexpr int kMaxRecoveries = 3;
 
 /// The World stepping on this thread (set by World::step): the contact filter's context.
 thread_local const void* tl_stepping = nullptr;
@@ -199,6 +201,7 @@ void World::init_state(const orders::Trial& trial) {
     part_[i].still = 0;
   }
   n_asleep_ = 0;
+  recoveries_ = 0;
   if (opts_.sleep) {
     // One filter for the process (a global of MuJoCo's): it applies the built-in test to every
     // World's collisions and drops asleep parts' pairs only for the World stepping on the thread.
@@ -435,18 +438,58 @@ StepStatus World::step() {
     explicit Stepping(const void* w) : prev(tl_stepping) { tl_stepping = w; }
     ~Stepping() { tl_stepping = prev; }
   } stepping(this);
+  int in_a_row = 0;  // re-seatings of this substep
   for (int k = 0; k < nsub_; ++k) {
     const double t_before = d->time;
+    if (opts_.recover) {
+      saved_qpos_.assign(d->qpos, d->qpos + m->nq);
+      saved_qvel_.assign(d->qvel, d->qvel + m->nv);
+      saved_act_.assign(d->act, d->act + m->na);
+      saved_warm_.assign(d->qacc_warmstart, d->qacc_warmstart + m->nv);
+    }
     mj_step1(m, d);
     substep_control();
     mj_step2(m, d);
     if (n_asleep_ > 0) hold_sleepers();
+    // A bad velocity or acceleration names its dof (lastinfo); a bad position a qpos index.
+    const bool bad_acc = d->warning[mjWARN_BADQACC].number > 0;
+    const bool bad_vel = d->warning[mjWARN_BADQVEL].number > 0;
+    const int bad_dof = bad_acc   ? d->warning[mjWARN_BADQACC].lastinfo
+                        : bad_vel ? d->warning[mjWARN_BADQVEL].lastinfo
+                                  : -1;
     const bool bad = d->warning[mjWARN_BADQPOS].number > 0 ||
-                     d->warning[mjWARN_BADQVEL].number > 0 ||
-                     d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADCTRL].number;
+                     d->warning[mjWARN_BADQVEL].number > 0 || bad_acc ||
+                     d->warning[mjWARN_BADCTRL].number;
     const std::string w = take_warnings(d);
+    // MuJoCo resets mjData (time 0) before it warns: the time of the event is t_before + dt.
+    const double t_bad = t_before + m->opt.timestep;
+    const int part = bad_dof >= 0 && bad_dof < m->nv
+                         ? body_part(m->dof_bodyid[bad_dof])
+                         : -1;
+    if (bad && opts_.recover && part >= 0 && !d->warning[mjWARN_BADQPOS].number &&
+        in_a_row < kMaxRecoveries) {
+      // Back to the substep's start, the offending part at rest where it was; the substep again.
+      std::copy(saved_qpos_.begin(), saved_qpos_.end(), d->qpos);
+      std::copy(saved_qvel_.begin(), saved_qvel_.end(), d->qvel);
+      std::copy(saved_act_.begin(), saved_act_.end(), d->act);
+      std::copy(saved_warm_.begin(), saved_warm_.end(), d->qacc_warmstart);
+      d->time = t_before;
+      std::fill(d->qvel + part_[part].dadr, d->qvel + part_[part].dadr + 6, 0.0);
+      mj_forward(m, d);
+      ++recoveries_;
+      ++in_a_row;
+      warnings_.push_back(fmt::format(
+          "t={:.3f}: bad {} of {} (dof {}): re-seated at rest where it was", t_bad,
+          bad_acc ? "acceleration" : "velocity", parts_.parts[part].name, bad_dof));
+      spdlog::warn("sim: {}", warnings_.back());
+      --k;
+      continue;
+    }
+    in_a_row = 0;
     if (!w.empty()) {
-      warnings_.push_back(fmt::format("t={:.3f}: {}", d->time, w));
+      const std::string who =
+          part >= 0 ? fmt::format(" [dof {}: {}]", bad_dof, parts_.parts[part].name) : "";
+      warnings_.push_back(fmt::format("t={:.3f}: {}{}", bad ? t_bad : d->time, w, who));
       spdlog::warn("sim: {}", warnings_.back());
     }
     if (bad) {
@@ -496,6 +539,13 @@ void World::debug_park_part(const std::string& name) {
   park(i);
   part_[i].spawned = false;
   mj_forward(model_.get(), d_.get());
+}
+
+void World::debug_set_part_velocity(const std::string& name, const Eigen::Vector3d& v) {
+  const int i = parts_.find(name);
+  if (i < 0) throw std::out_of_range("no part named " + name);
+  wake(i);
+  std::copy(v.data(), v.data() + 3, d_->qvel + part_[i].dadr);
 }
 
 void World::debug_place_part(const std::string& name, const Pose& world) {
@@ -752,6 +802,12 @@ void World::update_sleep() {
 }
 
 int World::asleep_count() const { return n_asleep_; }
+
+int World::body_part(int body) const {
+  for (std::size_t i = 0; i < part_.size(); ++i)
+    if (part_[i].body == body) return static_cast<int>(i);
+  return -1;
+}
 
 bool World::asleep(const std::string& name) const {
   const int i = parts_.find(name);

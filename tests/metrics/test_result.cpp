@@ -104,6 +104,7 @@ TEST(Result, JsonRoundTrip) {
   r.lost_by_cause = {{"out of time", 2}, {"pose miss", 1}};
   r.planned_decisions = 5;
   r.peak_rss_mb = 212.5;
+  r.recoveries = {{"physics re-seat", 2}};
   const nlohmann::json j = to_json(r);
   const RunResult b = run_result_from_json(nlohmann::json::parse(j.dump()));
   EXPECT_EQ(b.order, r.order);
@@ -127,6 +128,7 @@ TEST(Result, JsonRoundTrip) {
   EXPECT_EQ(b.lost, r.lost);
   EXPECT_EQ(b.achievable_score, 6);
   EXPECT_EQ(b.planned_decisions, 5);
+  EXPECT_EQ(b.recoveries, r.recoveries);
   EXPECT_DOUBLE_EQ(b.peak_rss_mb, 212.5);
   EXPECT_EQ(b.lost_by_cause, r.lost_by_cause);
   EXPECT_EQ(b.warnings, r.warnings);
@@ -137,7 +139,9 @@ TEST(Result, JsonRoundTrip) {
   old.erase("lost_by_cause");
   old.erase("planned_decisions");
   old.erase("peak_rss_mb");
+  old.erase("recoveries");
   const RunResult o = run_result_from_json(old);
+  EXPECT_TRUE(o.recoveries.empty());
   EXPECT_EQ(o.planned_decisions, 0);
   EXPECT_DOUBLE_EQ(o.peak_rss_mb, 0.0);
   EXPECT_EQ(o.achievable_score, -1);

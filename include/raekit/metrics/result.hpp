@@ -45,6 +45,8 @@ struct RunResult {
   std::vector<std::string> lost;      ///< what was lost and why, one line each
   /// Points short of achievable_score by cause (metrics/lost.hpp); empty when unknown or none.
   std::map<std::string, int> lost_by_cause;
+  /// Recoveries by kind ("physics re-seat": a part re-seated after a bad acceleration); empty: none.
+  std::map<std::string, int> recoveries;
   std::vector<std::string> warnings;
 
   /// efficiency = success && cost > 0 ? 1 / cost : 0.

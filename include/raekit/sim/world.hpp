@@ -47,6 +47,11 @@ struct WorldOptions {
   /// it wakes when an arm, a moving AGV tray or a moving part comes within a margin of it, or
   /// when it is teleported (belt arrival, park, drop region). Off: every part is integrated.
   bool sleep = false;
+  /// When MuJoCo finds a bad (NaN/huge) velocity or acceleration of a part's dof, restore the substep's
+  /// start and re-seat that part at rest where it was, with a warning, and go on (at most
+  /// kMaxRecoveries in a row; then, or for a dof that is not a part's, the World is unstable).
+  /// Off: the first bad acceleration makes the World unstable (StepStatus::Unstable).
+  bool recover = false;
   /// Throws std::invalid_argument on a non-positive period or gains.
   void validate() const;
 };
@@ -161,6 +166,8 @@ class World {
   // ---- hidden state ----
   [[nodiscard]] GroundTruth ground_truth() const;
   [[nodiscard]] Pose part_pose(const std::string& name) const;  ///< ground truth, world
+  /// Test only: set a part's linear velocity (a NaN forces the instability recover handles).
+  void debug_set_part_velocity(const std::string& name, const Eigen::Vector3d& v);
   /// Test/debug only: put a part at a world pose at rest (not used by the simulation itself).
   void debug_place_part(const std::string& name, const Pose& world);
   /// Test/belief-world only: put a part in its staging spot, not spawned (it appears at its
@@ -171,6 +178,8 @@ class World {
   [[nodiscard]] const mjModel* model() const { return model_.get(); }
   [[nodiscard]] const mjData* data() const { return d_.get(); }
   [[nodiscard]] const PartRegistry& registry() const { return parts_; }
+  /// Re-seatings after a bad acceleration so far (WorldOptions::recover).
+  [[nodiscard]] int recoveries() const { return recoveries_; }
   /// Parts asleep now (always 0 without WorldOptions::sleep).
   [[nodiscard]] int asleep_count() const;
   /// Whether the part `name` is asleep now.
@@ -219,6 +228,8 @@ class World {
   /// Hold asleep parts where they rest (after each substep's integration).
   void hold_sleepers();
   void wake(int part);
+  /// The part index of MuJoCo body `body`, or -1.
+  [[nodiscard]] int body_part(int body) const;
   /// The distance from `p` to the surface of the moving geom `g` (capsule/cylinder: its axis
   /// segment less the radius; other types: the bounding sphere), 0 inside.
   [[nodiscard]] double mover_distance(int g, const Eigen::Vector3d& p) const;
@@ -264,6 +275,9 @@ class World {
   std::vector<Delivery> deliveries_;
   std::vector<std::string> warnings_;
   bool unstable_ = false;
+  int recoveries_ = 0;
+  /// The state at the start of the current substep (WorldOptions::recover).
+  std::vector<mjtNum> saved_qpos_, saved_qvel_, saved_act_, saved_warm_;
 };
 
 }  // namespace raekit::sim
