@@ -60,9 +60,7 @@ std::vector<OrderEvent> coming_orders(const orders::Trial& t, ScoreRules rules) 
 }
 
 std::string root_of(const ScoredOrder& o) {
-  const std::string& id = o.replaces.empty() ? o.id : o.replaces;
-  const auto at = id.find("_update");
-  return at == std::string::npos ? id : id.substr(0, at);
+  return base_order_id(o.replaces.empty() ? o.id : o.replaces);
 }
 
 /// One shipment the perfect agent may deliver, with its order's priority.

@@ -8,11 +8,6 @@ namespace raekit::metrics {
 
 namespace {
 
-std::string root_of(const std::string& id) {
-  const auto at = id.find("_update");
-  return at == std::string::npos ? id : id.substr(0, at);
-}
-
 /// One thing that went wrong in a shipment and its nominal worth (points before the weight).
 struct Unit {
   std::string cause;
@@ -44,7 +39,7 @@ void split(int gap, const std::vector<Unit>& units, std::map<std::string, int>& 
 const ShipmentScore* find_shipment(const TrialScore& t, const std::string& root, int k,
                                    int* weight) {
   for (const auto& o : t.orders)
-    if (root_of(o.id) == root)
+    if (base_order_id(o.id) == root)
       for (const auto& s : o.shipments)
         if (s.shipment_index == k) {
           *weight = o.weight;
@@ -70,7 +65,7 @@ bool parse_product_note(const std::string& note, ProductNote& out) {
   static const std::regex re(R"(^(\S+) shipment (\d+) \S+ \(([a-z_]+)\): (.*)$)");
   std::smatch m;
   if (!std::regex_match(note, m, re)) return false;
-  out.root = root_of(m[1].str());
+  out.root = base_order_id(m[1].str());
   out.shipment = std::stoi(m[2].str());
   out.type = m[3].str();
   out.cause = cause_of_reason(m[4].str());
@@ -91,14 +86,14 @@ std::map<std::string, int> lost_by_cause(const TrialScore& actual, const TrialSc
     if (parse_product_note(n, p)) {
       product_notes.push_back(p);
     } else if (const auto at = n.find(": fulfilment failed"); at != std::string::npos) {
-      abandoned[root_of(n.substr(0, at))] = true;
+      abandoned[base_order_id(n.substr(0, at))] = true;
     }
   }
   std::vector<bool> used(product_notes.size(), false);
   const int point_worth = actual.rules == ScoreRules::Ariac2020 ? 3 : 2;
 
   for (const auto& po : perfect.orders) {
-    const std::string root = root_of(po.id);
+    const std::string root = base_order_id(po.id);
     for (const auto& ps : po.shipments) {
       int w = po.weight;
       const ShipmentScore* as = find_shipment(actual, root, ps.shipment_index, &w);

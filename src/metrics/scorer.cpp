@@ -16,14 +16,8 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * M_PI;
 
-/// "order_0_update_1" -> "order_0" (ARIAC's naming of updates).
-std::string base_id(const std::string& id) {
-  const auto k = id.find("_update_");
-  return k == std::string::npos ? id : id.substr(0, k);
-}
-
 std::string root_id(const orders::Order& o) {
-  return base_id(o.replaces.empty() ? o.id : o.replaces);
+  return base_order_id(o.replaces.empty() ? o.id : o.replaces);
 }
 
 /// A part's kind as ARIAC names types: the type, with 2020's colour ("pulley_part_red").
@@ -281,6 +275,11 @@ int max_pose_matches(const std::vector<orders::Product>& targets,
   return match_poses(targets, parts, opt, nullptr);
 }
 
+std::string base_order_id(const std::string& id) {
+  const auto k = id.find("_update_");
+  return k == std::string::npos ? id : id.substr(0, k);
+}
+
 std::string shipment_type_name(const orders::Order& order, int k, ScoreRules rules) {
   return fmt::format("{}_{}_{}", root_id(order), rules == ScoreRules::Ariac2017 ? "kit" : "shipment",
                      k);
@@ -462,7 +461,7 @@ TrialScore score_game_2019(const std::vector<OrderEvent>& events,
           ev.order.id));
       continue;
     }
-    auto it = find(base_id(ev.order.replaces));
+    auto it = find(base_order_id(ev.order.replaces));
     if (it == orders.end()) {
       trial.warnings.push_back(fmt::format("update '{}' of an order never started ('{}'); ignored",
                                            ev.order.id, ev.order.replaces));
@@ -531,7 +530,7 @@ TrialScore score_game_greedy(const std::vector<OrderEvent>& events,
   auto announce_until = [&](double t) {
     for (; next_event < events.size() && events[next_event].time <= t; ++next_event) {
       const OrderEvent& ev = events[next_event];
-      const std::string root = base_id(ev.order.replaces.empty() ? ev.order.id : ev.order.replaces);
+      const std::string root = base_order_id(ev.order.replaces.empty() ? ev.order.id : ev.order.replaces);
       auto it = std::find_if(slots.begin(), slots.end(),
                              [&](const Slot& s) { return s.g.id == root; });
       if (it == slots.end()) {

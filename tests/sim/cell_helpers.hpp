@@ -8,6 +8,7 @@
 #include "raekit/orders/trial.hpp"
 #include "raekit/sim/layout.hpp"
 #include "raekit/sim/mujoco.hpp"
+#include "raekit/sim/scene.hpp"
 #include "raekit/sim/world.hpp"
 
 namespace raekit::sim::simtest {
@@ -50,6 +51,18 @@ inline orders::Trial final01_trial() {
   t.belt_cycles = 0;
   return t;
 }
+
+/// final01_trial() and its cell (seed 1), the fixture most sim tests start from.
+struct Final01Cell {
+  orders::Trial trial = final01_trial();
+  Cell cell = build_cell(trial, 1);
+  /// World options without sensors (tests that do not read them run faster).
+  static WorldOptions quiet() {
+    WorldOptions o;
+    o.sensors = false;
+    return o;
+  }
+};
 
 /// Quintic (rest-to-rest) joint-space interpolation from a to b over T, at time t.
 inline void quintic(const ArmVector& a, const ArmVector& b, double T, double t, ArmVector& q,

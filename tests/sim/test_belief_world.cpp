@@ -12,9 +12,7 @@ using namespace raekit;
 using namespace raekit::sim;
 
 namespace {
-struct Fixture {
-  orders::Trial trial = simtest::final01_trial();
-  Cell cell = build_cell(trial, 1);
+struct Fixture : simtest::Final01Cell {
   std::vector<PartState> truth;
   Fixture() {
     World w(cell.model, cell.parts, trial);

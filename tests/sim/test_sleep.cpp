@@ -5,7 +5,6 @@
 #include <cstring>
 
 #include "cell_helpers.hpp"
-#include "raekit/sim/scene.hpp"
 #include "raekit/sim/world.hpp"
 
 using namespace raekit;
@@ -13,12 +12,9 @@ using namespace raekit::sim;
 
 namespace {
 
-struct Fixture {
-  orders::Trial trial = simtest::final01_trial();
-  Cell cell = build_cell(trial, 1);
+struct Fixture : simtest::Final01Cell {
   WorldOptions opts(bool sleep) const {
-    WorldOptions o;
-    o.sensors = false;
+    WorldOptions o = quiet();
     o.sleep = sleep;
     return o;
   }

@@ -167,6 +167,9 @@ struct ScoredOrder {
   std::vector<WantedShipment> shipments;
 };
 
+/// The order an id belongs to: "order_0_update_1" -> "order_0" (ARIAC's naming of updates).
+[[nodiscard]] std::string base_order_id(const std::string& id);
+
 /// ARIAC's name of shipment `k` of `order`: `<base>_shipment_<k>` (2017: `<base>_kit_<k>`), where
 /// the base is the order an update replaces (updates keep the base names).
 [[nodiscard]] std::string shipment_type_name(const orders::Order& order, int k, ScoreRules rules);
