@@ -21,6 +21,7 @@
 #include "raekit/orders/parse.hpp"
 #include "raekit/sim/scene.hpp"
 #include "raekit/acting/program.hpp"
+#include "raekit/common/random.hpp"
 #include "raekit/planning/engine_rollout.hpp"
 #include "raekit/planning/rae_plan.hpp"
 
@@ -38,7 +39,7 @@ class ToyPlatform final : public Platform {
  public:
   explicit ToyPlatform(std::uint64_t seed) : rng_(seed) {}
   CommandId start(const Command& c) override {
-    rng_ = planning::splitmix64(rng_);
+    rng_ = raekit::splitmix64(rng_);
     const bool fail = c.name == "flaky" && (rng_ >> 11) * 0x1.0p-53 < 0.3;
     runs_.push_back(fail);
     return runs_.size();
@@ -76,7 +77,7 @@ planning::RolloutFn toy_rollout(const MethodLibrary& lib) {
 planning::RolloutFn busy_rollout(std::size_t work) {
   return [work](const planning::RolloutRequest& r) {
     std::uint64_t x = r.seed;
-    for (std::size_t i = 0; i < work; ++i) x = planning::splitmix64(x);
+    for (std::size_t i = 0; i < work; ++i) x = raekit::splitmix64(x);
     benchmark::DoNotOptimize(x);
     planning::RolloutOutcome out;
     out.success = (x & 3) != 0;

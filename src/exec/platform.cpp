@@ -27,26 +27,32 @@ struct BadArgs : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-void expect_args(const Command& c, std::size_t n) {
-  if (c.args.size() != n)
-    throw BadArgs(fmt::format("{} takes {} argument(s), got {}", c.name, n, c.args.size()));
-}
-
-double number(const Command& c, std::size_t i, const char* what) {
+/// Argument `i` of `c` against its spec (the arity is checked before).
+void check_arg(const Command& c, std::size_t i, const ArgSpec& a) {
   const auto& v = c.args[i];
-  if (!v.is_int() && !v.is_double())
-    throw BadArgs(fmt::format("{}: {} must be a number, got '{}'", c.name, what, v.to_string()));
-  const double x = v.as_double();
-  if (!std::isfinite(x)) throw BadArgs(fmt::format("{}: {} is not finite", c.name, what));
-  return x;
-}
-
-int index_arg(const Command& c, std::size_t i, const char* what, int hi) {
-  const auto& v = c.args[i];
-  if (!v.is_int() || v.as_int() < 1 || v.as_int() > hi)
-    throw BadArgs(
-        fmt::format("{}: {} must be an integer 1..{}, got '{}'", c.name, what, hi, v.to_string()));
-  return static_cast<int>(v.as_int());
+  switch (a.type) {
+    case ArgType::arm:
+    case ArgType::agv:
+      if (!v.is_int() || v.as_int() < 1 || v.as_int() > 2)
+        throw BadArgs(fmt::format("{}: {} must be an integer 1..2, got '{}'", c.name, a.name,
+                                  v.to_string()));
+      return;
+    case ArgType::number:
+      if (!v.is_int() && !v.is_double())
+        throw BadArgs(
+            fmt::format("{}: {} must be a number, got '{}'", c.name, a.name, v.to_string()));
+      if (!std::isfinite(v.as_double()))
+        throw BadArgs(fmt::format("{}: {} is not finite", c.name, a.name));
+      return;
+    case ArgType::flag:
+      if (!v.is_int() || (v.as_int() != 0 && v.as_int() != 1))
+        throw BadArgs(
+            fmt::format("{}: {} must be 0 or 1, got '{}'", c.name, a.name, v.to_string()));
+      return;
+    case ArgType::name:
+      if (!v.is_string()) throw BadArgs(fmt::format("{}: {} must be a name", c.name, a.name));
+      return;
+  }
 }
 
 ArmConfig to_config(const sim::ArmVector& v) {
@@ -101,10 +107,9 @@ void PlatformOptions::validate() const {
 }
 
 struct CellPlatform::Process {
-  enum class Kind { Motion, Suction, Deliver, Sense, Wait, Failed };
   CommandId id = 0;
   Command cmd;
-  Kind kind = Kind::Failed;
+  const CommandDef* def = nullptr;  ///< its row of the table (none: failed at start)
   CommandStatus st;
   double t0 = 0, t_end = 0;
   int arm = -1, agv = 0;
@@ -144,7 +149,6 @@ CommandId CellPlatform::add_failed(const Command& c, std::string reason) {
   auto p = std::make_unique<Process>();
   p->id = next_id_++;
   p->cmd = c;
-  p->kind = Process::Kind::Failed;
   p->t0 = p->t_end = world_.time();
   p->st.state = CommandState::failed;
   p->st.reason = std::move(reason);
@@ -222,7 +226,6 @@ void CellPlatform::start_arm_motion(Process& p, std::vector<ArmConfig> path, boo
   p.traj = cartesian
                ? motion::Trajectory::along_path(path, opts_.limits.scaled(opts_.cartesian_scale))
                : motion::Trajectory::stop_at_waypoints(path, opts_.limits);
-  p.kind = Process::Kind::Motion;
   p.timeout = p.traj.duration() * opts_.timeout_factor + opts_.timeout_extra;
   p.last_ref = path.front();
   arm_cmd_[p.arm] = p.id;
@@ -315,99 +318,248 @@ std::optional<std::string> CellPlatform::plan_transit(Process& p, const ArmConfi
   return last;
 }
 
+// ---- the command table ----
+
+namespace {
+
+using Fail = std::optional<std::string>;  // why a command failed at start (nullopt: it runs)
+
+}  // namespace
+
+/// A row of the command table: the command's spec and its handlers. start() checks the
+/// arguments against the spec (and that a motion's arm is free) before `start`; update() calls
+/// `update` once per period while the command runs; cancel() calls `cancel`, then fails it.
+struct CellPlatform::CommandDef {
+  CommandSpec spec;
+  /// Starts the command: nullopt when it runs, else why it failed. Throws BadArgs for values
+  /// out of range.
+  Fail (*start)(CellPlatform&, Process&);
+  void (*update)(CellPlatform&, Process&);
+  void (*cancel)(CellPlatform&, Process&) = nullptr;  ///< before "cancelled" (none: nothing)
+  /// The sensor reports of the last step, while the command runs (none: ignored).
+  void (*reports)(CellPlatform&, Process&, const std::vector<sim::SensorReport>&) = nullptr;
+};
+
+namespace {
+
+/// Argument i as a number (checked against the spec before any handler runs).
+double num(const CellPlatform::Process& p, std::size_t i) { return p.cmd.args[i].as_double(); }
+
+double positive_dz(const CellPlatform::Process& p) {
+  const double dz = num(p, 1);
+  if (!(dz > 0)) throw BadArgs(fmt::format("{}: dz must be > 0", p.cmd.name));
+  return dz;
+}
+
+}  // namespace
+
+// Adding a command: a row here (and a builder in exec/commands.hpp).
+const std::vector<CellPlatform::CommandDef>& CellPlatform::commands() {
+  using A = ArgType;
+  const ArgSpec arm{"arm", A::arm};
+  constexpr auto track = [](CellPlatform& s, Process& p) { s.step_motion(p); };
+  constexpr auto stop_arm = [](CellPlatform& s, Process& p) {
+    s.hold(p.arm, measured_config(s.world_, p.arm));
+  };
+  static const std::vector<CommandDef> table = {
+      {.spec = {.name = "move_above",
+                .args = {arm, {"x", A::number}, {"y", A::number}, {"z", A::number},
+                         {"yaw", A::number}},
+                .motion = true},
+       .start = [](CellPlatform& s, Process& p) -> Fail {
+         const Eigen::Vector3d xyz(num(p, 1), num(p, 2), num(p, 3));
+         const auto tcp = motion::top_down_tcp_pose(xyz, num(p, 4));
+         return s.plan_transit(p, ArmConfig::Zero(), &tcp);
+       },
+       .update = track,
+       .cancel = stop_arm},
+      {.spec = {.name = "move_home", .args = {arm}, .motion = true},
+       .start = [](CellPlatform& s, Process& p) -> Fail {
+         const auto& kin = s.collision_->kinematics(p.arm);
+         ArmConfig goal = kin.home();
+         // Home where the rail is, pulled inside its range: a held (measured) rail at its end
+         // stop can overshoot it, and a goal out of limits failed every move_home there.
+         goal[0] = std::clamp(s.hold_[p.arm][0], kin.limits().lower[0], kin.limits().upper[0]);
+         return s.plan_transit(p, goal, nullptr);
+       },
+       .update = track,
+       .cancel = stop_arm},
+      {.spec = {.name = "rail", .args = {arm, {"y", A::number}}, .motion = true},
+       .start = [](CellPlatform& s, Process& p) -> Fail {
+         const double y = num(p, 1);
+         if (std::abs(y) > L::kRailTravel)
+           throw BadArgs(fmt::format("rail: y = {} outside +-{}", y, L::kRailTravel));
+         ArmConfig goal = s.hold_[p.arm];
+         goal[0] = y;
+         return s.plan_transit(p, goal, nullptr);
+       },
+       .update = track,
+       .cancel = stop_arm},
+      {.spec = {.name = "approach", .args = {arm, {"dz", A::number}}, .motion = true},
+       .start = [](CellPlatform& s, Process& p) -> Fail {
+         const double dz = positive_dz(p);
+         p.approach = true;
+         return s.start_line(p, s.tcp_z(p.arm) - dz);
+       },
+       .update = track,
+       .cancel = stop_arm},
+      {.spec = {.name = "descend_to", .args = {arm, {"z", A::number}}, .motion = true},
+       .start = [](CellPlatform& s, Process& p) -> Fail { return s.start_line(p, num(p, 1)); },
+       .update = track,
+       .cancel = stop_arm},
+      {.spec = {.name = "retreat", .args = {arm, {"dz", A::number}}, .motion = true},
+       .start = [](CellPlatform& s, Process& p) -> Fail {
+         const double dz = positive_dz(p);
+         return s.start_line(p, s.tcp_z(p.arm) + dz);
+       },
+       .update = track,
+       .cancel = stop_arm},
+      {.spec = {.name = "suction", .args = {arm, {"on", A::flag}}},
+       .start = [](CellPlatform& s, Process& p) -> Fail {
+         p.suction_on = p.cmd.args[1].as_int() == 1;
+         s.world_.set_suction(p.arm, p.suction_on);
+         return std::nullopt;
+       },
+       .update =
+           [](CellPlatform& s, Process& p) {
+             if (s.elapsed(p) < s.opts_.suction_settle - 1e-9) return;
+             const bool g = s.world_.gripping(p.arm);
+             p.st.result = {g ? 1 : 0, g ? "gripping" : "empty"};
+             s.finish(p, true);
+           }},
+      {.spec = {.name = "deliver", .args = {{"agv", A::agv}}},
+       .start = [](CellPlatform& s, Process& p) -> Fail {
+         p.agv = static_cast<int>(p.cmd.args[0].as_int());
+         if (s.world_.agv_phase(p.agv) != sim::AgvPhase::AtStation || !s.world_.deliver(p.agv))
+           return fmt::format("deliver: AGV {} is not at its station", p.agv);
+         return std::nullopt;
+       },
+       .update =
+           [](CellPlatform& s, Process& p) {
+             const auto phase = s.world_.agv_phase(p.agv);
+             if (phase != sim::AgvPhase::AtStation) p.agv_left = true;
+             if (p.agv_left && phase == sim::AgvPhase::AtStation)
+               s.finish(p, true);
+             else if (s.elapsed(p) > s.opts_.deliver_timeout)
+               s.finish(p, false, "timeout: the AGV did not return");
+           }},
+      {.spec = {.name = "sense", .args = {{"camera", A::name}}},
+       .start = [](CellPlatform& s, Process& p) -> Fail {
+         p.camera = p.cmd.args[0].as_string();
+         const bool known = mj_name2id(s.world_.model(), mjOBJ_BODY, p.camera.c_str()) >= 0 &&
+                            (p.camera.rfind("logical_camera", 0) == 0 ||
+                             p.camera.rfind("quality_control_sensor", 0) == 0);
+         if (!known) throw BadArgs(fmt::format("sense: unknown camera '{}'", p.camera));
+         return std::nullopt;
+       },
+       .update =
+           [](CellPlatform& s, Process& p) {
+             if (s.elapsed(p) > s.opts_.sense_timeout)
+               s.finish(p, false,
+                        fmt::format("no report within {} s (sensor blackout?)",
+                                    s.opts_.sense_timeout));
+           },
+       .reports =
+           [](CellPlatform& s, Process& p, const std::vector<sim::SensorReport>& reports) {
+             for (const auto& r : reports) {
+               if (r.sensor != p.camera) continue;
+               p.st.result = {static_cast<std::int64_t>(r.detections.size())};
+               s.finish(p, true);
+               return;
+             }
+           }},
+      {.spec = {.name = "wait", .args = {{"seconds", A::number}}},
+       .start = [](CellPlatform&, Process& p) -> Fail {
+         p.seconds = num(p, 0);
+         if (p.seconds < 0) throw BadArgs("wait: seconds must be >= 0");
+         return std::nullopt;
+       },
+       .update =
+           [](CellPlatform& s, Process& p) {
+             if (s.elapsed(p) >= p.seconds - 1e-9) s.finish(p, true);
+           }},
+  };
+  return table;
+}
+
+int CommandSpec::arm_arg() const {
+  for (std::size_t i = 0; i < args.size(); ++i)
+    if (args[i].type == ArgType::arm) return static_cast<int>(i);
+  return -1;
+}
+
+const std::vector<CommandSpec>& command_specs() {
+  static const std::vector<CommandSpec> specs = [&table = CellPlatform::commands()] {
+    std::vector<CommandSpec> v;
+    for (const auto& row : table) v.push_back(row.spec);
+    return v;
+  }();
+  return specs;
+}
+
+const CommandSpec* find_command(std::string_view name) {
+  for (const auto& s : command_specs())
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+int command_arm(const Command& c) {
+  const CommandSpec* s = find_command(c.name);
+  const int i = s ? s->arm_arg() : -1;
+  if (i < 0 || c.args.size() <= static_cast<std::size_t>(i) || !c.args[i].is_int()) return 0;
+  const auto a = c.args[i].as_int();
+  return a == 1 || a == 2 ? static_cast<int>(a) : 0;
+}
+
+std::optional<std::string> CellPlatform::start_line(Process& p, double z) {
+  const ArmConfig start = hold_[p.arm];
+  const auto& kin = collision_->kinematics(p.arm);
+  Eigen::Isometry3d goal = kin.tcp_pose(start);
+  goal.translation().z() = z;
+  const auto line = motion::cartesian_line(kin, start, goal, opts_.cartesian);
+  if (!line.ok())
+    return fmt::format("unreachable: Cartesian line {} at {:.0f}%{}",
+                       motion::to_string(line.status), 100 * line.fraction,
+                       line.message.empty() ? "" : ": " + line.message);
+  auto path = line.path;
+  if (path.size() < 2) path.push_back(path.back());
+  const auto traj =
+      motion::Trajectory::along_path(path, opts_.limits.scaled(opts_.cartesian_scale));
+  if (auto c = check_conflict(p.arm, traj)) return c;
+  start_arm_motion(p, path, true);
+  return std::nullopt;
+}
+
+double CellPlatform::tcp_z(int arm) const {
+  return collision_->kinematics(arm).tcp_pose(hold_[arm]).translation().z();
+}
+
+double CellPlatform::elapsed(const Process& p) const { return world_.time() - p.t0; }
+
 CommandId CellPlatform::start(const Command& c) {
   auto p = std::make_unique<Process>();
   p->cmd = c;
   p->t0 = world_.time();
   try {
-    const std::string& n = c.name;
-    auto arm_of = [&](std::size_t nargs) {
-      expect_args(c, nargs);
-      p->arm = index_arg(c, 0, "arm", 2) - 1;
-      if (arm_cmd_[p->arm] != 0)
-        throw BadArgs(
-            fmt::format("{}: arm {} is busy with command {}", n, p->arm + 1, arm_cmd_[p->arm]));
-    };
     p->id = next_id_;  // arm_cmd_ refers to it once the motion starts
-    std::optional<std::string> fail;
-    if (n == "move_above") {
-      arm_of(5);
-      const Eigen::Vector3d xyz(number(c, 1, "x"), number(c, 2, "y"), number(c, 3, "z"));
-      const auto tcp = motion::top_down_tcp_pose(xyz, number(c, 4, "yaw"));
-      fail = plan_transit(*p, ArmConfig::Zero(), &tcp);
-    } else if (n == "move_home") {
-      arm_of(1);
-      const auto& kin = collision_->kinematics(p->arm);
-      ArmConfig goal = kin.home();
-      // Home where the rail is, pulled inside its range: a held (measured) rail at its end stop
-      // can overshoot it, and a goal out of limits failed every move_home there.
-      goal[0] = std::clamp(hold_[p->arm][0], kin.limits().lower[0], kin.limits().upper[0]);
-      fail = plan_transit(*p, goal, nullptr);
-    } else if (n == "rail") {
-      arm_of(2);
-      const double y = number(c, 1, "y");
-      if (std::abs(y) > L::kRailTravel)
-        throw BadArgs(fmt::format("rail: y = {} outside +-{}", y, L::kRailTravel));
-      ArmConfig goal = hold_[p->arm];
-      goal[0] = y;
-      fail = plan_transit(*p, goal, nullptr);
-    } else if (n == "approach" || n == "descend_to" || n == "retreat") {
-      arm_of(2);
-      const double v = number(c, 1, n == "descend_to" ? "z" : "dz");
-      if (n != "descend_to" && !(v > 0)) throw BadArgs(fmt::format("{}: dz must be > 0", n));
-      const ArmConfig start = hold_[p->arm];
-      const auto& kin = collision_->kinematics(p->arm);
-      Eigen::Isometry3d goal = kin.tcp_pose(start);
-      if (n == "approach") goal.translation().z() -= v;
-      if (n == "retreat") goal.translation().z() += v;
-      if (n == "descend_to") goal.translation().z() = v;
-      const auto line = motion::cartesian_line(kin, start, goal, opts_.cartesian);
-      if (!line.ok()) {
-        fail = fmt::format("unreachable: Cartesian line {} at {:.0f}%{}",
-                           motion::to_string(line.status), 100 * line.fraction,
-                           line.message.empty() ? "" : ": " + line.message);
-      } else {
-        auto path = line.path;
-        if (path.size() < 2) path.push_back(path.back());
-        p->approach = n == "approach";
-        const auto traj =
-            motion::Trajectory::along_path(path, opts_.limits.scaled(opts_.cartesian_scale));
-        fail = check_conflict(p->arm, traj);
-        if (!fail) start_arm_motion(*p, path, true);
-      }
-    } else if (n == "suction") {
-      expect_args(c, 2);
-      p->arm = index_arg(c, 0, "arm", 2) - 1;
-      const auto& v = c.args[1];
-      if (!v.is_int() || (v.as_int() != 0 && v.as_int() != 1))
-        throw BadArgs(fmt::format("suction: on must be 0 or 1, got '{}'", v.to_string()));
-      p->kind = Process::Kind::Suction;
-      p->suction_on = v.as_int() == 1;
-      world_.set_suction(p->arm, p->suction_on);
-    } else if (n == "deliver") {
-      expect_args(c, 1);
-      p->agv = index_arg(c, 0, "agv", 2);
-      if (world_.agv_phase(p->agv) != sim::AgvPhase::AtStation || !world_.deliver(p->agv))
-        fail = fmt::format("deliver: AGV {} is not at its station", p->agv);
-      p->kind = Process::Kind::Deliver;
-    } else if (n == "sense") {
-      expect_args(c, 1);
-      if (!c.args[0].is_string()) throw BadArgs("sense: camera must be a name");
-      p->camera = c.args[0].as_string();
-      const bool known = mj_name2id(world_.model(), mjOBJ_BODY, p->camera.c_str()) >= 0 &&
-                         (p->camera.rfind("logical_camera", 0) == 0 ||
-                          p->camera.rfind("quality_control_sensor", 0) == 0);
-      if (!known) throw BadArgs(fmt::format("sense: unknown camera '{}'", p->camera));
-      p->kind = Process::Kind::Sense;
-    } else if (n == "wait") {
-      expect_args(c, 1);
-      p->seconds = number(c, 0, "seconds");
-      if (p->seconds < 0) throw BadArgs("wait: seconds must be >= 0");
-      p->kind = Process::Kind::Wait;
-    } else {
-      throw BadArgs(fmt::format("unknown command '{}'", n));
+    const auto& table = commands();
+    const auto row = std::find_if(table.begin(), table.end(),
+                                  [&](const CommandDef& d) { return d.spec.name == c.name; });
+    if (row == table.end()) throw BadArgs(fmt::format("unknown command '{}'", c.name));
+    const CommandSpec& spec = row->spec;
+    if (c.args.size() != spec.args.size())
+      throw BadArgs(fmt::format("{} takes {} argument(s), got {}", c.name, spec.args.size(),
+                                c.args.size()));
+    for (std::size_t i = 0; i < c.args.size(); ++i) {
+      check_arg(c, i, spec.args[i]);
+      if (spec.args[i].type != ArgType::arm) continue;
+      p->arm = static_cast<int>(c.args[i].as_int()) - 1;
+      if (spec.motion && arm_cmd_[p->arm] != 0)
+        throw BadArgs(fmt::format("{}: arm {} is busy with command {}", c.name, p->arm + 1,
+                                  arm_cmd_[p->arm]));
     }
-    if (fail) {
+    p->def = &*row;
+    if (const auto fail = row->start(*this, *p)) {
       if (p->arm >= 0 && arm_cmd_[p->arm] == p->id) arm_cmd_[p->arm] = 0;
       next_id_ = p->id;  // add_failed takes the same id
       return add_failed(c, fmt::format("{}: {}", c.to_string(), *fail));
@@ -447,62 +599,26 @@ void CellPlatform::finish(Process& p, bool ok, std::string reason) {
   p.st.state = ok ? CommandState::done : CommandState::failed;
   if (!ok) p.st.reason = fmt::format("{}: {}", p.cmd.to_string(), reason);
   p.st.cost = (p.t_end - p.t0) + kTravelCostWeight * p.travel + (ok ? 0.0 : kFailurePenalty);
-  if (p.kind == Process::Kind::Motion && p.arm >= 0 && arm_cmd_[p.arm] == p.id) arm_cmd_[p.arm] = 0;
+  if (p.arm >= 0 && arm_cmd_[p.arm] == p.id) arm_cmd_[p.arm] = 0;  // only a motion holds its arm
 }
 
 void CellPlatform::cancel(CommandId id) {
   const auto it = procs_.find(id);
   if (it == procs_.end() || it->second->st.state != CommandState::running) return;
   Process& p = *it->second;
-  if (p.kind == Process::Kind::Motion) hold(p.arm, measured_config(world_, p.arm));
+  if (p.def->cancel) p.def->cancel(*this, p);
   finish(p, false, "cancelled");
 }
 
 void CellPlatform::on_reports(const std::vector<sim::SensorReport>& reports) {
-  for (auto& [id, p] : procs_) {
-    if (p->kind != Process::Kind::Sense || p->st.state != CommandState::running) continue;
-    for (const auto& r : reports) {
-      if (r.sensor != p->camera) continue;
-      p->st.result = {static_cast<std::int64_t>(r.detections.size())};
-      finish(*p, true);
-      break;
-    }
-  }
+  for (auto& [id, p] : procs_)
+    if (p->st.state == CommandState::running && p->def->reports)
+      p->def->reports(*this, *p, reports);
 }
 
-void CellPlatform::step_process(Process& p) {
+void CellPlatform::step_motion(Process& p) {
   const double now = world_.time();
   const double el = now - p.t0;
-  switch (p.kind) {
-    case Process::Kind::Failed:
-      return;
-    case Process::Kind::Wait:
-      if (el >= p.seconds - 1e-9) finish(p, true);
-      return;
-    case Process::Kind::Sense:
-      if (el > opts_.sense_timeout)
-        finish(p, false,
-               fmt::format("no report within {} s (sensor blackout?)", opts_.sense_timeout));
-      return;
-    case Process::Kind::Suction:
-      if (el >= opts_.suction_settle - 1e-9) {
-        const bool g = world_.gripping(p.arm);
-        p.st.result = {g ? 1 : 0, g ? "gripping" : "empty"};
-        finish(p, true);
-      }
-      return;
-    case Process::Kind::Deliver: {
-      const auto phase = world_.agv_phase(p.agv);
-      if (phase != sim::AgvPhase::AtStation) p.agv_left = true;
-      if (p.agv_left && phase == sim::AgvPhase::AtStation)
-        finish(p, true);
-      else if (el > opts_.deliver_timeout)
-        finish(p, false, "timeout: the AGV did not return");
-      return;
-    }
-    case Process::Kind::Motion:
-      break;
-  }
   const int arm = p.arm;
   const auto& kin = collision_->kinematics(arm);
   const ArmConfig q = measured_config(world_, arm);
@@ -576,7 +692,7 @@ void CellPlatform::update() {
     }
   }
   for (auto& [id, p] : procs_)
-    if (p->st.state == CommandState::running) step_process(*p);
+    if (p->st.state == CommandState::running) p->def->update(*this, *p);
 }
 
 }  // namespace raekit::exec

@@ -15,6 +15,7 @@
 
 #include "raekit/common/atomic_file.hpp"
 #include "raekit/common/error.hpp"
+#include "raekit/common/random.hpp"
 #include "raekit/gen/builder.hpp"
 #include "raekit/metrics/achievable.hpp"
 #include "raekit/orders/instances.hpp"
@@ -161,7 +162,7 @@ std::string trial_file_name(const Profile& p, std::uint64_t seed) {
 
 GeneratedTrial generate_trial(const Profile& profile, std::uint64_t seed) {
   // The stream of a trial depends on its profile and seed only (docs/generate.md, "Seeds").
-  const std::uint64_t base = splitmix64(seed ^ fnv1a(profile.name));
+  const std::uint64_t base = derive_seed(seed, fnv1a(profile.name));
   for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
     Rng rng(splitmix64(base + static_cast<std::uint64_t>(attempt)));
     detail::Builder b(profile, rng);

@@ -30,6 +30,7 @@
 
 #include "raekit/common/atomic_file.hpp"
 #include "raekit/common/error.hpp"
+#include "raekit/common/random.hpp"
 
 namespace fs = std::filesystem;
 
@@ -95,24 +96,8 @@ class DirLock {
   int fd_ = -1;
 };
 
-// splitmix64 and FNV-1a: portable, so fake results are the same everywhere.
-std::uint64_t splitmix64(std::uint64_t& s) {
-  std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-std::uint64_t fnv1a(std::string_view s) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const char c : s) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
-double unit(std::uint64_t& s) { return double(splitmix64(s) >> 11) * 0x1.0p-53; }
+// From common/random.hpp (portable), so fake results are the same everywhere.
+double unit(std::uint64_t& s) { return to_unit(splitmix64_next(s)); }
 
 nlohmann::json invocation_json(const SweepOptions& o) {
   return nlohmann::json{{"orders", o.orders},

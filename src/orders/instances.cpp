@@ -10,19 +10,14 @@
 #include <set>
 
 #include "raekit/common/error.hpp"
+#include "raekit/common/random.hpp"
 #include "raekit/orders/ariac_names.hpp"
 
 namespace raekit::orders {
 namespace {
 
-// splitmix64 (Steele et al.): turns run_seed and a stream tag into well-mixed 64-bit seeds, so
-// the faulty draws and the belt jitter are independent streams of the same run seed.
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
+// Stream tags of derive_seed: the faulty draws and the belt jitter are independent streams of
+// the same run seed.
 constexpr std::uint64_t kFaultyStream = 0x6661756c7479ULL;  // "faulty"
 constexpr std::uint64_t kJitterStream = 0x6a6974746572ULL;  // "jitter"
 
@@ -54,7 +49,7 @@ Name split_name(const Trial& t, const std::string& s) {
 
 }  // namespace
 
-double u01(std::uint64_t raw) { return static_cast<double>(raw >> 11) * 0x1.0p-53; }
+double u01(std::uint64_t raw) { return to_unit(raw); }
 
 std::vector<PartInstance> nominal_parts(const Trial& t) {
   std::vector<PartInstance> out;
@@ -189,8 +184,8 @@ std::vector<PartInstance> plan_parts(const Trial& t, std::uint64_t run_seed) {
   std::vector<PartInstance> parts = nominal_parts(t);
   const FaultyResolution fr = resolve_faulty(t);
   const std::set<std::string> listed(fr.names.begin(), fr.names.end());
-  std::mt19937_64 frng(splitmix64(run_seed ^ kFaultyStream));
-  std::mt19937_64 jrng(splitmix64(run_seed ^ kJitterStream));
+  std::mt19937_64 frng(derive_seed(run_seed, kFaultyStream));
+  std::mt19937_64 jrng(derive_seed(run_seed, kJitterStream));
   const double f = t.raekit.faulty_fraction, jitter = t.raekit.belt_jitter;
   for (auto& p : parts) {
     // One draw per part whatever the outcome, so part k's draw never depends on earlier ones.

@@ -1,15 +1,9 @@
 #include <stdexcept>
 
+#include "raekit/common/random.hpp"
 #include "raekit/planning/selector.hpp"
 
 namespace raekit::planning {
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 std::size_t ArbitrarySelector::pick(std::uint64_t decision, std::size_t n) const {
   if (n == 0) throw std::invalid_argument("ArbitrarySelector: no candidates");

@@ -8,6 +8,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "raekit/common/random.hpp"
+
 namespace raekit::planning {
 
 const char* to_string(Utility u) {
@@ -47,10 +49,7 @@ void RaePlanOptions::validate() const {
 std::uint64_t rollout_seed(std::uint64_t run_seed, std::uint64_t decision, std::size_t candidate,
                            std::size_t sample) {
   // One splitmix64 round per coordinate, so that nearby tuples give unrelated streams.
-  std::uint64_t x = splitmix64(run_seed ^ 0x5241452d506c616eULL);  // "RAE-Plan"
-  x = splitmix64(x ^ decision);
-  x = splitmix64(x ^ static_cast<std::uint64_t>(candidate));
-  return splitmix64(x ^ static_cast<std::uint64_t>(sample));
+  return derive_seed(run_seed, 0x5241452d506c616eULL /* "RAE-Plan" */, decision, candidate, sample);
 }
 
 bool better(const CandidateEstimate& a, const CandidateEstimate& b, Utility utility) {

@@ -8,21 +8,15 @@
 
 #include <fmt/format.h>
 
+#include "raekit/common/random.hpp"
 #include "raekit/sim/layout.hpp"
 
 namespace raekit::sim {
 
 namespace {
 
-std::uint64_t mix(std::uint64_t x) {  // splitmix64 (sim does not depend on planning)
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
 double uniform(std::uint64_t seed, std::uint64_t i) {
-  return static_cast<double>(mix(mix(seed ^ 0x62656c6965665721ULL) ^ i) >> 11) * 0x1.0p-53;
+  return to_unit(derive_seed(seed, 0x62656c6965665721ULL, i));
 }
 
 // Streams of the belief world's draws, apart from the faulty flags' (index = registry index).

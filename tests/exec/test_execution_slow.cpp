@@ -22,14 +22,14 @@ std::vector<Command> pick_place_commands(int bin) {
   const Eigen::Vector3d tray = L::tray_origin(arm);  // arm1 serves agv1, arm2 agv2
   const double place_z = tray.z() + L::kGasketHeight + L::kCupMargin + 0.003;
   return {
-      {"move_above", {arm, p.x(), p.y(), top + 0.1, 0.0}},
-      {"approach", {arm, 0.15}},
-      {"suction", {arm, 1}},
-      {"retreat", {arm, 0.15}},
-      {"move_above", {arm, tray.x(), tray.y(), place_z + 0.15, 0.0}},
-      {"descend_to", {arm, place_z}},
-      {"suction", {arm, 0}},
-      {"retreat", {arm, 0.15}},
+      cmd::move_above(arm, {p.x(), p.y(), top + 0.1}, 0.0),
+      cmd::approach(arm, 0.15),
+      cmd::suction(arm, true),
+      cmd::retreat(arm, 0.15),
+      cmd::move_above(arm, {tray.x(), tray.y(), place_z + 0.15}, 0.0),
+      cmd::descend_to(arm, place_z),
+      cmd::suction(arm, false),
+      cmd::retreat(arm, 0.15),
   };
 }
 
@@ -70,8 +70,8 @@ TEST(ExecConcurrencySlow, TwoArmsMoveAtOnceAndKeepTheirDistance) {
   // The facing halves of the neighbouring bins 4 and 3: the targets are 0.41 m apart.
   const Eigen::Vector3d a = exectest::part_xyz(4) + Eigen::Vector3d(0.1, -0.18, 0);
   const Eigen::Vector3d b = exectest::part_xyz(3) + Eigen::Vector3d(0.1, 0.18, 0);
-  const auto ia = p.start({"move_above", {1, a.x(), a.y(), a.z() + 0.15, 0.3}});
-  const auto ib = p.start({"move_above", {2, b.x(), b.y(), b.z() + 0.15, -0.3}});
+  const auto ia = p.start(cmd::move_above(1, a + Eigen::Vector3d(0, 0, 0.15), 0.3));
+  const auto ib = p.start(cmd::move_above(2, b + Eigen::Vector3d(0, 0, 0.15), -0.3));
   ASSERT_EQ(p.status(ia).state, CommandState::running) << p.status(ia).reason;
   ASSERT_EQ(p.status(ib).state, CommandState::running) << p.status(ib).reason;
   double min_clear = 1e9;
@@ -100,14 +100,14 @@ TEST(ExecDeterminismSlow, SameSeedSameCommandsSameQpos) {
     Cell c;
     auto& p = *c.platform;
     const Eigen::Vector3d a = exectest::part_xyz(5), b = exectest::part_xyz(2);
-    const auto ia = p.start({"move_above", {1, a.x(), a.y(), a.z() + 0.12, 0.0}});
-    const auto ib = p.start({"move_above", {2, b.x(), b.y(), b.z() + 0.12, 1.0}});
+    const auto ia = p.start(cmd::move_above(1, a + Eigen::Vector3d(0, 0, 0.12), 0.0));
+    const auto ib = p.start(cmd::move_above(2, b + Eigen::Vector3d(0, 0, 0.12), 1.0));
     ASSERT_EQ(c.loop->wait_for(ia).state, CommandState::done);
     ASSERT_EQ(c.loop->wait_for(ib).state, CommandState::done);
-    ASSERT_EQ(c.run({"approach", {1, 0.15}}).state, CommandState::done);
-    ASSERT_EQ(c.run({"suction", {1, 1}}).state, CommandState::done);
-    ASSERT_EQ(c.run({"retreat", {1, 0.2}}).state, CommandState::done);
-    ASSERT_EQ(c.run({"move_home", {2}}).state, CommandState::done);
+    ASSERT_EQ(c.run(cmd::approach(1, 0.15)).state, CommandState::done);
+    ASSERT_EQ(c.run(cmd::suction(1, true)).state, CommandState::done);
+    ASSERT_EQ(c.run(cmd::retreat(1, 0.2)).state, CommandState::done);
+    ASSERT_EQ(c.run(cmd::move_home(2)).state, CommandState::done);
     const mjData* d = c.world->data();
     qpos->assign(d->qpos, d->qpos + c.world->model()->nq);
     *planning = p.planning_time();
@@ -139,7 +139,7 @@ TEST(ExecMonitorsSlow, ProximityMonitorStopsAnArmBeforeContact) {
   po.stop_margin = at_goal + 0.15;
   Cell c(po);
   ASSERT_GT(c.platform->last_arm_clearance(), po.stop_margin);
-  const auto id = c.platform->start({"rail", {1, -1.1}});
+  const auto id = c.platform->start(cmd::rail(1, -1.1));
   ASSERT_EQ(c.platform->status(id).state, CommandState::running) << c.platform->status(id).reason;
   const auto s = c.loop->wait_for(id, 20);
   EXPECT_EQ(s.state, CommandState::failed);
@@ -159,8 +159,9 @@ TEST(ExecMonitorsSlow, PressingIntoTheBinFloorFailsWithAMonitorReason) {
   // the bin with a link first. Either monitor must fail the command.
   Cell c;
   const Eigen::Vector3d p = exectest::part_xyz(5) + Eigen::Vector3d(0.15, 0.15, 0);  // beside it
-  ASSERT_EQ(c.run({"move_above", {1, p.x(), p.y(), p.z() + 0.1, 0.0}}).state, CommandState::done);
-  const auto s = c.run({"descend_to", {1, p.z() - 0.1}}, 20);
+  ASSERT_EQ(c.run(cmd::move_above(1, p + Eigen::Vector3d(0, 0, 0.1), 0.0)).state,
+            CommandState::done);
+  const auto s = c.run(cmd::descend_to(1, p.z() - 0.1), 20);
   EXPECT_EQ(s.state, CommandState::failed);
   EXPECT_TRUE(s.reason.find("tracking error") != std::string::npos ||
               s.reason.find("unexpected contact") != std::string::npos)

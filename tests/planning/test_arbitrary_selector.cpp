@@ -9,6 +9,7 @@
 #include "acting/memory_platform.hpp"
 #include "raekit/acting/engine.hpp"
 #include "raekit/acting/program.hpp"
+#include "raekit/common/random.hpp"
 #include "raekit/planning/selector.hpp"
 
 using namespace raekit;
@@ -51,8 +52,13 @@ std::vector<std::string> run_trace(std::uint64_t seed) {
 
 TEST(ArbitrarySelector, SplitMix64MatchesTheReferenceSequence) {
   // The reference generator's first outputs from state 0: x += golden, then the mix.
-  EXPECT_EQ(planning::splitmix64(0), 0xe220a8397b1dcdafULL);
-  EXPECT_EQ(planning::splitmix64(0x9e3779b97f4a7c15ULL), 0x6e789e6aa1b965f4ULL);
+  EXPECT_EQ(splitmix64(0), 0xe220a8397b1dcdafULL);
+  EXPECT_EQ(splitmix64(0x9e3779b97f4a7c15ULL), 0x6e789e6aa1b965f4ULL);
+  std::uint64_t state = 0;  // the generator form: the same sequence
+  EXPECT_EQ(splitmix64_next(state), 0xe220a8397b1dcdafULL);
+  EXPECT_EQ(splitmix64_next(state), 0x6e789e6aa1b965f4ULL);
+  EXPECT_EQ(splitmix64_next(state), 0x06c45d188009454fULL);
+  EXPECT_EQ(derive_seed(7, 1, 2), splitmix64(splitmix64(7 ^ 1) ^ 2));
 }
 
 TEST(ArbitrarySelector, DeterministicBySeedAndDecision) {

@@ -14,6 +14,7 @@
 #include "acting/memory_platform.hpp"
 #include "raekit/acting/engine.hpp"
 #include "raekit/acting/program.hpp"
+#include "raekit/common/random.hpp"
 #include "raekit/planning/engine_rollout.hpp"
 #include "raekit/planning/rae_plan.hpp"
 
@@ -45,8 +46,8 @@ struct ToyModel {
     auto rng = std::make_shared<std::uint64_t>(seed);
     for (const auto& [c, prob] : fail_p) {
       p.fail_when(c, [rng, prob](const Command&, const State&) -> std::optional<std::string> {
-        *rng = planning::splitmix64(*rng);
-        const double u = static_cast<double>(*rng >> 11) * 0x1.0p-53;
+        *rng = splitmix64(*rng);
+        const double u = to_unit(*rng);
         if (u < prob) return std::string("flaked");
         return std::nullopt;
       });

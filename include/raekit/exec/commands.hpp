@@ -3,7 +3,9 @@
 /// is an acting::Command {name, args}; it starts, runs over simulated time (never blocking the
 /// simulation loop), and ends done or failed with a reason and a cost. Arms are 1 or 2 (int),
 /// AGVs 1 or 2 (int); positions in metres (world frame, int or double), angles in radians.
-/// Implemented by exec::CellPlatform (exec/platform.hpp); details in docs/commands.md.
+/// Implemented by exec::CellPlatform (exec/platform.hpp) as a table with one row per command
+/// (platform.cpp: its spec and its start / update / cancel handlers); details in docs/commands.md.
+/// Build commands with exec::cmd::* below rather than by name.
 ///
 /// - move_above(arm, x, y, z, yaw): TCP at (x, y, z), cup pointing down (-z), rotated by yaw
 ///   about z; collision-aware plan + trajectory. Fails: unreachable, no plan, arm conflict,
@@ -36,11 +38,77 @@
 /// Cost of a command (documented in docs/commands.md): simulated duration in seconds plus
 /// 0.1 x joint-space travel of the executed reference (rad, rail metres count as rad) plus a
 /// failure penalty of 5.
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "raekit/acting/step.hpp"
+
 namespace raekit::exec {
 
 /// Cost per unit of joint-space travel (L1 over the 7 joints of the executed reference).
 inline constexpr double kTravelCostWeight = 0.1;
 /// Added to the cost of a failed command.
 inline constexpr double kFailurePenalty = 5.0;
+
+/// How an argument is checked before a command's handler runs ("bad arguments: ..." otherwise).
+enum class ArgType {
+  arm,     ///< 1 or 2 (int): the arm the command drives
+  agv,     ///< 1 or 2 (int)
+  number,  ///< int or double, finite
+  flag,    ///< 0 or 1 (int)
+  name,    ///< a string
+};
+
+struct ArgSpec {
+  std::string_view name;  ///< as in the messages: "move_above: x must be a number, ..."
+  ArgType type;
+};
+
+/// A command as the platform declares it (the spec of a row of CellPlatform's command table, in
+/// the way BehaviorTree.CPP nodes declare their ports).
+struct CommandSpec {
+  std::string_view name;
+  std::vector<ArgSpec> args;
+  /// An arm motion: it occupies its arm until it ends, and a second one on that arm is refused.
+  bool motion = false;
+  /// Index of the arm argument, or -1.
+  [[nodiscard]] int arm_arg() const;
+};
+
+/// Every command of CellPlatform, in the order of its table (exec/platform.cpp).
+[[nodiscard]] const std::vector<CommandSpec>& command_specs();
+/// The spec named `name`, or nullptr.
+[[nodiscard]] const CommandSpec* find_command(std::string_view name);
+/// The arm (1 or 2) a command drives, or 0: no arm argument (deliver, sense, wait), an unknown
+/// command or an arm argument that is not 1 or 2.
+[[nodiscard]] int command_arm(const acting::Command& command);
+
+/// Typed builders of the commands above, so that callers do not spell names and argument lists.
+namespace cmd {
+[[nodiscard]] inline acting::Command move_above(int arm, const Eigen::Vector3d& xyz, double yaw) {
+  return {"move_above", {arm, xyz.x(), xyz.y(), xyz.z(), yaw}};
+}
+[[nodiscard]] inline acting::Command move_home(int arm) { return {"move_home", {arm}}; }
+[[nodiscard]] inline acting::Command rail(int arm, double y) { return {"rail", {arm, y}}; }
+[[nodiscard]] inline acting::Command approach(int arm, double dz) {
+  return {"approach", {arm, dz}};
+}
+[[nodiscard]] inline acting::Command descend_to(int arm, double z) {
+  return {"descend_to", {arm, z}};
+}
+[[nodiscard]] inline acting::Command retreat(int arm, double dz) { return {"retreat", {arm, dz}}; }
+[[nodiscard]] inline acting::Command suction(int arm, bool on) {
+  return {"suction", {arm, on ? 1 : 0}};
+}
+[[nodiscard]] inline acting::Command deliver(int agv) { return {"deliver", {agv}}; }
+[[nodiscard]] inline acting::Command sense(std::string camera) {
+  return {"sense", {std::move(camera)}};
+}
+[[nodiscard]] inline acting::Command wait(double seconds) { return {"wait", {seconds}}; }
+}  // namespace cmd
 
 }  // namespace raekit::exec

@@ -114,18 +114,26 @@ class CellPlatform : public acting::Platform {
   struct Process;  // implementation detail
 
  private:
+  struct CommandDef;  // a row of the command table (platform.cpp): spec + handlers
+  [[nodiscard]] static const std::vector<CommandDef>& commands();
+  friend const std::vector<CommandSpec>& command_specs();
+
   [[nodiscard]] acting::CommandId add_failed(const acting::Command& c, std::string reason);
   void start_arm_motion(Process& p, std::vector<motion::ArmConfig> path, bool cartesian);
   [[nodiscard]] std::optional<std::string> plan_transit(Process& p,
                                                         const motion::ArmConfig& goal_or_none,
                                                         const Eigen::Isometry3d* tcp);
+  /// A straight vertical line of the TCP to height z (approach, descend_to, retreat).
+  [[nodiscard]] std::optional<std::string> start_line(Process& p, double z);
+  [[nodiscard]] double tcp_z(int arm) const;  ///< of the held configuration
+  [[nodiscard]] double elapsed(const Process& p) const;
   [[nodiscard]] std::optional<std::string> check_conflict(int arm,
                                                           const motion::Trajectory& traj) const;
   [[nodiscard]] motion::WorldCollisionState collision_state(int arm) const;
   [[nodiscard]] std::vector<motion::ArmConfig> committed(int arm) const;
   void finish(Process& p, bool ok, std::string reason = {});
   void hold(int arm, const motion::ArmConfig& q);
-  void step_process(Process& p);
+  void step_motion(Process& p);
   [[nodiscard]] std::uint32_t next_seed();
 
   sim::World& world_;

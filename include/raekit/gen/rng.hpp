@@ -4,7 +4,6 @@
 /// every standard library (std::uniform_*_distribution and std::shuffle differ between them).
 #include <cstdint>
 #include <random>
-#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -51,20 +50,5 @@ class Rng {
  private:
   std::mt19937_64 g_;
 };
-
-/// splitmix64 (Steele et al.): mixes a seed and a tag into a well-spread 64-bit seed.
-[[nodiscard]] inline std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
-
-/// FNV-1a of a name (a profile's stream tag): fixed, unlike std::hash.
-[[nodiscard]] inline std::uint64_t fnv1a(std::string_view s) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ULL;
-  return h;
-}
 
 }  // namespace raekit::gen

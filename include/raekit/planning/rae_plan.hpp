@@ -158,7 +158,7 @@ struct PlanningStats {
 };
 
 /// The seed of rollout `sample` of candidate `candidate` at decision `decision` of a run seeded
-/// `run_seed`: nested splitmix64, independent of threads and of evaluation order.
+/// `run_seed`: derive_seed (common/random.hpp), independent of threads and of evaluation order.
 [[nodiscard]] std::uint64_t rollout_seed(std::uint64_t run_seed, std::uint64_t decision,
                                          std::size_t candidate, std::size_t sample);
 

@@ -13,10 +13,6 @@ namespace raekit::planning {
 using acting::ChoiceContext;
 using acting::MethodSelector;
 
-/// SplitMix64 (Steele, Lea, Flood 2014): one step of the portable generator, the same on every
-/// platform and standard library.
-[[nodiscard]] std::uint64_t splitmix64(std::uint64_t x);
-
 /// RAE's "arbitrarily choose m ∈ Candidates": a seeded pseudo-random choice. The choice depends
 /// only on (seed, decision index, number of candidates), so a run is reproducible from its seed.
 class ArbitrarySelector final : public MethodSelector {

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "raekit/common/pose.hpp"
+#include "raekit/common/random.hpp"
 
 namespace raekit::orders {
 struct ExperimentSettings;
@@ -49,8 +50,11 @@ class GaussianRng {
   std::optional<double> spare_;
 };
 
-/// splitmix64: derive independent sub-seeds (one per sensor) from one seed.
-[[nodiscard]] std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t index);
+/// Independent sub-seeds (one per sensor) of one seed: output `index` of the splitmix64 stream
+/// whose state starts at `seed`.
+[[nodiscard]] constexpr std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t index) {
+  return splitmix64(seed + kSplitMix64Gamma * index);
+}
 
 /// A view frustum like Gazebo's logical camera: the sensor looks along its +x axis; a point
 /// p (sensor frame) is inside when near <= p.x <= far, |p.y| <= p.x tan(hfov/2) and
