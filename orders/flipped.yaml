@@ -1,5 +1,5 @@
-# raekit challenge: a flipped part. part_0 must lie upside down; we cannot flip parts: it is lost
-# with "flipping not supported", the other product is still placed and the kit delivered.
+# raekit challenge: a flipped part. part_0 must lie upside down; we cannot flip parts: it is placed
+# upright ("flipping not supported"), keeping its presence point and the bonus (5 of 6).
 time_limit: 400
 options:
   belt_population_cycles: 0

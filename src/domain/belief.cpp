@@ -385,9 +385,10 @@ void Belief::announce(const orders::Order& order) {
       const std::string want = fmt::format("agv{}", o.agv);
       if (k.destination == "any" || k.destination == want) k.agv = o.agv;
     }
-    // Delivered shipments of the replaced order stay delivered.
-    for (const auto& d : deliveries)
-      if (d.root == root && d.shipment == s) k.delivered = k.finished = true;
+    // Delivered shipments of the replaced order stay delivered where the rules keep them.
+    if (!options_.updates_restart_orders)
+      for (const auto& d : deliveries)
+        if (d.root == root && d.shipment == s) k.delivered = k.finished = true;
     kits.push_back(std::move(k));
   }
 }

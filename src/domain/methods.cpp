@@ -98,7 +98,7 @@ std::vector<int> fetchable(const Belief& b, int arm, const std::string& type,
                            const MethodOptions& o) {
   std::vector<int> out;
   for (const auto& p : b.parts()) {
-    if (p.type != type || p.faulty || p.reserved) continue;
+    if (p.type != type || p.faulty || p.reserved || p.left) continue;
     const bool stray_on_tray = p.where == Where::Tray && !p.ours;
     if (p.where != Where::Bin && p.where != Where::Belt && !stray_on_tray) continue;
     if (arm_reaches_part(b, arm, p, o)) out.push_back(p.id);
@@ -117,6 +117,13 @@ std::vector<int> belt_fetchable(const Belief& b, int arm, const std::string& typ
 bool belt_awaitable(const Belief& b, int arm, const std::string& type, const MethodOptions& o) {
   const BeltReach r = belt_reach(arm);
   if (!(r.lo < r.hi) || !belt_fetchable(b, arm, type, o).empty()) return false;
+  for (const ExpectedArrival& a : b.belt_prior(b.time(), b.time() + o.await_belt_within))
+    if (a.type == type) return true;
+  return false;
+}
+
+/// The belt prior expects a part of `type` within await_belt_within.
+bool belt_expects(const Belief& b, const std::string& type, const MethodOptions& o) {
   for (const ExpectedArrival& a : b.belt_prior(b.time(), b.time() + o.await_belt_within))
     if (a.type == type) return true;
   return false;
@@ -178,6 +185,7 @@ std::vector<int> unwanted_on_tray(const Belief& b, const Kit& kit) {
   if (!kit.agv) return out;
   for (int id : b.on_tray(kit.agv)) {
     const BeliefPart* p = b.find(id);
+    if (p->left) continue;  // a discard of it failed with every arm (m_leave_on_tray)
     bool fills = false;
     for (const auto& s : kit.slots)
       if (s.state == SlotState::Placed && s.part == id) fills = true;
@@ -460,6 +468,21 @@ bool slot_reachable(const Belief& b, const SlotRef& r) {
 bool any_fetchable(const Belief& b, const std::string& type, const MethodOptions& o) {
   return !fetchable(b, 1, type, o).empty() || !fetchable(b, 2, type, o).empty();
 }
+/// The pending slot of `k` to fill next. Belt parts pass and are gone while bin parts wait, so
+/// a slot whose type is on the belt now comes first; then one whose type some arm can fetch;
+/// else the first (it waits for its part, m_fill_wait). In file order it filled a belt-only
+/// type's slot only when its turn came, after the belt had carried most of them away.
+int next_pending(const Belief& b, const Kit& k, const MethodOptions& o) {
+  int fetchable_slot = -1;
+  for (std::size_t i = 0; i < k.slots.size(); ++i) {
+    if (k.slots[i].state != SlotState::Pending) continue;
+    const std::string& type = k.slots[i].product.type;
+    if (!belt_fetchable(b, 1, type, o).empty() || !belt_fetchable(b, 2, type, o).empty())
+      return static_cast<int>(i);
+    if (fetchable_slot < 0 && any_fetchable(b, type, o)) fetchable_slot = static_cast<int>(i);
+  }
+  return fetchable_slot >= 0 ? fetchable_slot : first_pending(k);
+}
 
 }  // namespace
 
@@ -549,6 +572,11 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
                    W(s).notes.push_back(fmt::format("{} shipment {} {} ({}): out of time",
                                                     k.order, k.shipment, sl.product.name,
                                                     sl.product.type));
+                 if (sl.state == SlotState::Placed && sl.product.flipped())
+                   W(s).notes.push_back(fmt::format("{} shipment {} {} ({}): placed upright "
+                                                    "(flipping not supported)",
+                                                    k.order, k.shipment, sl.product.name,
+                                                    sl.product.type));
                  if (sl.state == SlotState::Placed && !sl.checked)
                    W(s).notes.push_back(fmt::format("{} shipment {} {} ({}): not quality-"
                                                     "checked (sensor blackout)",
@@ -629,7 +657,8 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
                    {if_([=](const Context& c) { return has_pending(live_kit(c)); },
                         {step([=](const Context& c) -> Step {
                           const Kit& k = live_kit(c);
-                          return Subtask{Task{"fill_slot", {c.arg(0), c.arg(1), first_pending(k)}},
+                          return Subtask{
+                              Task{"fill_slot", {c.arg(0), c.arg(1), next_pending(B(c), k, o)}},
                                          {}};
                         })},
                         {step([=](const Context& c) -> Step {
@@ -655,6 +684,10 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
       .task = "deliver_kit",
       .body = program({
           subtask("clear_hands"),
+          // The intent, just before the command: the AGV leaves when the command starts (the
+          // World's submission time), and the command ends only when it is back, so the record
+          // cannot wait for the end. A record whose delivery never happened (the AGV was not at
+          // its station) is superseded by the next on that AGV (score_deliveries).
           assign("record delivery",
                  [](State& s, const Context& c) {
                    Belief& b = W(s);
@@ -676,19 +709,17 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
       })});
 
   // ---- fill_slot(order, shipment, slot) ----
-  // "flipped" here: the slot cannot be done at all (flipped target, or out of every arm's reach).
-  auto flipped = [](const Task& t, const State& s) {
-    return slot_of(state_as<Belief>(s), task_slot(t)).product.flipped() ||
-           !slot_reachable(state_as<Belief>(s), task_slot(t));
+  // A flipped target (roll pi) is filled like any other, with the part upright: no method here
+  // turns a part over (a vacuum cup holds it by its top face), and ARIAC gives a part of the
+  // right type its presence point and the all-products bonus whatever its orientation; only the
+  // pose point is lost (scoring README, "Flipped parts"). The kit's end notes it (finish_kit).
+  auto unreachable = [](const Task& t, const State& s) {
+    return !slot_reachable(state_as<Belief>(s), task_slot(t));
   };
   lib.add(MethodTemplate{
       .name = "m_out_of_reach",
       .task = "fill_slot",
-      .applicable =
-          [](const Task& t, const Values&, const State& s) {
-            return !slot_of(state_as<Belief>(s), task_slot(t)).product.flipped() &&
-                   !slot_reachable(state_as<Belief>(s), task_slot(t));
-          },
+      .applicable = [=](const Task& t, const Values&, const State& s) { return unreachable(t, s); },
       .body = program({assign("slot lost: out of reach",
                               [](State& s, const Context& c) {
                                 Slot& sl = slot_of(W(s), slot_ref(c));
@@ -699,22 +730,6 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
                                 W(s).notes.push_back(fmt::format(
                                     "{} shipment {} {} ({}): {}", c.arg(0).as_string(),
                                     I(c.arg(1)), sl.product.name, sl.product.type, sl.reason));
-                              })})});
-  lib.add(MethodTemplate{
-      .name = "m_flipped",
-      .task = "fill_slot",
-      .applicable = [](const Task& t, const Values&, const State& s) {
-        return slot_of(state_as<Belief>(s), task_slot(t)).product.flipped();
-      },
-      .body = program({assign("slot lost: flipping not supported",
-                              [](State& s, const Context& c) {
-                                Slot& sl = slot_of(W(s), slot_ref(c));
-                                sl.state = SlotState::Lost;
-                                sl.reason = "flipping not supported";
-                                W(s).notes.push_back(fmt::format(
-                                    "{} shipment {} {} ({}): flipping not supported",
-                                    c.arg(0).as_string(), I(c.arg(1)), sl.product.name,
-                                    sl.product.type));
                               })})});
   // Failed transfers so far: accounted ones plus one that just failed (attempts > transfers).
   auto fails = [](const Slot& sl) { return sl.failures + (sl.attempts - sl.transfers); };
@@ -739,7 +754,7 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
     const Belief& b = state_as<Belief>(s);
     const Slot& sl = slot_of(b, task_slot(t));
     const bool after_failure = sl.attempts > sl.transfers;
-    return !flipped(t, s) && after_failure == again && fails(sl) < 2 &&
+    return !unreachable(t, s) && after_failure == again && fails(sl) < 2 &&
            sl.attempts < o.max_attempts && any_fetchable(b, sl.product.type, o) &&
            !out_of_time(b, o);
   };
@@ -764,7 +779,7 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
           [=](const Task& t, const Values&, const State& s) {
             const Belief& b = state_as<Belief>(s);
             const Slot& sl = slot_of(b, task_slot(t));
-            return !flipped(t, s) && !sl.waited && fails(sl) < 2 &&
+            return !unreachable(t, s) && !sl.waited && fails(sl) < 2 &&
                    sl.attempts < o.max_attempts && !any_fetchable(b, sl.product.type, o) &&
                    !out_of_time(b, o);
           },
@@ -778,10 +793,12 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
                  }),
           while_(
               [=](const Context& c) {
+                // Past wait_for_part, on while the belt prior expects one of the type soon.
                 const Slot& sl = slot_of(B(c), slot_ref(c));
                 return !any_fetchable(B(c), sl.product.type, o) &&
-                       B(c).time() - sl.wait_since < o.wait_for_part && !out_of_time(B(c), o) &&
-                       !paused(c);
+                       (B(c).time() - sl.wait_since < o.wait_for_part ||
+                        belt_expects(B(c), sl.product.type, o)) &&
+                       !out_of_time(B(c), o) && !paused(c);
               },
               {cmd("wait", {0.5})}),
           if_(paused,
@@ -804,7 +821,7 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
           [=](const Task& t, const Values&, const State& s) {
             const Belief& b = state_as<Belief>(s);
             const Slot& sl = slot_of(b, task_slot(t));
-            if (flipped(t, s)) return false;
+            if (unreachable(t, s)) return false;
             return sl.attempts >= o.max_attempts || fails(sl) >= 2 ||
                    (sl.waited && !any_fetchable(b, sl.product.type, o)) || out_of_time(b, o);
           },
@@ -1134,8 +1151,11 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
             return part && arm_reaches_part(b, I(p[0]), *part, o);
           },
       .body = program(cat(
-          {assign("unreserve", [](State& s, const Context& c) {
-            if (BeliefPart* p = W(s).find(I(c.arg(1)))) p->reserved = false;
+          {assign("unreserve, tries += 1", [](State& s, const Context& c) {
+            if (BeliefPart* p = W(s).find(I(c.arg(1)))) {
+              p->reserved = false;
+              ++p->discard_tries;
+            }
           })},
           cat(pick_steps([](const Context& c) { return I(c.param(0)); },
                          [](const Context& c) { return I(c.arg(1)); }, false, o, false),
@@ -1182,6 +1202,40 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
                            b.arm(I(c.param(0))).throw_state = ArmBelief::Throw::None;
                          }),
               })))});
+  // Every arm's discard failed (a part that gives no grip, e.g. lying tilted on a tray wall):
+  // leave it there rather than fail the kit, and with it the whole order. A faulty part that
+  // fills a slot loses that slot (the next part would go on top of it); an unwanted one costs
+  // only the all-products bonus.
+  lib.add(MethodTemplate{
+      .name = "m_leave_on_tray",
+      .task = "discard",
+      // Only once every arm that reaches it has tried (a planner must not choose it first).
+      .applicable =
+          [=](const Task& t, const Values&, const State& s) {
+            const Belief& b = state_as<Belief>(s);
+            const BeliefPart* part = b.find(I(t.args.at(1)));
+            if (!part) return true;
+            int reaching = 0;
+            for (int arm : {1, 2}) reaching += arm_reaches_part(b, arm, *part, o) ? 1 : 0;
+            return part->discard_tries >= reaching;
+          },
+      .body = program({assign("part left on the tray", [](State& s, const Context& c) {
+        Belief& b = W(s);
+        const int id = I(c.arg(1));
+        BeliefPart* p = b.find(id);
+        if (p) p->left = true;
+        for (auto& k : b.kits)
+          for (auto& sl : k.slots)
+            if (sl.state == SlotState::Placed && sl.part == id && !k.cancelled) {
+              sl.state = SlotState::Lost;
+              sl.reason = "a faulty part there could not be removed";
+              b.notes.push_back(fmt::format("{} shipment {} {} ({}): {}", k.order, k.shipment,
+                                            sl.product.name, sl.product.type, sl.reason));
+            }
+        b.notes.push_back(fmt::format("agv{}: could not remove {} (part {}) from the tray; left "
+                                      "there",
+                                      I(c.arg(0)), p ? p->type : std::string("a part"), id));
+      })})});
 
   // let_go(arm): the event of a discard transit over the discard area (run.cpp): suction off
   // while the transit goes on.
@@ -1239,29 +1293,41 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
                assign("dropped", [](State& s, const Context&) { W(s).mark_discarded(2); })}),
       })});
   // ---- clear_hands(): throw away whatever an arm still holds (after an abort) ----
+  // One arm's part: (back out straight up,) over the discard area, let go.
+  auto clear_arm = [=](int arm, bool back_out) {
+    std::vector<Stmt> body;
+    if (back_out)
+      body.push_back(cmdf("retreat", [=](const Context& c) {
+        return Values{arm, lift_at(B(c), arm, o)};
+      }));
+    body.push_back(cmdf("move_above", [=](const Context&) {
+      const Eigen::Vector3d x = throw_spot(arm);
+      return Values{arm, x.x(), x.y(), x.z(), 0.0};
+    }));
+    body.push_back(
+        assign("releasing", [=](State& s, const Context&) { W(s).arm(arm).releasing = true; }));
+    body.push_back(cmd("suction", {arm, 0}));
+    body.push_back(assign("dropped", [=](State& s, const Context&) { W(s).mark_discarded(arm); }));
+    return if_([=](const Context& c) { return B(c).arm(arm).gripping; }, body);
+  };
   lib.add(MethodTemplate{
       .name = "m_clear",
       .task = "clear_hands",
-      .body = program({
-          if_([](const Context& c) { return B(c).arm(1).gripping; },
-              {cmdf("move_above",
-                    [](const Context&) {
-                      const Eigen::Vector3d x = throw_spot(1);
-                      return Values{1, x.x(), x.y(), x.z(), 0.0};
-                    }),
-               assign("releasing", [](State& s, const Context&) { W(s).arm(1).releasing = true; }),
-               cmd("suction", {1, 0}),
-               assign("dropped", [](State& s, const Context&) { W(s).mark_discarded(1); })}),
-          if_([](const Context& c) { return B(c).arm(2).gripping; },
-              {cmdf("move_above",
-                    [](const Context&) {
-                      const Eigen::Vector3d x = throw_spot(2);
-                      return Values{2, x.x(), x.y(), x.z(), 0.0};
-                    }),
-               assign("releasing", [](State& s, const Context&) { W(s).arm(2).releasing = true; }),
-               cmd("suction", {2, 0}),
-               assign("dropped", [](State& s, const Context&) { W(s).mark_discarded(2); })}),
-      })});
+      .body = program({clear_arm(1, false), clear_arm(2, false)})});
+  // The plan from where the arm is was refused (a failed place left the held part or the cup
+  // touching a tray or a bin wall: "start in collision"): back out straight up first, a
+  // Cartesian line that needs no plan, then as m_clear. Without it a failed place over a tray
+  // failed clear_hands, and with it the whole order (ARIAC-like generated trials lost all of
+  // their shipments so).
+  lib.add(MethodTemplate{
+      .name = "m_back_out",
+      .task = "clear_hands",
+      .applicable =
+          [](const Task&, const Values&, const State& s) {
+            const Belief& b = state_as<Belief>(s);
+            return b.arm(1).gripping || b.arm(2).gripping;
+          },
+      .body = program({clear_arm(1, true), clear_arm(2, true)})});
 }
 
 acting::MethodLibrary make_library(const MethodOptions& options) {

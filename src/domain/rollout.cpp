@@ -53,6 +53,7 @@ struct Cell {
   sim::World* world = nullptr;
   std::unique_ptr<exec::CellPlatform> platform;
   std::unique_ptr<exec::RunLoop> loop;
+  bool unstable = false;  ///< a step of its World went unstable
 };
 
 /// The nested engine's platform: forwards to the cell's CellPlatform and owns the cell.
@@ -144,7 +145,7 @@ planning::RolloutFn make_kitting_rollout(sim::ModelPtr model, sim::PartRegistry 
     // One engine step per control period, as in run_order; the rollout's belief gets
     // proprioception and time, not camera reports (open loop: see docs/rae_plan.md).
     sim.advance = [cell_raw = cell.get(), &belief, t0, w0] {
-      (void)cell_raw->loop->step();
+      if (cell_raw->loop->step() == sim::StepStatus::Unstable) cell_raw->unstable = true;
       sim::World& world = *cell_raw->world;
       belief.set_time(t0 + world.time() - w0);
       belief.set_blackout(false);
@@ -152,6 +153,11 @@ planning::RolloutFn make_kitting_rollout(sim::ModelPtr model, sim::PartRegistry 
         const sim::ArmState st = world.arm_state(a);
         belief.set_arm(a + 1, world.gripping(a), st.q, world.tcp_pose(a).xyz);
       }
+    };
+    // The rollout's World does not recover (WorldOptions::recover is the run's): an unstable
+    // step ends the rollout as a failure at once.
+    sim.broken = [cell_raw = cell.get()] {
+      return cell_raw->unstable ? std::string("the simulation became unstable") : std::string();
     };
     sim.keep_alive = cell;
     return sim;

@@ -57,8 +57,10 @@ std::string root_of(const orders::Order& o) { return o.replaces.empty() ? o.id :
 /// Scores the deliveries so far as ARIAC's game scorer does (metrics::score_game): the orders as
 /// the World announced them, with their times (an update restarts its order's clock, so earlier
 /// submissions do not count for it), and each World delivery as the submission of the shipment
-/// that the agent's delivery record names; the records are matched to the World's trays in
-/// order, per AGV. The scorer's read of ground truth (and the overlay's), never the agent's.
+/// that the agent's delivery record names: a World delivery on an AGV belongs to the latest
+/// record on that AGV made at or before it (a record whose deliver command failed at its start
+/// is superseded by the next one, and shifts no credit). The scorer's read of ground truth (and
+/// the overlay's), never the agent's.
 /// `announced` receives the announced orders; unmatched deliveries go to `warnings`.
 metrics::TrialScore score_deliveries(const sim::World& world, const Belief& belief,
                                      const orders::Trial& trial,
@@ -74,20 +76,19 @@ metrics::TrialScore score_deliveries(const sim::World& world, const Belief& beli
     events.push_back({a.time, metrics::scored_order(a.order, so.rules)});
   }
   const sim::GroundTruth gt = world.ground_truth();
-  std::array<std::vector<const DeliveryRecord*>, 2> records;
-  for (const auto& d : belief.deliveries)
-    if (d.agv >= 1 && d.agv <= 2) records[d.agv - 1].push_back(&d);
-  std::array<std::size_t, 2> used{0, 0};
+  std::vector<std::pair<int, double>> delivered;
+  for (const auto& d : gt.deliveries) delivered.push_back({d.agv, d.time});
+  const std::vector<const DeliveryRecord*> record_of = match_deliveries(belief.deliveries, delivered);
   std::vector<metrics::Delivery> submissions;
-  for (const auto& d : gt.deliveries) {
-    const int a = d.agv - 1;
-    if (a < 0 || a > 1 || used[a] >= records[a].size()) {
+  for (std::size_t i = 0; i < gt.deliveries.size(); ++i) {
+    const auto& d = gt.deliveries[i];
+    if (!record_of[i]) {
       if (warnings)
         warnings->push_back(
             fmt::format("delivery on agv{} at {:.1f} s matches no order", d.agv, d.time));
       continue;
     }
-    const DeliveryRecord& r = *records[a][used[a]++];
+    const DeliveryRecord& r = *record_of[i];
     const orders::Order* order = nullptr;
     for (const auto& o : announced)
       if (root_of(o) == r.root) order = &o;
@@ -178,6 +179,25 @@ bool throw_transit_running(const acting::Engine& engine, acting::Platform& platf
 
 }  // namespace
 
+std::vector<const DeliveryRecord*> match_deliveries(
+    const std::vector<DeliveryRecord>& records,
+    const std::vector<std::pair<int, double>>& delivered) {
+  std::vector<const DeliveryRecord*> out(delivered.size(), nullptr);
+  std::array<std::size_t, 2> next{0, 0};  // first record index not yet used or superseded
+  for (std::size_t k = 0; k < delivered.size(); ++k) {
+    const auto [agv, time] = delivered[k];
+    if (agv < 1 || agv > 2) continue;
+    std::size_t& from = next[agv - 1];
+    for (std::size_t i = from; i < records.size(); ++i) {
+      if (records[i].time > time + 1e-6) break;  // records are in time order
+      if (records[i].agv != agv) continue;
+      out[k] = &records[i];
+      from = i + 1;
+    }
+  }
+  return out;
+}
+
 metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   opt.validate();
   const auto wall0 = std::chrono::steady_clock::now();
@@ -202,6 +222,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
 
   BeliefOptions bopt;
   bopt.belt_speed = trial.raekit.belt_speed;
+  bopt.updates_restart_orders = !metrics::is_greedy_year(metrics::rules_of_year(trial.year));
   Belief belief(bopt);
   belief.time_limit = trial.time_limit;
   JsonlTrace trace(opt.trace, [&world] { return world.time(); });
@@ -345,6 +366,9 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
           } else {
             belief.notes.push_back(fmt::format("{}: fulfilment failed: {}", current, out->reason));
             belief.completed.push_back(current);
+            // Its kits are given up: their AGVs are free for the orders after it (agv_free).
+            for (auto& k : belief.kits)
+              if (k.order == current && !k.cancelled) k.finished = true;
           }
         }
         current.clear();

@@ -90,6 +90,7 @@ void PlatformOptions::validate() const {
       throw std::invalid_argument(fmt::format("PlatformOptions: {} must be > 0", n));
   };
   pos(cartesian_scale, "cartesian_scale");
+  pos(grasp_scale, "grasp_scale");
   pos(tcp_error, "tcp_error");
   pos(joint_error, "joint_error");
   pos(error_duration, "error_duration");
@@ -222,9 +223,10 @@ std::optional<std::string> CellPlatform::check_conflict(int arm,
   return std::nullopt;
 }
 
-void CellPlatform::start_arm_motion(Process& p, std::vector<ArmConfig> path, bool cartesian) {
-  p.traj = cartesian
-               ? motion::Trajectory::along_path(path, opts_.limits.scaled(opts_.cartesian_scale))
+void CellPlatform::start_arm_motion(Process& p, std::vector<ArmConfig> path,
+                                    double cartesian_scale) {
+  p.traj = cartesian_scale > 0
+               ? motion::Trajectory::along_path(path, opts_.limits.scaled(cartesian_scale))
                : motion::Trajectory::stop_at_waypoints(path, opts_.limits);
   p.timeout = p.traj.duration() * opts_.timeout_factor + opts_.timeout_extra;
   p.last_ref = path.front();
@@ -312,7 +314,7 @@ std::optional<std::string> CellPlatform::plan_transit(Process& p, const ArmConfi
       last = *c;
       continue;
     }
-    start_arm_motion(p, res.path, false);
+    start_arm_motion(p, res.path);
     return std::nullopt;
   }
   return last;
@@ -399,18 +401,20 @@ const std::vector<CellPlatform::CommandDef>& CellPlatform::commands() {
        .start = [](CellPlatform& s, Process& p) -> Fail {
          const double dz = positive_dz(p);
          p.approach = true;
-         return s.start_line(p, s.tcp_z(p.arm) - dz);
+         return s.start_line(p, s.tcp_z(p.arm) - dz, s.opts_.grasp_scale);
        },
        .update = track,
        .cancel = stop_arm},
       {.spec = {.name = "descend_to", .args = {arm, {"z", A::number}}, .motion = true},
-       .start = [](CellPlatform& s, Process& p) -> Fail { return s.start_line(p, num(p, 1)); },
+       .start = [](CellPlatform& s, Process& p) -> Fail {
+         return s.start_line(p, num(p, 1), s.opts_.cartesian_scale);
+       },
        .update = track,
        .cancel = stop_arm},
       {.spec = {.name = "retreat", .args = {arm, {"dz", A::number}}, .motion = true},
        .start = [](CellPlatform& s, Process& p) -> Fail {
          const double dz = positive_dz(p);
-         return s.start_line(p, s.tcp_z(p.arm) + dz);
+         return s.start_line(p, s.tcp_z(p.arm) + dz, s.opts_.grasp_scale);
        },
        .update = track,
        .cancel = stop_arm},
@@ -511,7 +515,7 @@ int command_arm(const Command& c) {
   return a == 1 || a == 2 ? static_cast<int>(a) : 0;
 }
 
-std::optional<std::string> CellPlatform::start_line(Process& p, double z) {
+std::optional<std::string> CellPlatform::start_line(Process& p, double z, double scale) {
   const ArmConfig start = hold_[p.arm];
   const auto& kin = collision_->kinematics(p.arm);
   Eigen::Isometry3d goal = kin.tcp_pose(start);
@@ -523,10 +527,9 @@ std::optional<std::string> CellPlatform::start_line(Process& p, double z) {
                        line.message.empty() ? "" : ": " + line.message);
   auto path = line.path;
   if (path.size() < 2) path.push_back(path.back());
-  const auto traj =
-      motion::Trajectory::along_path(path, opts_.limits.scaled(opts_.cartesian_scale));
+  const auto traj = motion::Trajectory::along_path(path, opts_.limits.scaled(scale));
   if (auto c = check_conflict(p.arm, traj)) return c;
-  start_arm_motion(p, path, true);
+  start_arm_motion(p, path, scale);
   return std::nullopt;
 }
 

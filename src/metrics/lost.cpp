@@ -134,7 +134,20 @@ std::map<std::string, int> lost_by_cause(const TrialScore& actual, const TrialSc
         }
       }
       if (as->delivered) {
-        for (int i = 0; i < as->misplaced - ps.misplaced; ++i) units.push_back({"pose miss", 1.0});
+        // A pose point lost to a flipped target placed upright is the flip's (its note says so).
+        for (int i = 0; i < as->misplaced - ps.misplaced; ++i) {
+          std::string cause = "pose miss";
+          for (std::size_t j = 0; j < product_notes.size(); ++j) {
+            const auto& pn = product_notes[j];
+            if (used[j] || pn.root != root || pn.shipment != ps.shipment_index ||
+                pn.cause != "flipping")
+              continue;
+            used[j] = true;
+            cause = pn.cause;
+            break;
+          }
+          units.push_back({cause, 1.0});
+        }
         const double bonus = std::max(0, ps.bonus - as->bonus);
         if (bonus > 0 && units.empty()) {
           // The bonus alone was lost: to a faulty or an unwanted part on the tray.

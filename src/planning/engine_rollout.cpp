@@ -88,6 +88,7 @@ RolloutFn make_engine_rollout(const acting::MethodLibrary& library, PlatformFact
     const acting::StackId id = engine.post_task(request.task);
 
     RolloutOutcome out;
+    std::string broken;  // why the platform cannot go on (sim.broken)
     std::size_t steps = 0;
     auto now = [&] { return sim.sim_time ? sim.sim_time() : static_cast<double>(steps); };
     while (!engine.idle()) {
@@ -99,10 +100,17 @@ RolloutFn make_engine_rollout(const acting::MethodLibrary& library, PlatformFact
       engine.step();
       ++steps;
       if (sim.advance) sim.advance();
-      if (selector.stop()) break;
+      if (sim.broken) broken = sim.broken();
+      if (selector.stop() || !broken.empty()) break;
     }
     out.sim_time = now();
-    if (const auto o = engine.outcome(id); o && !selector.stop()) {
+    if (!broken.empty()) {
+      out.success = false;
+      out.reason = broken;
+      for (const auto& s : engine.agenda())
+        if (s.id == id) out.cost = s.cost;
+      engine.abort(id, "rollout ended");
+    } else if (const auto o = engine.outcome(id); o && !selector.stop()) {
       out.success = o->success;
       out.cost = o->cost;
       if (!o->success) out.reason = o->reason;

@@ -11,6 +11,7 @@
 #include "raekit/acting/engine.hpp"
 #include "raekit/domain/methods.hpp"
 #include "raekit/domain/reach.hpp"
+#include "raekit/domain/run.hpp"
 
 using namespace raekit;
 using namespace raekit::domain;
@@ -92,14 +93,20 @@ TEST_F(Methods, DirectWithTheArmThatReachesTheTray) {
 }
 
 // Letting go right there is for bins and the floor: over a tray the part would lie in the slot
-// whose place just failed and block it, so only m_clear (move away, then let go) is left.
+// whose place just failed and block it, so only m_clear (move away, then let go) and m_back_out
+// (up first, then as m_clear) are left.
 TEST_F(Methods, ReleaseHereNeverOverATray) {
   b.set_arm(1, true, {}, L::tray_origin(1) + Eigen::Vector3d(0.1, 0.1, 0.1));
-  EXPECT_EQ(inst("clear_hands", {}), std::vector<std::string>{"m_clear()"});
+  EXPECT_EQ(inst("clear_hands", {}), (std::vector<std::string>{"m_clear()", "m_back_out()"}));
   b.set_arm(1, true, {}, in_bin(5).xyz + Eigen::Vector3d(0, 0, 0.2));
-  EXPECT_EQ(inst("clear_hands", {}), (std::vector<std::string>{"m_release_here()", "m_clear()"}));
+  EXPECT_EQ(inst("clear_hands", {}),
+            (std::vector<std::string>{"m_release_here()", "m_clear()", "m_back_out()"}));
   // Both arms gripping, one over a tray: not here either.
   b.set_arm(2, true, {}, L::tray_origin(2) + Eigen::Vector3d(-0.2, 0.3, 0.1));
+  EXPECT_EQ(inst("clear_hands", {}), (std::vector<std::string>{"m_clear()", "m_back_out()"}));
+  // Nothing held: m_clear alone (it does nothing).
+  b.set_arm(1, false, {}, in_bin(5).xyz);
+  b.set_arm(2, false, {}, in_bin(2).xyz);
   EXPECT_EQ(inst("clear_hands", {}), std::vector<std::string>{"m_clear()"});
 }
 
@@ -157,11 +164,12 @@ TEST_F(Methods, OneGetPartInstancePerCandidate) {
   EXPECT_EQ(inst("get_part", {1, "gear_part"}).size(), 2u);
 }
 
-TEST_F(Methods, FlippedProductsAreLostWithAReason) {
+// No method turns a part over: a flipped target is filled like any other (upright).
+TEST_F(Methods, FlippedTargetsAreFilledLikeAnyOther) {
   b.announce(order("o", {product("p0", "gear_part", 0, 0, 0, 3.14159)}));
   b.kits[0].agv = 1;
   b.add_part("gear_part", in_bin(5), Where::Bin, 5);
-  EXPECT_EQ(inst("fill_slot", {"o", 0, 0}), std::vector<std::string>{"m_flipped()"});
+  EXPECT_EQ(inst("fill_slot", {"o", 0, 0}), std::vector<std::string>{"m_fill()"});
 }
 
 TEST_F(Methods, NoPartWaitsThenGivesUp) {
@@ -315,7 +323,9 @@ TEST(MethodsOnFakePlatform, NotEnoughPartsDeliversWhatItHas) {
   EXPECT_NE(r.b.notes[0].find("no good part"), std::string::npos) << r.b.notes[0];
 }
 
-TEST(MethodsOnFakePlatform, FlippedProductIsSkippedTheRestPlaced) {
+// A flipped target keeps its presence point and the bonus when its part lies upright (ARIAC's
+// scorer loses only the pose point): it is placed so, and the kit's end says why.
+TEST(MethodsOnFakePlatform, FlippedProductIsPlacedUprightAndNoted) {
   FakeRun r;
   r.b.announce(order("o", {product("p0", "gear_part", 0.1, 0.0, 0, 3.14159),
                            product("p1", "gear_part", -0.1, 0.0)}));
@@ -323,9 +333,56 @@ TEST(MethodsOnFakePlatform, FlippedProductIsSkippedTheRestPlaced) {
   r.b.add_part("gear_part", in_bin(5, -0.1), Where::Bin, 5);
   r.run("o");
   EXPECT_TRUE(r.success) << r.reason;
-  EXPECT_EQ(r.b.kits[0].slots[0].state, SlotState::Lost);
-  EXPECT_EQ(r.b.kits[0].slots[0].reason, "flipping not supported");
+  EXPECT_TRUE(r.b.kits[0].delivered);
+  EXPECT_EQ(r.b.kits[0].slots[0].state, SlotState::Placed);
   EXPECT_EQ(r.b.kits[0].slots[1].state, SlotState::Placed);
+  ASSERT_EQ(r.b.notes.size(), 1u);
+  EXPECT_EQ(r.b.notes[0], "o shipment 0 p0 (gear_part): placed upright (flipping not supported)");
+}
+
+// A failed place can leave the held part touching the tray; then every plan from there is
+// refused ("start in collision"). clear_hands backs out straight up (a Cartesian line) and then
+// throws the part away as usual, instead of failing (and with it the whole order).
+TEST(MethodsOnFakePlatform, ClearHandsBacksOutWhenThePlanIsRefused) {
+  FakeRun r;
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  r.run_task(kGetGear1);
+  ASSERT_TRUE(r.success) << r.reason;
+  ASSERT_TRUE(r.b.arm(1).gripping);
+  r.b.set_arm(1, true, {}, L::tray_origin(1) + Eigen::Vector3d(0.1, 0.0, 0.05));
+  r.platform.fail_next("move_above");
+  const std::size_t before = r.platform.started.size();
+  r.run_task(acting::Task{"clear_hands", {}});
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_FALSE(r.trace.grep("m_back_out()").empty());
+  const std::vector<std::string> tail(r.platform.started.begin() + before, r.platform.started.end());
+  ASSERT_EQ(tail.size(), 4u);
+  EXPECT_EQ(tail[0].rfind("move_above(1, ", 0), 0u) << "m_clear's plan, refused";
+  EXPECT_EQ(tail[1], fmt::format("retreat(1, {})", MethodOptions{}.tray_lift)) << "up at the tray";
+  EXPECT_EQ(tail[2].rfind("move_above(1, ", 0), 0u) << "then over the discard area";
+  EXPECT_EQ(tail[3], "suction(1, 0)");
+  EXPECT_FALSE(r.b.arm(1).gripping);
+}
+
+// ARIAC 2019 restarts an updated order's clock: a shipment submitted before the update counts
+// for nothing, so the update's kit is built again. Under 2017/2018 rules it stays delivered.
+TEST(MethodsOnFakePlatform, AnUpdateAfterADeliveryBuildsTheKitAgain) {
+  for (const bool restart : {true, false}) {
+    BeliefOptions bo;
+    bo.updates_restart_orders = restart;
+    Belief b(bo);
+    b.announce(order("o", {product("p0", "gear_part", 0.1, 0.0)}));
+    b.kits[0].agv = 1;
+    b.deliveries.push_back(DeliveryRecord{"o", "o", 0, 1, 20.0});
+    b.kits[0].delivered = b.kits[0].finished = true;
+    orders::Order u = order("o_update_0", {product("p0", "gear_part", -0.1, 0.0)});
+    u.replaces = "o";
+    b.announce(u);
+    const Kit* k = b.kit("o_update_0", 0);
+    ASSERT_NE(k, nullptr);
+    EXPECT_EQ(k->delivered, !restart) << "restart " << restart;
+    EXPECT_EQ(k->finished, !restart) << "restart " << restart;
+  }
 }
 
 TEST(MethodsOnFakePlatform, UpdateReworksTheTray) {
@@ -461,4 +518,44 @@ TEST(MethodsOnFakePlatform, AwaitBeltGivesUpWhenNothingComes) {
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.reason.find("no belt part came"), std::string::npos) << r.reason;
   EXPECT_GT(waits, 10);
+}
+
+// A World delivery belongs to the latest record on its AGV at or before it: a record whose
+// deliver command failed at its start (nothing was delivered) shifts no credit to later orders.
+TEST(MatchDeliveries, AFailedDeliverySupersededByTheNextRecord) {
+  const std::vector<DeliveryRecord> records = {
+      {"o", "o", 0, 1, 10.0},    // failed at its start: agv1 was away
+      {"o", "o", 1, 2, 12.0},    // delivered on agv2 at 12
+      {"o", "o", 0, 1, 30.0},    // the retry: delivered on agv1 at 30
+      {"p", "p", 0, 1, 80.0},    // delivered on agv1 at 80
+      {"p", "p", 1, 2, 90.0}};   // failed; nothing after it
+  const auto m = match_deliveries(records, {{2, 12.0}, {1, 30.0}, {1, 80.0}, {1, 95.0}});
+  ASSERT_EQ(m.size(), 4u);
+  EXPECT_EQ(m[0], &records[1]);
+  EXPECT_EQ(m[1], &records[2]) << "not the failed record of 10 s";
+  EXPECT_EQ(m[2], &records[3]);
+  EXPECT_EQ(m[3], nullptr) << "a delivery with no record of its own matches none";
+}
+
+// An unwanted part on the tray that gives no grip: every arm that reaches it tries to throw it
+// away, then it is left there (noted) and the kit goes on and is delivered. Before, the failed
+// discard failed build_kit and with it the whole order (a generated trial lost 18 of 18 so).
+TEST(MethodsOnFakePlatform, APartThatCannotBeDiscardedIsLeftAndTheKitDelivered) {
+  FakeRun r;
+  r.b.announce(order("o", {product("p0", "gear_part", 0.1, 0.0)}));
+  r.b.kits[0].agv = 1;
+  const Eigen::Vector3d t = L::tray_origin(1) + Eigen::Vector3d(-0.1, 0.1, 0.0);
+  const int stray = r.b.add_part("disk_part", at(t.x(), t.y(), t.z()), Where::Tray, 1);
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  r.platform.no_grip_next(1);
+  r.run("o");
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_TRUE(r.b.kits[0].delivered);
+  EXPECT_EQ(r.b.kits[0].slots[0].state, SlotState::Placed);
+  EXPECT_FALSE(r.trace.grep("m_leave_on_tray()").empty());
+  bool noted = false;
+  for (const auto& n : r.b.notes)
+    noted |= n == fmt::format("agv1: could not remove disk_part (part {}) from the tray; left there",
+                              stray);
+  EXPECT_TRUE(noted);
 }

@@ -444,7 +444,7 @@ TEST(RaePlanKittingSlow, ArbitraryRelayPlannerTakesTheDirectRoute) {
 }
 
 // The arbitrary choice fails and RAE-Plan's does not: orders/relay_deadline.yaml is the cell of
-// uncertain_relay.yaml without slips or faults and with a 90 s time limit, which the direct
+// uncertain_relay.yaml without slips or faults and with an 80 s time limit, which the direct
 // route meets and the relay does not. With seed 1 RAE's arbitrary choice for the gasket is the
 // relay, and the disk is then lost "out of time"; at the same choice point RAE-Plan's rollouts
 // find both routes succeed but the relay more than twice as costly, choose m_direct(2), and the

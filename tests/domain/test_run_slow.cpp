@@ -130,17 +130,22 @@ TEST(DomainAriacSlow, SampleNotEnoughReachesItsBestAndSaysWhy) {
   EXPECT_TRUE(r.shipments[0].value("complete", false)) << describe(r);
 }
 
-// One flipped pulley per shipment: without flipping the best is 12/24 (the other three products
-// of each shipment with presence and pose, no all-correct bonus), and the lost lines say so.
-TEST(DomainAriacSlow, QualB1ReachesItsBestWithoutFlippingAndSaysWhy) {
+// One flipped pulley per shipment, placed upright: its presence point and the bonus are kept,
+// only its pose point is lost (the best without flipping is 22/24). Seed 1 reaches 15: shipment 0
+// (agv1) is complete with the upright pulley; shipment 1 (agv2) lacks both pulleys, since the
+// bins' two went to shipment 0 and arm2's belt pulleys fail at the tray (a belt grasp is
+// off-centre; descend_to at the edge of reach ends in a tracking error, issue 19's note).
+TEST(DomainAriacSlow, QualB1PlacesFlippedPulleysUprightAndSaysWhy) {
   const auto r = run(ariac("ariac2019_qual_b_1.yaml"));
   expect_runs_to_the_end(r);
   EXPECT_EQ(r.max_score, 24);
-  EXPECT_EQ(r.score, 12) << describe(r);
-  EXPECT_TRUE(lost_mentions(r, "flipping not supported")) << describe(r);
-  // All 12 points short of the achievable 24 are the two flipped pulleys' (and the bonuses).
   EXPECT_EQ(r.achievable_score, 24);
-  EXPECT_EQ(r.lost_by_cause, (std::map<std::string, int>{{"flipping", 12}})) << describe(r);
+  EXPECT_EQ(r.score, 15) << describe(r);
+  EXPECT_TRUE(lost_mentions(r, "order_0 shipment 0 part_1 (pulley_part): placed upright "
+                               "(flipping not supported)"))
+      << describe(r);
+  EXPECT_EQ(r.lost_by_cause.at("flipping"), 1) << describe(r);
+  ASSERT_FALSE(r.shipments.empty());
 }
 
 // ---- our challenge orders ----
@@ -160,6 +165,16 @@ TEST(DomainChallengesSlow, NotEnoughParts) {
 TEST(DomainChallengesSlow, BeltOnly) {
   const auto r = run(order_path("belt_only.yaml"));
   EXPECT_TRUE(r.success) << describe(r);
+}
+
+// A pulley gripped on the moving belt is dragged by it until lifted clear: the quick grasp
+// (PlatformOptions::grasp_scale) lifts it before it tows the arm or slides off the cup. At the
+// slow Cartesian speed of the place, every belt pulley was lost (tracking error or dropped).
+TEST(DomainChallengesSlow, BeltPulley) {
+  const auto r = run(order_path("belt_pulley.yaml"));
+  EXPECT_TRUE(r.success) << describe(r);
+  EXPECT_EQ(r.score, 3) << describe(r);
+  EXPECT_EQ(r.failed_commands, 0) << describe(r);
 }
 
 // The region drops the gear in transit (a "drop" event in the trace) and the arm recovers it.
@@ -205,11 +220,15 @@ TEST(DomainChallengesSlow, TimeLimit) {
   EXPECT_TRUE(lost_mentions(r, "out of time")) << describe(r);
 }
 
+// The upside-down pulley is placed upright: its presence point and the bonus are kept, only its
+// pose point is lost (5 of 6), and the loss is the flip's.
 TEST(DomainChallengesSlow, Flipped) {
   const auto r = run(order_path("flipped.yaml"));
   EXPECT_FALSE(r.success);
-  EXPECT_GT(r.score, 0) << describe(r);
-  EXPECT_TRUE(lost_mentions(r, "flipping not supported")) << describe(r);
+  EXPECT_EQ(r.max_score, 6);
+  EXPECT_EQ(r.score, 5) << describe(r);
+  EXPECT_TRUE(lost_mentions(r, "placed upright (flipping not supported)")) << describe(r);
+  EXPECT_EQ(r.lost_by_cause, (std::map<std::string, int>{{"flipping", 1}})) << describe(r);
 }
 
 // ---- determinism and the trace ----

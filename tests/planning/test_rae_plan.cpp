@@ -596,3 +596,33 @@ TEST(RaePlan, UnplannedTasksTakeTheArbitraryChoice) {
   EXPECT_EQ(plan.stats().decisions, 0u);
   EXPECT_TRUE(plan.records().empty());
 }
+
+// A simulated platform that cannot go on (its physics went unstable) ends the rollout at once as
+// a failure with its reason, instead of running its frozen clock out to max_steps.
+TEST(EngineRollout, ABrokenPlatformEndsTheRolloutAsAFailureAtOnce) {
+  MethodLibrary lib;
+  lib.add(method("m_slow", "t", {cmd("w"), cmd("w"), cmd("w"), cmd("w"), cmd("w"), cmd("w")}));
+  auto steps = std::make_shared<int>(0);
+  planning::PlatformFactory factory = [steps](State& state, const RolloutRequest&) {
+    planning::SimulatedPlatform sim;
+    sim.platform = std::make_unique<MemoryPlatform>(state);
+    sim.advance = [steps] { ++*steps; };
+    sim.broken = [steps] { return *steps >= 3 ? std::string("unstable") : std::string(); };
+    return sim;
+  };
+  planning::EngineRolloutOptions eo;
+  eo.max_steps = 1000;
+  const auto rollout = planning::make_engine_rollout(lib, factory, eo);
+  RolloutRequest r;
+  r.task = Task{"t", {}};
+  const auto instances = lib.instances(r.task, Toy{});
+  ASSERT_EQ(instances.size(), 1u);
+  r.method = instances[0];
+  r.state = Toy{}.clone();
+  r.depth = 8;
+  const RolloutOutcome out = rollout(r);
+  EXPECT_FALSE(out.success);
+  EXPECT_EQ(out.reason, "unstable");
+  EXPECT_FALSE(out.truncated);
+  EXPECT_EQ(*steps, 3) << "stopped at the step that broke it";
+}

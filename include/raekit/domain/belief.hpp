@@ -35,6 +35,10 @@ struct BeliefOptions {
   /// underestimates the jitter; belt_prior()).
   double arrival_sd_min = 1.0;
   double drop_radius = 0.15;  ///< m: a carry this close to a drop spot refutes a region there
+  /// An update restarts its order's clock, so shipments submitted before it count for nothing
+  /// and are built again (ARIAC 2019 and 2020: GetGameScore ignores earlier submissions). Off
+  /// for 2017/2018 rules, where a submission counts for the order as it was then.
+  bool updates_restart_orders = true;
   /// Throws std::invalid_argument on non-positive values.
   void validate() const;
 };
@@ -56,6 +60,8 @@ struct BeliefPart {
   bool faulty = false;     ///< a QC sensor reported it faulty
   bool reserved = false;   ///< a method is fetching it
   bool ours = false;       ///< placed on a tray by us (we know which slot it fills)
+  int discard_tries = 0;   ///< m_throw_away started on it
+  bool left = false;       ///< a tray part we could not remove (discard failed): left there
 };
 
 /// What an arm knows about itself (proprioception) and what it holds (our own actions).
@@ -139,7 +145,8 @@ struct Kit {
   bool cancelled = false;   ///< replaced by an update
 };
 
-/// A delivery we made (our own action), in delivery order.
+/// A delivery we asked for (our own action), in order, recorded as the deliver command starts
+/// (`time`: then, the World's submission time when it happened).
 struct DeliveryRecord {
   std::string order, root;
   int shipment = 0;

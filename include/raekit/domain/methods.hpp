@@ -4,8 +4,8 @@
 ///
 ///   fulfil_order(order)            m_fulfil
 ///   build_kit(order, shipment)     m_on_agv(agv)                       agv1/agv2/any rule
-///   fill_slot(order, s, k)         m_fill | m_fill_again | m_fill_wait | m_flipped |
-///                                  m_out_of_reach | m_give_up
+///   fill_slot(order, s, k)         m_fill | m_fill_again | m_fill_wait | m_out_of_reach |
+///                                  m_give_up            (a flipped target: placed upright)
 ///   transfer(order, s, k)          m_direct(arm) | m_relay(from, to, x, y)   (direct: also when
 ///                                  the arm can wait for an expected belt part)
 ///   get_part(arm, type)            m_await_belt | m_from_bin(part) | m_from_belt(part) |
@@ -14,9 +14,9 @@
 ///   place_part(arm, order, s, k)   m_place | m_place_again | m_recover  (after a drop)
 ///   recover_part(arm, type)        m_repick_dropped(part) | m_fetch_another
 ///   check_part(order, s, k)        m_qc_sense | m_qc_deferred           (blackout)
-///   discard(agv, part)             m_throw_away(arm)                    (faulty, unwanted)
+///   discard(agv, part)             m_throw_away(arm) | m_leave_on_tray  (faulty, unwanted)
 ///   let_go(arm)                    m_let_go           (event: a discard transit over the area)
-///   clear_hands()                  m_clear
+///   clear_hands()                  m_release_here | m_clear | m_back_out   (straight up first)
 ///   deliver_kit(order, s)          m_deliver
 ///
 /// Methods read only the Belief. Arms and AGVs are 1 or 2.

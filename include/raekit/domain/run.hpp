@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "raekit/domain/methods.hpp"
 #include "raekit/metrics/result.hpp"
@@ -63,5 +65,13 @@ struct RunHooks {
 /// Runs the order. Throws InputError for a bad order file or option (exit 2) and
 /// std::runtime_error / std::exception for internal failures (exit 1).
 [[nodiscard]] metrics::RunResult run_order(const RunOptions& options, const RunHooks& hooks = {});
+
+/// Which of the agent's delivery records each World delivery belongs to (`delivered`: its AGV
+/// and time, in the World's order): the latest record on that AGV made at or before it and after
+/// the previous match. A record whose deliver command failed at its start (no AGV at the
+/// station) is so superseded by the next on that AGV and shifts no credit. nullptr: none.
+[[nodiscard]] std::vector<const DeliveryRecord*> match_deliveries(
+    const std::vector<DeliveryRecord>& records,
+    const std::vector<std::pair<int, double>>& delivered);
 
 }  // namespace raekit::domain

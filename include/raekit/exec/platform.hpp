@@ -34,8 +34,15 @@ struct PlatformOptions {
   motion::PlannerOptions planner = default_planner();
   /// Transit (move_above, move_home, rail) velocity/acceleration limits.
   motion::TrajectoryLimits limits = motion::TrajectoryLimits::defaults().scaled(0.5);
-  /// Cartesian moves (approach, descend_to, retreat) use limits.scaled(cartesian_scale).
+  /// descend_to (the place: down to the release height) uses limits.scaled(cartesian_scale):
+  /// slow, so the part is put down where it was aimed.
   double cartesian_scale = 0.3;
+  /// approach and retreat (the grasp: down to the first contact, and straight up after a grasp
+  /// or a release) use limits.scaled(grasp_scale). A part on the moving belt slides under a
+  /// waiting cup and is dragged by the belt until it is lifted clear: at 0.3 the belt towed the
+  /// arm into a tracking error, or the part slid off-centre and fell in transit, with every
+  /// pulley (0.6 kg) gripped there.
+  double grasp_scale = 0.6;
   motion::CartesianOptions cartesian;
   /// Tracking monitor: fail when the TCP error exceeds tcp_error (m) or a joint error exceeds
   /// joint_error (rad) for longer than error_duration (s).
@@ -119,12 +126,15 @@ class CellPlatform : public acting::Platform {
   friend const std::vector<CommandSpec>& command_specs();
 
   [[nodiscard]] acting::CommandId add_failed(const acting::Command& c, std::string reason);
-  void start_arm_motion(Process& p, std::vector<motion::ArmConfig> path, bool cartesian);
+  /// A planned transit (cartesian_scale 0: stop at waypoints) or a Cartesian line at those
+  /// limits' scale.
+  void start_arm_motion(Process& p, std::vector<motion::ArmConfig> path,
+                        double cartesian_scale = 0.0);
   [[nodiscard]] std::optional<std::string> plan_transit(Process& p,
                                                         const motion::ArmConfig& goal_or_none,
                                                         const Eigen::Isometry3d* tcp);
   /// A straight vertical line of the TCP to height z (approach, descend_to, retreat).
-  [[nodiscard]] std::optional<std::string> start_line(Process& p, double z);
+  [[nodiscard]] std::optional<std::string> start_line(Process& p, double z, double scale);
   [[nodiscard]] double tcp_z(int arm) const;  ///< of the held configuration
   [[nodiscard]] double elapsed(const Process& p) const;
   [[nodiscard]] std::optional<std::string> check_conflict(int arm,

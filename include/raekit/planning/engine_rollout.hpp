@@ -24,6 +24,10 @@ struct SimulatedPlatform {
   std::function<double()> sim_time = {};
   /// Called after every nested engine step, e.g. to advance a physics world (empty: nothing).
   std::function<void()> advance = {};
+  /// Why the simulated platform cannot go on, checked after every step (e.g. its physics went
+  /// unstable): the rollout ends at once as a failure with that reason ("" or empty: it goes
+  /// on). Without it an unstable World froze its clock and the rollout ran to max_steps.
+  std::function<std::string()> broken = {};
   /// Keeps whatever the platform refers to alive for the rollout (e.g. a World).
   std::shared_ptr<void> keep_alive = {};
 };
