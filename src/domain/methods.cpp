@@ -114,19 +114,17 @@ std::vector<int> belt_fetchable(const Belief& b, int arm, const std::string& typ
   return out;
 }
 
-bool belt_awaitable(const Belief& b, int arm, const std::string& type, const MethodOptions& o) {
-  const BeltReach r = belt_reach(arm);
-  if (!(r.lo < r.hi) || !belt_fetchable(b, arm, type, o).empty()) return false;
-  for (const ExpectedArrival& a : b.belt_prior(b.time(), b.time() + o.await_belt_within))
-    if (a.type == type) return true;
-  return false;
-}
-
 /// The belt prior expects a part of `type` within await_belt_within.
 bool belt_expects(const Belief& b, const std::string& type, const MethodOptions& o) {
   for (const ExpectedArrival& a : b.belt_prior(b.time(), b.time() + o.await_belt_within))
     if (a.type == type) return true;
   return false;
+}
+
+bool belt_awaitable(const Belief& b, int arm, const std::string& type, const MethodOptions& o) {
+  const BeltReach r = belt_reach(arm);
+  if (!(r.lo < r.hi) || !belt_fetchable(b, arm, type, o).empty()) return false;
+  return belt_expects(b, type, o);
 }
 
 bool handoff_spot(const Belief& b, Eigen::Vector3d* spot) {
@@ -244,6 +242,13 @@ Stmt cmdf(std::string name, std::function<Values(const Context&)> args) {
     return Command{name, args(c)};
   });
 }
+
+/// Straight up by lift_at from where arm `arm_of(c)` is.
+Stmt retreat_lift(std::function<int(const Context&)> arm_of, const MethodOptions& o) {
+  return cmdf("retreat", [=](const Context& c) {
+    return Values{arm_of(c), lift_at(B(c), arm_of(c), o)};
+  });
+}
 /// The previous command returned result 1.
 bool last_true(const Context& c) {
   return c.last && !c.last->result.empty() && c.last->result[0].as_double() > 0.5;
@@ -339,7 +344,7 @@ std::vector<Stmt> pick_steps(std::function<int(const Context&)> arm_of,
   s.push_back(cmdf("suction", [=](const Context& c) { return Values{arm_of(c), 1}; }));
   s.push_back(if_([](const Context& c) { return !last_true(c); },
                   {cmdf("suction", [=](const Context& c) { return Values{arm_of(c), 0}; }),
-                   cmdf("retreat", [=](const Context& c) { return Values{arm_of(c), lift_at(B(c), arm_of(c), o)}; }),
+                   retreat_lift(arm_of, o),
                    fail("no grip")}));
   s.push_back(assign("held := part", [=](State& st, const Context& c) {
     Belief& b = W(st);
@@ -348,7 +353,7 @@ std::vector<Stmt> pick_steps(std::function<int(const Context&)> arm_of,
     b.mark_held(arm_of(c), part_of(c));
     b.arm(arm_of(c)).grip_yaw = cup_yaw;
   }));
-  s.push_back(cmdf("retreat", [=](const Context& c) { return Values{arm_of(c), lift_at(B(c), arm_of(c), o)}; }));
+  s.push_back(retreat_lift(arm_of, o));
   // Dropped while lifting (a grip slip): suction off (the vacuum grips again only after it was
   // switched off), then the dropped-part recovery, or fail (a discard's pick).
   std::vector<Stmt> dropped = {
@@ -421,7 +426,7 @@ std::vector<Stmt> release_steps(std::function<int(const Context&)> arm_of,
   s.push_back(assign("part := released", [=](State& st, const Context& c) {
     W(st).mark_released(arm_of(c), target_of(c));
   }));
-  s.push_back(cmdf("retreat", [=](const Context& c) { return Values{arm_of(c), lift_at(B(c), arm_of(c), o)}; }));
+  s.push_back(retreat_lift(arm_of, o));
   return s;
 }
 
@@ -1297,9 +1302,7 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
   auto clear_arm = [=](int arm, bool back_out) {
     std::vector<Stmt> body;
     if (back_out)
-      body.push_back(cmdf("retreat", [=](const Context& c) {
-        return Values{arm, lift_at(B(c), arm, o)};
-      }));
+      body.push_back(retreat_lift([=](const Context&) { return arm; }, o));
     body.push_back(cmdf("move_above", [=](const Context&) {
       const Eigen::Vector3d x = throw_spot(arm);
       return Values{arm, x.x(), x.y(), x.z(), 0.0};

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <iostream>
 #include <map>
-#include <set>
 
 #include <fmt/format.h>
 #include <sys/resource.h>
@@ -14,6 +13,7 @@
 #include "raekit/common/error.hpp"
 #include "raekit/domain/engines.hpp"
 #include "raekit/domain/trace.hpp"
+#include "raekit/exec/commands.hpp"
 #include "raekit/exec/platform.hpp"
 #include "raekit/exec/run_loop.hpp"
 #include "raekit/metrics/achievable.hpp"
@@ -121,17 +121,6 @@ double peak_rss_mb() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
-/// Arm (1 or 2) a command drives, or 0 (deliver, sense, wait).
-int arm_of(const acting::Command& c) {
-  static const std::set<std::string> arm_commands = {
-      "move_above", "move_home", "rail", "approach", "descend_to", "retreat", "suction"};
-  if (!arm_commands.count(c.name) || c.args.empty()) return 0;
-  const acting::Value& v = c.args.front();
-  if (!v.is_int()) return 0;
-  const auto a = v.as_int();
-  return a == 1 || a == 2 ? static_cast<int>(a) : 0;
-}
-
 /// Per-arm activity from the agenda: the top element of each stack running an arm command.
 std::array<ArmActivity, 2> arm_activity(const acting::Engine& engine) {
   std::array<ArmActivity, 2> out;
@@ -139,7 +128,7 @@ std::array<ArmActivity, 2> arm_activity(const acting::Engine& engine) {
     if (st.elements.empty()) continue;
     const acting::StackElement& top = st.elements.back();
     if (!top.command) continue;
-    const int a = arm_of(*top.command);
+    const int a = exec::command_arm(*top.command);
     if (a == 0) continue;
     out[a - 1] = {top.task.to_string(), top.method.to_string(), top.command->to_string()};
   }
@@ -170,7 +159,7 @@ bool throw_transit_running(const acting::Engine& engine, acting::Platform& platf
     if (st.elements.empty()) continue;
     const acting::StackElement& top = st.elements.back();
     if (!top.command || top.command->name != "move_above" || top.method.method != "m_throw_away" ||
-        arm_of(*top.command) != arm)
+        exec::command_arm(*top.command) != arm)
       continue;
     return platform.status(top.command_id).state == acting::CommandState::running;
   }

@@ -113,6 +113,18 @@ std::map<std::string, int> lost_by_cause(const TrialScore& actual, const TrialSc
         out["wrong AGV"] += gap;
         continue;
       }
+      // The cause of the first unused note of this shipment that `fits` (and marks it used),
+      // else `otherwise`.
+      auto take_cause = [&](auto fits, const std::string& otherwise) {
+        for (std::size_t j = 0; j < product_notes.size(); ++j) {
+          const auto& pn = product_notes[j];
+          if (used[j] || pn.root != root || pn.shipment != ps.shipment_index || !fits(pn))
+            continue;
+          used[j] = true;
+          return pn.cause;
+        }
+        return otherwise;
+      };
       std::vector<Unit> units;
       // Products the perfect agent placed and the run did not, per kind, with the agent's notes.
       for (const auto& [kind, n_run] : as->missing_by_type) {
@@ -120,34 +132,15 @@ std::map<std::string, int> lost_by_cause(const TrialScore& actual, const TrialSc
         if (auto it = ps.missing_by_type.find(kind); it != ps.missing_by_type.end())
           n -= it->second;
         for (int i = 0; i < n; ++i) {
-          std::string cause = fallback;
-          for (std::size_t j = 0; j < product_notes.size(); ++j) {
-            const auto& pn = product_notes[j];
-            if (used[j] || pn.root != root || pn.shipment != ps.shipment_index ||
-                kind.rfind(pn.type, 0) != 0)
-              continue;
-            used[j] = true;
-            cause = pn.cause;
-            break;
-          }
-          units.push_back({cause, double(point_worth)});
+          const auto of_kind = [&](const ProductNote& pn) { return kind.rfind(pn.type, 0) == 0; };
+          units.push_back({take_cause(of_kind, fallback), double(point_worth)});
         }
       }
       if (as->delivered) {
         // A pose point lost to a flipped target placed upright is the flip's (its note says so).
-        for (int i = 0; i < as->misplaced - ps.misplaced; ++i) {
-          std::string cause = "pose miss";
-          for (std::size_t j = 0; j < product_notes.size(); ++j) {
-            const auto& pn = product_notes[j];
-            if (used[j] || pn.root != root || pn.shipment != ps.shipment_index ||
-                pn.cause != "flipping")
-              continue;
-            used[j] = true;
-            cause = pn.cause;
-            break;
-          }
-          units.push_back({cause, 1.0});
-        }
+        const auto flip = [](const ProductNote& pn) { return pn.cause == "flipping"; };
+        for (int i = 0; i < as->misplaced - ps.misplaced; ++i)
+          units.push_back({take_cause(flip, "pose miss"), 1.0});
         const double bonus = std::max(0, ps.bonus - as->bonus);
         if (bonus > 0 && units.empty()) {
           // The bonus alone was lost: to a faulty or an unwanted part on the tray.
