@@ -131,9 +131,25 @@ RAEKIT_COMMAND(
                      "rae-plan: deterministic cap on rollouts per decision (0 = none)")
           ->capture_default_str()
           ->check(raekit::app::at_least(0));
-      sub.add_flag("--sleep", a->opts.sleep,
-                   "Parts at rest sleep (stop colliding until something nears them): faster; "
-                   "docs/physics.md");
+      sub.add_option_function<std::string>(
+             "--physics",
+             // Defined before --timestep and --no-sleep: CLI11 runs the callbacks in that
+             // order, so those refine the preset whatever their place on the line.
+             [a](const std::string& v) {
+               a->opts.physics = v == "fast" ? raekit::domain::PhysicsOptions::fast()
+                                             : raekit::domain::PhysicsOptions::full();
+             },
+             "full (default: every part integrated, the reference) or fast (resting parts asleep: "
+             "about half the cost); docs/physics.md")
+          ->check(CLI::IsMember({"fast", "full"}));
+      sub.add_option("--timestep", a->opts.physics.timestep,
+                     "MuJoCo timestep in s (divides the 10 ms control period; coarser ones were measured "
+                     "less exact, docs/physics.md)")
+          ->capture_default_str();
+      sub.add_flag("--no-sleep", [a](std::int64_t) { a->opts.physics.sleep = false; },
+                   "Integrate every part, also those at rest");
+      sub.add_flag("--sleep", [a](std::int64_t) { a->opts.physics.sleep = true; },
+                   "Parts at rest sleep (what --physics fast sets)");
       sub.add_flag("--no-belt-prior", [a](std::int64_t) { a->opts.rollout_arrivals = false; },
                    "rae-plan: rollouts do not sample future belt arrivals (an ablation)");
       sub.add_option("--drop-prior", a->opts.drop_region_prior,

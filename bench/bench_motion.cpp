@@ -73,13 +73,14 @@ void pick_place_planning(benchmark::State& state, const std::string& planner_nam
   opt.time_limit = static_cast<double>(state.range(0)) / 1000.0;
   MotionPlanner planner(cm, opt);
   const auto queries = make_queries();
-  std::vector<double> times, plan_times, simplify_times;
+  std::vector<double> times, plan_times, simplify_times, iterations;
   std::map<std::string, int> outcomes;
   int ok = 0, n = 0, start_unreachable = 0, direct = 0;
   for (auto _ : state) {
     times.clear();
     plan_times.clear();
     simplify_times.clear();
+    iterations.clear();
     outcomes.clear();
     ok = n = start_unreachable = direct = 0;
     for (const auto& q : queries) {
@@ -106,6 +107,7 @@ void pick_place_planning(benchmark::State& state, const std::string& planner_nam
       direct += r.direct;
       plan_times.push_back(1000 * r.planning_time);
       simplify_times.push_back(1000 * r.simplify_time);
+      if (!r.direct) iterations.push_back(static_cast<double>(r.iterations));
       ++outcomes[to_string(r.status)];
     }
   }
@@ -118,6 +120,9 @@ void pick_place_planning(benchmark::State& state, const std::string& planner_nam
   state.counters["direct"] = direct;
   state.counters["plan_median_ms"] = percentile(plan_times, 0.5);
   state.counters["simplify_median_ms"] = percentile(simplify_times, 0.5);
+  // The planner's budget is iterations (PlannerOptions::max_iterations): how far from it.
+  state.counters["iterations_p95"] = percentile(iterations, 0.95);
+  state.counters["iterations_max"] = percentile(iterations, 1.0);
   std::printf("pick->place planning (%s%s, budget %.2f s): %d queries, success %.1f%%, median %.1f ms, "
               "p95 %.1f ms, max %.1f ms; pick poses without a free IK solution: %d\n",
               opt.planner.c_str(), try_direct ? "" : ", planner always", opt.time_limit, n, n ? 100.0 * ok / n : 0.0,

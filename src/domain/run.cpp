@@ -25,8 +25,23 @@
 
 namespace raekit::domain {
 
+void PhysicsOptions::validate() const {
+  constexpr double kPeriod = 0.01;  // sim::WorldOptions::control_period
+  const double n = kPeriod / timestep;
+  if (!(timestep > 0.0) || timestep > kPeriod || std::abs(n - std::round(n)) > 1e-9)
+    throw InputError("run", 0,
+                     fmt::format("timestep {} s: must divide the 10 ms control period "
+                                 "(e.g. 0.002, 0.0025, 0.005)",
+                                 timestep));
+}
+
+nlohmann::json PhysicsOptions::to_json() const {
+  return {{"timestep", timestep}, {"sleep", sleep}};
+}
+
 void RunOptions::validate() const {
   if (order.empty()) throw InputError("run", 0, "no order file given");
+  physics.validate();
   if (!(max_time >= 0.0) || !std::isfinite(max_time))
     throw InputError("run", 0, "max time must be >= 0");
   if (order_retries < 0) throw InputError("run", 0, "order retries must be >= 0");
@@ -195,10 +210,12 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   if (!engine_known(opt.engine))  // before the (slow) cell is built
     (void)make_selector(opt.engine, SelectorContext{});  // throws InputError naming the engines
 
-  const sim::Cell cell = sim::build_cell(trial, opt.seed);
+  sim::SceneOptions scene;
+  scene.timestep = opt.physics.timestep;
+  const sim::Cell cell = sim::build_cell(trial, opt.seed, scene);
   sim::WorldOptions wopt;
   wopt.seed = opt.seed;
-  wopt.sleep = opt.sleep;
+  wopt.sleep = opt.physics.sleep;
   wopt.recover = true;  // a bad acceleration re-seats the part (rollout worlds: off, as before)
   sim::World world(cell.model, cell.parts, trial, wopt);
   std::map<std::string, std::string> colour_of;  // 2020's part colours, for its scoring rules
@@ -224,7 +241,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   sctx.methods = &opt.methods;
   sctx.plan = opt.plan;
   sctx.rollout_arrivals = opt.rollout_arrivals;
-  sctx.sleep = opt.sleep;
+  sctx.sleep = opt.physics.sleep;
   sctx.drop_region_prior = opt.drop_region_prior;
   if (trace.enabled())
     sctx.trace = [&trace](const std::string& name, nlohmann::json fields) {
@@ -463,6 +480,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   r.rollouts = selector.rollouts ? selector.rollouts() : 0;
   r.planned_decisions = selector.planned_decisions ? selector.planned_decisions() : 0;
   r.peak_rss_mb = peak_rss_mb();
+  r.physics = opt.physics.to_json();
   if (world.recoveries() > 0) r.recoveries["physics re-seat"] = world.recoveries();
   r.finalize();
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -76,7 +76,9 @@ ArmConfig measured_config(const sim::World& world, int arm) {
 motion::PlannerOptions PlatformOptions::default_planner() {
   motion::PlannerOptions p;
   p.planner = "RRTConnect";
-  p.time_limit = 2.0;  // safety cap only
+  // The search is bounded by max_iterations (deterministic); the clock is a safety cap only,
+  // far above what the iterations take (about 1 ms each in clutter on this machine, loaded).
+  p.time_limit = 30.0;
   p.deterministic = true;
   return p;
 }

@@ -108,6 +108,7 @@ void to_json(nlohmann::json& j, const RunResult& r) {
       {"planned_decisions", r.planned_decisions},
       {"peak_rss_mb", r.peak_rss_mb},
       {"threads", r.threads},
+      {"physics", r.physics},
       {"shipments", r.shipments},
       {"lost", r.lost},
       {"lost_by_cause", r.lost_by_cause},
@@ -146,6 +147,7 @@ void from_json(const nlohmann::json& j, RunResult& r) {
     x.planned_decisions = j.value("planned_decisions", 0L);  // added later
     x.peak_rss_mb = j.value("peak_rss_mb", 0.0);
     j.at("threads").get_to(x.threads);
+    x.physics = j.value("physics", nlohmann::json::object());  // added later
     x.shipments = j.at("shipments");
     if (!x.shipments.is_array()) throw std::invalid_argument("result JSON: shipments not an array");
     j.at("lost").get_to(x.lost);

@@ -384,6 +384,10 @@ bool same_outcome(const RunResult& a, const RunResult& b) {
     ja.erase(k);
     jb.erase(k);
   }
+  if (a.physics.empty() || b.physics.empty()) {  // empty: written before it
+    ja.erase("physics");
+    jb.erase("physics");
+  }
   if (a.planned_decisions == 0 || b.planned_decisions == 0) {  // 0: also "written before it"
     ja.erase("planned_decisions");
     jb.erase("planned_decisions");

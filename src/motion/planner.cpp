@@ -10,6 +10,8 @@
 #include <fmt/format.h>
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/PlannerTerminationCondition.h>
+
+#include <atomic>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -122,6 +124,7 @@ void PlannerOptions::validate() const {
                                             planner,
                                             fmt::join(PlannerRegistry::instance().names(), ", ")));
   if (!(time_limit > 0)) throw std::invalid_argument("PlannerOptions: time_limit must be > 0");
+  if (max_iterations == 0) throw std::invalid_argument("PlannerOptions: max_iterations must be > 0");
   if (!(range >= 0)) throw std::invalid_argument("PlannerOptions: range must be >= 0");
   if (!(max_tcp_step > 0)) throw std::invalid_argument("PlannerOptions: max_tcp_step must be > 0");
   if (seed == 0) throw std::invalid_argument("PlannerOptions: seed must be > 0");
@@ -358,14 +361,28 @@ PlanResult MotionPlanner::plan(const PlanRequest& req, const PlannerOptions& opt
 
   const double budget = std::max(1e-3, opt.time_limit - res.planning_time);
   const auto t0 = std::chrono::steady_clock::now();
-  const ob::PlannerStatus st = planner->solve(ob::timedPlannerTerminationCondition(budget));
+  // Iterations bound the search (deterministic); the clock only guards against a pathological
+  // query, and says so when it was what stopped it.
+  // Atomic: PRM evaluates the condition from its roadmap thread too.
+  std::atomic<std::size_t> iterations{0};
+  std::atomic<bool> capped{false};
+  const ob::PlannerTerminationCondition by_clock = ob::timedPlannerTerminationCondition(budget);
+  const ob::PlannerTerminationCondition ptc([&] {
+    if (++iterations > opt.max_iterations) return true;
+    if (by_clock()) capped = true;
+    return capped.load();
+  });
+  const ob::PlannerStatus st = planner->solve(ptc);
   res.planning_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.iterations = std::min(iterations.load(), opt.max_iterations);
   if (st != ob::PlannerStatus::EXACT_SOLUTION) {
-    const bool out_of_time = st == ob::PlannerStatus::TIMEOUT ||
-                             st == ob::PlannerStatus::APPROXIMATE_SOLUTION ||
-                             res.planning_time >= opt.time_limit * 0.999;
-    res.status = out_of_time ? PlanStatus::Timeout : PlanStatus::NoPath;
-    res.message = fmt::format("{}: {} after {:.3f} s", opt.planner, st.asString(), res.planning_time);
+    const bool out_of_budget = st == ob::PlannerStatus::TIMEOUT ||
+                               st == ob::PlannerStatus::APPROXIMATE_SOLUTION ||
+                               iterations > opt.max_iterations || capped;
+    res.status = out_of_budget ? PlanStatus::Timeout : PlanStatus::NoPath;
+    res.message = fmt::format("{}: {} after {} iterations, {:.3f} s{}", opt.planner, st.asString(),
+                              res.iterations, res.planning_time,
+                              capped ? ": the safety cap" : "");
     return res;
   }
   auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();

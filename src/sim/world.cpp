@@ -301,8 +301,10 @@ Delivery World::read_tray(int agv) const {
   // The contacts in d_ were found at the start of the last substep, before its integration:
   // evaluate those of the current state, on a copy. Not on d_ itself: that changes the steps
   // after it (measured: ARIAC qual_b_1 seed 1 went from 12 to 10 points, sim time 340 -> 420 s).
-  const DataPtr now = copy_data(model_.get(), d_.get());
-  mj_fwdPosition(model_.get(), now.get());
+  if (!scratch_) scratch_ = copy_data(model_.get(), d_.get());
+  else mj_copyData(scratch_.get(), model_.get(), d_.get());
+  mjData* now = scratch_.get();
+  mj_fwdPosition(model_.get(), now);
   const Agv& G = agvs_.at(agv - 1);
   Delivery del;
   del.agv = agv;
@@ -774,11 +776,21 @@ void World::update_sleep() {
       w = j != i && !part_[j].asleep && near(i, j, kTouchMargin);
     if (w) wake(static_cast<int>(i));
   }
+  // A part on (or just above) a kit tray never sleeps: the scorer reads its pose to 1 cm and
+  // 0.1 rad, and a gear frozen there ended 0.12 rad off where full physics left it within
+  // tolerance (final_01 seed 4). Trays hold a few parts; the bins hold the cost.
+  auto on_tray = [&](std::size_t i) {
+    for (int a = 0; a < 2; ++a)
+      for (const int g : tray_geoms_[a])
+        if (mover_distance(g, c[i]) < part_[i].radius + kTouchMargin) return true;
+    return false;
+  };
   // Sleep: at rest long enough, nothing moving near, and every awake part almost touching it
   // falls asleep with it (a group sleeps at once, or not at all: no sleeper beside an awake
   // neighbour that would wake it the next period).
   for (std::size_t i = 0; i < n; ++i)
-    cand[i] = !part_[i].asleep && !held[i] && part_[i].still >= kSleepAfter && !mover_near(i);
+    cand[i] = !part_[i].asleep && !held[i] && part_[i].still >= kSleepAfter && !mover_near(i) &&
+              !on_tray(i);
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t i = 0; i < n; ++i) {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -20,7 +21,11 @@ struct Outcome {
 };
 
 Outcome run_err(const std::string& args) {
-  const auto err = std::filesystem::temp_directory_path() / "raekit_cli_run.err";
+  // One file per process and call: ctest runs these tests in parallel processes.
+  static int calls = 0;
+  const auto err = std::filesystem::temp_directory_path() /
+                   ("raekit_cli_run." + std::to_string(::getpid()) + "." +
+                    std::to_string(calls++) + ".err");
   const std::string cmd =
       std::string(RAEKIT_BINARY) + " " + args + " > /dev/null 2> " + err.string();
   const int rc = std::system(cmd.c_str());
@@ -28,6 +33,7 @@ Outcome run_err(const std::string& args) {
   o.code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
   std::ifstream in(err);
   o.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  std::filesystem::remove(err);
   return o;
 }
 
@@ -65,6 +71,31 @@ TEST(RunCli, BadPlanningOptionsAreBadInput) {
     const std::string name = std::string(bad).substr(0, std::string(bad).find(' '));
     EXPECT_NE(o.err.find(name), std::string::npos) << bad << ": " << o.err;
     EXPECT_FALSE(std::filesystem::exists(out)) << bad;
+  }
+}
+
+// A timestep that does not divide the 10 ms control period, or an unknown physics preset, is
+// refused before anything runs: exit 2, the option named.
+TEST(RunCli, BadPhysicsOptionsAreBadInput) {
+  for (const char* bad : {"--timestep 0.003", "--timestep 0", "--timestep 0.02", "--physics bogus"}) {
+    const Outcome o = run_err("run " + kDefault + " --quiet " + bad);
+    EXPECT_EQ(o.code, 2) << bad << ": " << o.err;
+    const std::string name = std::string(bad).substr(2, std::string(bad).find(' ') - 2);
+    EXPECT_NE(o.err.find(name), std::string::npos) << bad << ": " << o.err;
+  }
+  EXPECT_EQ(run("scene " + kDefault + " --timestep 0.003 -o /dev/null"), 2);
+}
+
+// The physics a run used is in its result: the default (full) and --physics fast.
+TEST(RunCliSlow, PhysicsReachesTheResult) {
+  const auto out = std::filesystem::temp_directory_path() / "raekit_cli_physics.json";
+  for (const auto& [args, sleep] : {std::pair<std::string, bool>{"", false}, {"--physics fast", true}}) {
+    std::filesystem::remove(out);
+    const Outcome o = run_err("run " + kDefault + " --max-time 1 --quiet --out " + out.string() + " " + args);
+    ASSERT_EQ(o.code, 0) << o.err;
+    std::ifstream in(out);
+    const auto r = nlohmann::json::parse(in);
+    EXPECT_EQ(r["physics"], (nlohmann::json{{"timestep", 0.002}, {"sleep", sleep}})) << args;
   }
 }
 

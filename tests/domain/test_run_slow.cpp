@@ -49,26 +49,33 @@ bool lost_mentions(const metrics::RunResult& r, const std::string& needle) {
 
 }  // namespace
 
-// ---- sleeping parts against full physics ----
+// ---- the default physics against full physics ----
 
-// Whole runs with resting parts asleep (WorldOptions::sleep) against full physics: the same
-// outcome, and every part ends where full physics leaves it, within ARIAC's pose tolerance.
-TEST(DomainSleepSlow, WholeRunsEndAsInFullPhysics) {
-  for (const char* trial : {"ariac2019_final_01.yaml", "ariac2019_qual_b_2.yaml"}) {
+// Whole runs in fast physics (resting parts asleep) against full physics (every part
+// integrated, the default): the same outcome, and every part ends where full physics leaves
+// it, within ARIAC's pose tolerance (docs/physics.md). final_01 seed 4 is the run where a gear
+// that slept on the tray ended outside the tolerance (parts on trays no longer sleep).
+TEST(DomainPhysicsSlow, WholeRunsEndAsInFullPhysics) {
+  for (const auto& [trial, seed] : {std::pair<const char*, int>{"ariac2019_final_01.yaml", 1},
+                                    {"ariac2019_final_01.yaml", 4},
+                                    {"ariac2019_qual_b_2.yaml", 1}}) {
     std::map<std::string, Pose> last[2];
     metrics::RunResult r[2];
-    for (int sleep = 0; sleep < 2; ++sleep) {
+    for (int fast = 0; fast < 2; ++fast) {
       RunOptions o;
       o.order = ariac(trial);
       o.quiet = true;
-      o.sleep = sleep == 1;
+      o.seed = static_cast<std::uint64_t>(seed);
+      o.physics = fast ? domain::PhysicsOptions::fast() : domain::PhysicsOptions::full();
       domain::RunHooks hooks;
-      hooks.on_tick = [&last, sleep](const sim::World& w, const domain::RunStatus&) {
-        for (const auto& p : w.registry().parts) last[sleep][p.name] = w.part_pose(p.name);
+      hooks.on_tick = [&last, fast](const sim::World& w, const domain::RunStatus&) {
+        for (const auto& p : w.registry().parts) last[fast][p.name] = w.part_pose(p.name);
       };
-      r[sleep] = domain::run_order(o, hooks);
+      r[fast] = domain::run_order(o, hooks);
     }
-    SCOPED_TRACE(trial);
+    SCOPED_TRACE(std::string(trial) + " seed " + std::to_string(seed));
+    EXPECT_EQ(r[1].physics, (nlohmann::json{{"timestep", 0.002}, {"sleep", true}}));
+    EXPECT_EQ(r[0].physics, (nlohmann::json{{"timestep", 0.002}, {"sleep", false}}));
     EXPECT_EQ(r[1].score, r[0].score) << describe(r[1]);
     EXPECT_EQ(r[1].success, r[0].success);
     EXPECT_NEAR(r[1].sim_time, r[0].sim_time, 0.05 * r[0].sim_time);

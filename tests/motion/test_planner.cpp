@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "raekit/motion/planner.hpp"
 #include "raekit/motion/stand_in_cell.hpp"
 #include "raekit/sim/layout.hpp"
@@ -92,7 +94,8 @@ TEST(Planner, PathAroundAnObstacleIsCollisionFreeWhenCheckedDensely) {
   ASSERT_GE(res.path.size(), 3u);
   EXPECT_EQ(res.path.front(), wq.start);
   EXPECT_EQ(res.path.back(), wq.goal);
-  EXPECT_LT(res.planning_time, planner.options().time_limit);
+  EXPECT_GT(res.iterations, 0u);
+  EXPECT_LT(res.iterations, planner.options().max_iterations);
   expect_dense_free(*cm, 0, res.path, w);
   for (const auto& q : res.path) EXPECT_TRUE(cm->kinematics(0).limits().contains(q));
 }
@@ -132,21 +135,46 @@ TEST(Planner, InvalidStartAndGoal) {
             PlanStatus::Unreachable);
 }
 
-TEST(Planner, EnclosedGoalTimesOutWithinTheBudget) {
-  auto cm = split_model();
-  PlannerOptions o;
-  o.time_limit = 0.5;
-  MotionPlanner planner(cm, o);
-  ArmConfig start = cm->kinematics(0).home(), goal = start;
+namespace {
+/// A goal the wall makes unreachable: the planner searches until its budget is spent.
+PlanRequest enclosed_query(const CollisionModel& cm) {
+  ArmConfig start = cm.kinematics(0).home(), goal = start;
   start[0] = -0.5;  // base y 0.42
   goal[0] = 0.8;    // base y 1.72, beyond the wall
-  ASSERT_FALSE(cm->in_collision(0, start));
-  ASSERT_FALSE(cm->in_collision(0, goal));
-  const auto r = planner.plan({0, start, goal, {}, std::nullopt});
+  return {0, start, goal, {}, std::nullopt};
+}
+}  // namespace
+
+// The budget is iterations, not seconds: an unreachable goal ends after exactly max_iterations
+// evaluations of the termination condition, the same ones on every run whatever the load.
+TEST(Planner, EnclosedGoalStopsAtTheIterationBound) {
+  auto cm = split_model();
+  PlannerOptions o;
+  o.max_iterations = 300;
+  o.time_limit = 600.0;  // the safety cap out of reach
+  MotionPlanner planner(cm, o);
+  const PlanRequest q = enclosed_query(*cm);
+  ASSERT_FALSE(cm->in_collision(0, q.start));
+  ASSERT_FALSE(cm->in_collision(0, q.goal));
+  const auto r = planner.plan(q);
   EXPECT_EQ(r.status, PlanStatus::Timeout) << r.message;
   EXPECT_TRUE(r.path.empty());
-  EXPECT_GE(r.planning_time, 0.45);
-  EXPECT_LT(r.planning_time, 0.5 + 0.25);
+  EXPECT_EQ(r.iterations, 300u);
+  EXPECT_NE(r.message.find("after 300 iterations"), std::string::npos) << r.message;
+  EXPECT_EQ(r.message.find("safety cap"), std::string::npos) << r.message;
+  o.max_iterations = 600;
+  EXPECT_EQ(MotionPlanner(cm, o).plan(q).iterations, 600u);
+}
+
+// The wall clock only guards against a pathological query, and says so when it stopped one.
+TEST(Planner, TheSafetyCapSaysItStoppedTheSearch) {
+  auto cm = split_model();
+  PlannerOptions o;
+  o.max_iterations = std::numeric_limits<std::size_t>::max() / 2;
+  o.time_limit = 0.05;
+  const auto r = MotionPlanner(cm, o).plan(enclosed_query(*cm));
+  EXPECT_EQ(r.status, PlanStatus::Timeout) << r.message;
+  EXPECT_NE(r.message.find("the safety cap"), std::string::npos) << r.message;
 }
 
 TEST(Planner, RegistryAndOptions) {
@@ -160,6 +188,9 @@ TEST(Planner, RegistryAndOptions) {
   EXPECT_THROW(MotionPlanner(wall_model(), bad), std::invalid_argument);
   bad = {};
   bad.time_limit = 0;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+  bad = {};
+  bad.max_iterations = 0;
   EXPECT_THROW(bad.validate(), std::invalid_argument);
   bad = {};
   bad.seed = 0;
@@ -199,6 +230,7 @@ TEST(PlannerSlow, EveryNamedPlannerSolvesTheWallQuery) {
     PlannerOptions o;
     o.planner = name;
     o.time_limit = 5.0;
+    o.max_iterations = 10'000'000;  // PRM, BITstar and KPIECE1 count theirs differently
     MotionPlanner planner(cm, o);
     const auto r = planner.plan({0, wq.start, wq.goal, {}, std::nullopt});
     EXPECT_EQ(r.status, PlanStatus::Success) << name << ": " << r.message;

@@ -105,7 +105,9 @@ TEST(Sleep, AnArmReachingIntoABinWakesThePartsNearIt) {
   EXPECT_LT(w.asleep_count(), 24);
 }
 
-TEST(Sleep, ADepartingAgvCarriesItsSleepingParts) {
+// A part resting on a kit tray stays awake (the scorer reads its pose; docs/physics.md), and the
+// departing AGV carries it as in full physics.
+TEST(Sleep, APartOnAKitTrayStaysAwakeAndLeavesWithTheTray) {
   Fixture f;
   auto run = [&](bool sleep) {
     auto w = std::make_unique<World>(f.cell.model, f.cell.parts, f.trial, f.opts(sleep));
@@ -113,7 +115,8 @@ TEST(Sleep, ADepartingAgvCarriesItsSleepingParts) {
     on_tray.xyz = w->tray_pose(1).xyz + Eigen::Vector3d(0.1, 0.1, 0.02);
     w->debug_place_part("gear_part_0", on_tray);
     (void)w->run_for(2.0);
-    if (sleep) EXPECT_TRUE(w->asleep("gear_part_0"));
+    EXPECT_FALSE(w->asleep("gear_part_0"));
+    if (sleep) EXPECT_GT(w->asleep_count(), 0);  // the bin parts do sleep
     EXPECT_TRUE(w->deliver(1));
     (void)w->run_for(3.0);
     return w;

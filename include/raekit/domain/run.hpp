@@ -8,12 +8,35 @@
 #include <utility>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "raekit/domain/methods.hpp"
 #include "raekit/metrics/result.hpp"
 #include "raekit/planning/rae_plan.hpp"
 #include "raekit/sim/world.hpp"
 
 namespace raekit::domain {
+
+/// How the cell is simulated: "full" (the default: every part integrated, the reference) or
+/// "fast" (resting parts asleep: about half the cost). fast is not yet the default: over the
+/// development suite it scores as full does in aggregate, but two pinned runs differ
+/// (docs/physics.md, "Physics settings"). A coarser timestep was measured and rejected.
+struct PhysicsOptions {
+  /// MuJoCo's timestep (s); the 10 ms control period must be a whole number of them.
+  double timestep = kSceneTimestep;
+  /// Parts at rest sleep in the World and in rollouts (sim::WorldOptions::sleep).
+  bool sleep = false;
+
+  static constexpr double kSceneTimestep = 0.002;  ///< the scene file's own (scenes/cell.xml)
+  /// The reference physics: the scene's timestep, every part integrated (the default).
+  [[nodiscard]] static PhysicsOptions full() { return {kSceneTimestep, false}; }
+  /// Resting parts asleep (sim::WorldOptions::sleep), the scene's timestep.
+  [[nodiscard]] static PhysicsOptions fast() { return {kSceneTimestep, true}; }
+  /// Throws InputError unless 0 < timestep <= 10 ms and 10 ms is a whole number of timesteps.
+  void validate() const;
+  /// {"timestep": s, "sleep": bool}, for the result JSON.
+  [[nodiscard]] nlohmann::json to_json() const;
+};
 
 /// Options of a run.
 struct RunOptions {
@@ -31,8 +54,8 @@ struct RunOptions {
   bool rollout_arrivals = true;
   /// rae-plan: probability that a spot where a grip was lost is a drop region in a rollout.
   double drop_region_prior = 0.5;
-  /// Parts at rest sleep in the World and in rollouts (sim::WorldOptions::sleep).
-  bool sleep = false;
+  /// The physics the run's World and its rollouts step (docs/physics.md, "Physics settings").
+  PhysicsOptions physics;
   /// Throws InputError for an empty order path, negative max_time or order_retries, a
   /// drop_region_prior outside [0, 1], or invalid look-ahead options.
   void validate() const;

@@ -28,9 +28,10 @@ namespace raekit::exec {
 struct PlatformOptions {
   /// Seed of the planning queries: query k is seeded from (seed, k) (see docs/commands.md).
   std::uint64_t seed = 1;
-  /// Planner options. time_limit is only a safety cap: RRTConnect stops at its first exact
-  /// solution, so in the normal case the result does not depend on the machine's speed. A query
-  /// that hits the cap fails with "planning cap hit" and is counted in planner_cap_hits().
+  /// Planner options. RRTConnect stops at its first exact solution or after max_iterations,
+  /// so the result does not depend on the machine's speed; time_limit is only a safety cap. A
+  /// query that exhausts either fails with "planning cap hit" and is counted in
+  /// planner_cap_hits().
   motion::PlannerOptions planner = default_planner();
   /// Transit (move_above, move_home, rail) velocity/acceleration limits.
   motion::TrajectoryLimits limits = motion::TrajectoryLimits::defaults().scaled(0.5);

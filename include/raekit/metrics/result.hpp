@@ -41,6 +41,9 @@ struct RunResult {
   /// Peak resident memory of the process that ran it (MiB; getrusage's ru_maxrss); 0 unknown.
   double peak_rss_mb = 0.0;
   int threads = 1;
+  /// The physics that ran it ({"timestep": s, "sleep": bool}; domain::PhysicsOptions); empty:
+  /// unknown (written before the field existed: timestep 0.002 s, no sleep).
+  nlohmann::json physics = nlohmann::json::object();
   nlohmann::json shipments = nlohmann::json::array();  ///< to_json(ShipmentScore) of each
   std::vector<std::string> lost;      ///< what was lost and why, one line each
   /// Points short of achievable_score by cause (metrics/lost.hpp); empty when unknown or none.

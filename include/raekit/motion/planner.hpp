@@ -62,7 +62,14 @@ class PlannerRegistry {
 /// Options of MotionPlanner.
 struct PlannerOptions {
   std::string planner = "RRTConnect";  ///< a PlannerRegistry name
-  double time_limit = 1.0;             ///< planning budget (s), a timed termination condition
+  /// The planner's budget: this many evaluations of its termination condition (RRTConnect
+  /// evaluates it once per iteration, and per goal sample). Deterministic, whatever the machine
+  /// load (a wall-clock budget made results depend on it). The cell's pick-to-place queries
+  /// need at most 5 (bench_motion, planner always); an enclosed goal spends about 1 ms each.
+  std::size_t max_iterations = 5000;
+  /// A wall-clock safety cap (s) on top of max_iterations, for a pathological query only: a
+  /// query that reaches it says so in PlanResult::message ("... s: the safety cap").
+  double time_limit = 1.0;
   /// Shorten with ompl's PathSimplifier (reduceVertices, shortcutPath, collapseCloseVertices:
   /// iteration-bounded, so deterministic; no time-bounded smoothing).
   bool simplify = true;
@@ -96,6 +103,7 @@ struct PlanResult {
   std::vector<ArmConfig> path;  ///< start ... goal when status == Success
   double planning_time = 0;     ///< s, planner only
   double simplify_time = 0;     ///< s
+  std::size_t iterations = 0;   ///< evaluations of the termination condition (max_iterations)
   bool direct = false;          ///< the straight motion was valid: no planner ran
   std::string planner;
   std::string message;          ///< why it failed, for logs

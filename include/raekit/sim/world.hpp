@@ -249,6 +249,9 @@ class World {
 
   ModelPtr model_;
   DataPtr d_;
+  /// read_tray's copy of d_, made once and reused: a fresh mj_makeData per delivery page-faults
+  /// through the whole arena (measured: 4% of a RAE run of final_01 with sleep on).
+  mutable DataPtr scratch_;
   PartRegistry parts_;
   WorldOptions opts_;
   double belt_speed_ = 0.2;
