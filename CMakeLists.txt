@@ -44,10 +44,11 @@ target_link_libraries(raekit_ompl INTERFACE ${OMPL_LIBRARIES})
 add_library(raekit_osmesa INTERFACE)
 target_link_libraries(raekit_osmesa INTERFACE ${OSMESA_LIBRARY})
 
-# One static library per module: src/<m>/*.cpp with headers in include/raekit/<m>/.
+# One static library per module: src/<m>/**.cpp (a module may group its sources in folders, as
+# domain's methods/) with headers in include/raekit/<m>/.
 function(raekit_module name)
   cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
-  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
   if(srcs)
     set(kind PUBLIC)
     add_library(raekit_${name} STATIC ${srcs})

@@ -403,6 +403,10 @@ const Kit* Belief::kit(const std::string& order, int shipment) const {
   return const_cast<Belief*>(this)->kit(order, shipment);
 }
 
+bool Belief::has_live_kit(const std::string& order) const {
+  return std::any_of(kits.begin(), kits.end(), [&](const Kit& k) { return k.live_for(order); });
+}
+
 bool Belief::pausing(const std::string& order) const {
   for (const auto& p : paused) {
     if (p == order) return true;

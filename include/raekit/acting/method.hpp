@@ -4,6 +4,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "raekit/acting/state.hpp"
@@ -32,6 +33,25 @@ struct MethodInstance {
 using ParamGenerator = std::function<std::vector<Values>(const Task&, const State&)>;
 /// The applicability condition (precondition) of a method instance in a state.
 using Applicability = std::function<bool(const Task&, const Values& params, const State&)>;
+
+/// A precondition over a typed domain state, so that a domain writes its preconditions over its
+/// own state type and casts in one place:
+///   .applicable = applicable<MyState>([](const Task& t, const Values& p, const MyState& s) {...})
+/// A state of another type throws std::bad_cast, as state_as does.
+template <class S, class F>
+[[nodiscard]] Applicability applicable(F f) {
+  return [f = std::move(f)](const Task& t, const Values& p, const State& s) -> bool {
+    return f(t, p, state_as<S>(s));
+  };
+}
+/// Parameter bindings over a typed domain state (see applicable<S>):
+///   .params = bindings<MyState>([](const Task& t, const MyState& s) { return ...; })
+template <class S, class F>
+[[nodiscard]] ParamGenerator bindings(F f) {
+  return [f = std::move(f)](const Task& t, const State& s) -> std::vector<Values> {
+    return f(t, state_as<S>(s));
+  };
+}
 
 /// A method template: refines tasks named `task`.
 struct MethodTemplate {

@@ -143,6 +143,11 @@ struct Kit {
   bool delivered = false;
   bool finished = false;    ///< build_kit ended (delivered, or given up)
   bool cancelled = false;   ///< replaced by an update
+
+  /// A kit of order `id` (its id, not its root) still to build: neither replaced nor ended.
+  [[nodiscard]] bool live_for(const std::string& id) const {
+    return order == id && !cancelled && !finished;
+  }
 };
 
 /// A delivery we asked for (our own action), in order, recorded as the deliver command starts
@@ -234,6 +239,8 @@ class Belief : public acting::CloneableState<Belief> {
   /// The kit for (order id or root id, shipment), not cancelled; nullptr when none.
   [[nodiscard]] Kit* kit(const std::string& order, int shipment);
   [[nodiscard]] const Kit* kit(const std::string& order, int shipment) const;
+  /// Whether order `order` has a kit still to build (Kit::live_for).
+  [[nodiscard]] bool has_live_kit(const std::string& order) const;
   /// Whether order `order` (id or root id) was asked to pause.
   [[nodiscard]] bool pausing(const std::string& order) const;
 

@@ -19,8 +19,10 @@
 ///   clear_hands()                  m_release_here | m_clear | m_back_out   (straight up first)
 ///   deliver_kit(order, s)          m_deliver
 ///
-/// Methods read only the Belief. Arms and AGVs are 1 or 2.
+/// Methods read only the Belief. Arms and AGVs are 1 or 2. One source file per family in
+/// src/domain/methods/ (families.hpp); their preconditions are named in preconditions.hpp.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -56,6 +58,9 @@ struct MethodOptions {
   void validate() const;
 };
 
+/// The discard method whose transit the run loop watches to post let_go (run.cpp).
+inline constexpr std::string_view kThrowAwayMethod = "m_throw_away";
+
 /// The operational models, registered in a fresh library.
 [[nodiscard]] acting::MethodLibrary make_library(const MethodOptions& options = {});
 /// Registers the operational models in `lib`.
@@ -76,6 +81,9 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& options =
 /// The fetchable parts (fetchable()) that are on the belt.
 [[nodiscard]] std::vector<int> belt_fetchable(const Belief& b, int arm, const std::string& type,
                                               const MethodOptions& o = {});
+/// Whether the belt prior expects a part of `type` within `o.await_belt_within`.
+[[nodiscard]] bool belt_expects(const Belief& b, const std::string& type,
+                                const MethodOptions& o = {});
 /// Whether arm 1..2 could wait for a belt part of `type` (m_await_belt, and m_direct through it):
 /// it reaches the belt, no believed belt part of the type is in its reach, and the belt prior
 /// expects one within `o.await_belt_within`.

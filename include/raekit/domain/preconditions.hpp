@@ -1,0 +1,123 @@
+#pragma once
+/// The preconditions (and parameter bindings) of the kitting methods, one named function each,
+/// over the Belief. The methods (src/domain/methods/*.cpp) are registered with these; they are
+/// public so that tests can state a method's condition without running the engine. The method
+/// each serves is named in its comment; docs/domain.md has the task tree.
+#include <string>
+#include <vector>
+
+#include "raekit/domain/belief.hpp"
+#include "raekit/domain/methods.hpp"
+
+namespace raekit::domain {
+
+/// (order, shipment, slot): the arguments of fill_slot, transfer, check_part, and of place_part
+/// after its arm.
+struct SlotRef {
+  std::string order;
+  int shipment = 0, slot = 0;
+};
+
+/// The kit of (order id or root id, shipment); throws std::runtime_error when there is none.
+[[nodiscard]] const Kit& kit_of(const Belief& b, const std::string& order, int shipment);
+[[nodiscard]] Kit& kit_of(Belief& b, const std::string& order, int shipment);
+/// The slot `r` names; throws std::runtime_error when its kit does not exist and
+/// std::out_of_range when the slot does not.
+[[nodiscard]] const Slot& slot_of(const Belief& b, const SlotRef& r);
+[[nodiscard]] Slot& slot_of(Belief& b, const SlotRef& r);
+
+/// Past the time limit less the reserve kept for delivering (no limit: never).
+[[nodiscard]] bool out_of_time(const Belief& b, const MethodOptions& o);
+/// Some arm can fetch a part of `type` now (fetchable()).
+[[nodiscard]] bool any_fetchable(const Belief& b, const std::string& type, const MethodOptions& o);
+
+// ---- build_kit ----
+
+/// m_on_agv's bindings: the kit's AGV once bound, else the AGVs its destination allows (none
+/// when the kit does not exist).
+[[nodiscard]] std::vector<int> agv_candidates(const Belief& b, const std::string& order,
+                                              int shipment);
+/// m_on_agv(agv): the kit is not finished and `agv` is free for it; an unbound kit takes, among
+/// the free allowed AGVs, one where some arm reaches the most slots (only the near half of a
+/// tray is in reach).
+[[nodiscard]] bool can_build_on(const Belief& b, const std::string& order, int shipment, int agv);
+
+// ---- fill_slot ----
+
+/// m_out_of_reach: no arm reaches the slot's target on its kit's AGV (or no AGV is bound).
+[[nodiscard]] bool slot_out_of_reach(const Belief& b, const SlotRef& r);
+/// Failed transfers of a slot so far: the accounted ones plus one that just failed (attempts
+/// started but not ended with the part placed).
+[[nodiscard]] int failed_transfers(const Slot& sl);
+/// m_fill (`again` false) and m_fill_again (`again` true, right after a failed transfer): the
+/// slot is reachable, fewer than 2 transfers failed, attempts are left, some arm can fetch a
+/// part of its type, and there is time.
+[[nodiscard]] bool can_fill(const Belief& b, const SlotRef& r, bool again, const MethodOptions& o);
+/// m_fill_wait: as m_fill, but no arm can fetch a part of the type now and the slot has not
+/// waited yet.
+[[nodiscard]] bool should_wait_for_part(const Belief& b, const SlotRef& r, const MethodOptions& o);
+/// m_give_up: the slot is reachable but its attempts are spent, 2 transfers failed, it waited
+/// in vain, or time is out.
+[[nodiscard]] bool must_give_up(const Belief& b, const SlotRef& r, const MethodOptions& o);
+
+// ---- transfer ----
+
+/// Arm 1..2 reaches the slot's target on its kit's (bound) AGV.
+[[nodiscard]] bool arm_reaches_slot_of(const Belief& b, const SlotRef& r, int arm);
+/// m_direct(arm): the arm reaches the slot, and can fetch a part of its type or wait for one on
+/// the belt (belt_awaitable).
+[[nodiscard]] bool can_transfer_direct(const Belief& b, const SlotRef& r, int arm,
+                                       const MethodOptions& o);
+/// m_relay(from, to): only `to` reaches the slot, `from` can fetch a part of its type that `to`
+/// cannot, and a hand-off spot is free.
+[[nodiscard]] bool can_relay(const Belief& b, const SlotRef& r, int from, int to,
+                             const MethodOptions& o);
+
+// ---- get_part, pick_from ----
+
+/// m_from_bin / m_from_belt / m_from_tray's bindings: the parts of `type` at `where` that `arm`
+/// can fetch.
+[[nodiscard]] std::vector<int> fetchable_at(const Belief& b, int arm, const std::string& type,
+                                            Where where, const MethodOptions& o);
+/// m_from_bin(part) / m_from_belt(part) / m_from_tray(part): the part is at `where`, free, not
+/// known faulty, and in the arm's reach.
+[[nodiscard]] bool can_take(const Belief& b, int arm, int part, Where where,
+                            const MethodOptions& o);
+/// m_pick_bin: the known part is in a bin or a stray on a tray (the relay's hand-off).
+[[nodiscard]] bool pickable_from_bin(const Belief& b, int part);
+/// m_pick_belt: the known part is on the belt.
+[[nodiscard]] bool pickable_from_belt(const Belief& b, int part);
+
+// ---- place_part, recover_part ----
+
+/// m_place / m_place_again: the arm holds a part.
+[[nodiscard]] bool can_place(const Belief& b, int arm);
+/// m_recover: the arm holds nothing and dropped a part on the way.
+[[nodiscard]] bool can_recover_drop(const Belief& b, int arm);
+/// m_repick_dropped's bindings: fetchable parts of `type` within 0.6 m (in x, y) of where the
+/// arm dropped its part.
+[[nodiscard]] std::vector<int> dropped_candidates(const Belief& b, int arm,
+                                                  const std::string& type, const MethodOptions& o);
+/// m_fetch_another: the arm can fetch another part of `type`.
+[[nodiscard]] bool can_fetch_another(const Belief& b, int arm, const std::string& type,
+                                     const MethodOptions& o);
+
+// ---- discard ----
+
+/// m_throw_away(arm): the part is believed and in the arm's reach.
+[[nodiscard]] bool can_throw_away(const Belief& b, int arm, int part, const MethodOptions& o);
+/// m_leave_on_tray: every arm that reaches the part has tried to discard it (a planner must not
+/// choose it first), or the part is no longer believed.
+[[nodiscard]] bool can_leave_on_tray(const Belief& b, int part, const MethodOptions& o);
+
+// ---- clear_hands ----
+
+/// The cup of arm 1..2 is over a tray (with a 0.12 m margin).
+[[nodiscard]] bool over_tray(const Belief& b, int arm);
+/// m_release_here: some arm grips, and none that grips is over a tray (a part let go there lies
+/// in the slot whose place just failed and blocks it).
+[[nodiscard]] bool can_release_here(const Belief& b);
+/// m_back_out: some arm grips.
+[[nodiscard]] bool can_back_out(const Belief& b);
+
+}  // namespace raekit::domain

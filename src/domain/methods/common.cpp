@@ -1,0 +1,233 @@
+#include "common.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "raekit/domain/reach.hpp"
+
+namespace raekit::domain::methods {
+
+SlotRef slot_ref(const Context& c, std::size_t first) {
+  return {c.arg(first).as_string(), to_int(c.arg(first + 1)), to_int(c.arg(first + 2))};
+}
+SlotRef task_slot(const Task& t, std::size_t first) {
+  return {t.args.at(first).as_string(), int_arg(t, first + 1), int_arg(t, first + 2)};
+}
+const Kit& task_kit(const Context& c) {
+  return kit_of(belief(c), c.arg(0).as_string(), to_int(c.arg(1)));
+}
+Kit& task_kit(Belief& b, const Context& c) {
+  return kit_of(b, c.arg(0).as_string(), to_int(c.arg(1)));
+}
+
+std::string slot_note(const std::string& order, int shipment, const Slot& sl,
+                      const std::string& what) {
+  return fmt::format("{} shipment {} {} ({}): {}", order, shipment, sl.product.name,
+                     sl.product.type, what);
+}
+
+Stmt command(std::function<Command(const Context&)> make) {
+  return acting::step([make = std::move(make)](const Context& c) -> Step { return make(c); });
+}
+Stmt command(Command c) {
+  return acting::step([c = std::move(c)](const Context&) -> Step { return c; });
+}
+
+double top_of(const std::string& type) { return L::part_height(type); }
+
+bool last_true(const Context& c) {
+  return c.last && !c.last->result.empty() && c.last->result[0].as_double() > 0.5;
+}
+bool paused(const Context& c) { return belief(c).pausing(c.arg(0).as_string()); }
+
+namespace {
+
+/// Retreat distance: less near the trays, which are at the edge of the arms' reach.
+double lift_at(const Belief& b, int arm, const Options& o) {
+  return std::abs(b.arm(arm).tcp.y()) > 2.7 ? o.tray_lift : o.lift;
+}
+
+/// Cup pose that puts the held part (offset under the cup as last seen) at `target`.
+Pose cup_for(const ArmBelief& a, const Pose& target) {
+  if (!a.offset_seen) return target;
+  Pose cup = target;
+  const double psi = wrap_angle(target.rpy.z() - a.held_yaw + a.grip_yaw);
+  const double c = std::cos(psi), s = std::sin(psi);
+  const Eigen::Vector2d o(c * a.held_offset.x() - s * a.held_offset.y(),
+                          s * a.held_offset.x() + c * a.held_offset.y());
+  cup.xyz.head<2>() -= o;
+  cup.rpy.z() = psi;
+  return cup;
+}
+
+Stmt suction_off(IntOf arm_of) {
+  return command([=](const Context& c) { return cmd::suction(arm_of(c), false); });
+}
+Stmt suction_on(IntOf arm_of) {
+  return command([=](const Context& c) { return cmd::suction(arm_of(c), true); });
+}
+
+}  // namespace
+
+Stmt retreat_lift(IntOf arm_of, const Options& o) {
+  return command([=](const Context& c) {
+    return cmd::retreat(arm_of(c), lift_at(belief(c), arm_of(c), o));
+  });
+}
+
+Stmt clear_other_arm(IntOf arm_of, std::function<double(const Context&)> y_of) {
+  return acting::if_(
+      [=](const Context& c) {
+        const int other = 3 - arm_of(c);
+        const double base_y = L::kArmBaseY[other - 1] + belief(c).arm(other).q[0];
+        return std::abs(base_y - y_of(c)) < 1.1;
+      },
+      {command([=](const Context& c) {
+        const int other = 3 - arm_of(c);
+        return cmd::rail(other, other == 1 ? L::kRailTravel : -L::kRailTravel);
+      })});
+}
+
+std::vector<Stmt> pick_steps(IntOf arm_of, IntOf part_of, bool belt, const Options& o,
+                             bool recover) {
+  using namespace acting;
+  std::vector<Stmt> s;
+  s.push_back(assign<Belief>("reserve part", [=](Belief& b, const Context& c) {
+    b.clear_reservations();
+    BeliefPart* p = b.find(part_of(c));
+    if (!p) return;
+    p->reserved = true;
+    if (belt) {
+      const BeltReach r = belt_reach(arm_of(c));
+      const Eigen::Vector3d x = b.predicted(*p);
+      const double y = std::min(x.y() - b.options().belt_speed * o.belt_lead, r.hi - 0.1);
+      b.arm(arm_of(c)).belt_target = Eigen::Vector3d(x.x(), y, x.z());
+    }
+  }));
+  s.push_back(if_([=](const Context& c) { return belief(c).find(part_of(c)) == nullptr; },
+                  {fail("part no longer believed")}));
+  s.push_back(clear_other_arm(arm_of, [=](const Context& c) {
+    return belief(c).predicted(*belief(c).find(part_of(c))).y();
+  }));
+  auto above = [=](const Context& c, double dz) {
+    const Belief& b = belief(c);
+    const BeliefPart& p = *b.find(part_of(c));
+    const Eigen::Vector3d x = belt ? b.arm(arm_of(c)).belt_target : b.predicted(p);
+    return cmd::move_above(arm_of(c), Eigen::Vector3d(x.x(), x.y(), x.z() + top_of(p.type) + dz),
+                           wrap_angle(p.pose.rpy.z()));
+  };
+  s.push_back(command([=](const Context& c) { return above(c, belt ? o.belt_hover : o.pregrasp); }));
+  s.push_back(suction_on(arm_of));
+  if (belt) {
+    // Wait until the part is due under the cup, then approach. Lost or due already: suction off
+    // and up before failing, since the cup hovers just above the belt and the part (or the next
+    // one) would run into it or be gripped (a retry's first motion then stopped on the contact).
+    auto due_in = [=](const Context& c) -> std::optional<double> {
+      const Belief& b = belief(c);
+      const BeliefPart* p = b.find(part_of(c));
+      if (!p) return std::nullopt;
+      const double dy = b.predicted(*p).y() - b.arm(arm_of(c)).belt_target.y();
+      return dy / b.options().belt_speed - o.belt_descend;
+    };
+    s.push_back(if_(
+        [=](const Context& c) {
+          const auto dt = due_in(c);
+          return !dt || *dt < 0.0;
+        },
+        {suction_off(arm_of),
+         command([=](const Context& c) { return cmd::retreat(arm_of(c), o.lift); }),
+         step([=](const Context& c) -> Step {
+           return Fail{belief(c).find(part_of(c)) ? "belt part missed" : "belt part lost"};
+         })}));
+    s.push_back(command(
+        [=](const Context& c) { return cmd::wait(std::max(0.0, due_in(c).value_or(0.0))); }));
+    s.push_back(command([=](const Context& c) {
+      return cmd::approach(arm_of(c), o.belt_hover + o.approach_extra);
+    }));
+  } else {
+    s.push_back(command([=](const Context& c) {
+      return cmd::approach(arm_of(c), o.pregrasp + o.approach_extra);
+    }));
+  }
+  s.push_back(suction_on(arm_of));
+  s.push_back(if_([](const Context& c) { return !last_true(c); },
+                  {suction_off(arm_of), retreat_lift(arm_of, o), fail("no grip")}));
+  s.push_back(assign<Belief>("held := part", [=](Belief& b, const Context& c) {
+    const BeliefPart* p = b.find(part_of(c));
+    const double cup_yaw = p ? wrap_angle(p->pose.rpy.z()) : 0.0;
+    b.mark_held(arm_of(c), part_of(c));
+    b.arm(arm_of(c)).grip_yaw = cup_yaw;
+  }));
+  s.push_back(retreat_lift(arm_of, o));
+  // Dropped while lifting (a grip slip): suction off (the vacuum grips again only after it was
+  // switched off), then the dropped-part recovery, or fail (a discard's pick).
+  std::vector<Stmt> dropped = {suction_off(arm_of)};
+  if (recover) {
+    dropped.push_back(command(cmd::wait(1.0)));  // let it land and the cameras see where
+    dropped.push_back(step([=](const Context& c) -> Step {
+      const ArmBelief& a = belief(c).arm(arm_of(c));
+      if (a.drop_type.empty()) return Fail{"dropped while lifting"};
+      return Subtask{Task{"recover_part", {arm_of(c), a.drop_type}}, {}};
+    }));
+  } else {
+    dropped.push_back(fail("dropped while lifting"));
+  }
+  s.push_back(if_([=](const Context& c) { return !belief(c).arm(arm_of(c)).gripping; }, dropped));
+  if (belt) {
+    // A belt grasp is rarely centred: show the part to the belt camera to see where it sits
+    // (arm1 only: the camera is beyond arm2's reach).
+    const Eigen::Vector3d show(L::kBeltX - 0.1, 2.9, L::kBeltTopZ + 0.25);
+    s.push_back(if_([=](const Context& c) { return can_reach(arm_of(c), show, 0.0); },
+                    {command([=](const Context& c) {
+                       return cmd::move_above(arm_of(c), show, belief(c).arm(arm_of(c)).grip_yaw);
+                     }),
+                     command(cmd::sense("logical_camera_belt")),
+                     command(cmd::sense("logical_camera_belt"))}));
+  }
+  return s;
+}
+
+std::vector<Stmt> release_steps(IntOf arm_of, std::function<Pose(const Context&)> target_of,
+                                const Options& o) {
+  using namespace acting;
+  std::vector<Stmt> s;
+  auto held_type = [=](const Context& c) {
+    const BeliefPart* p = belief(c).find(belief(c).arm(arm_of(c)).held);
+    return p ? p->type : std::string();
+  };
+  s.push_back(clear_other_arm(arm_of, [=](const Context& c) { return target_of(c).xyz.y(); }));
+  s.push_back(command([=](const Context& c) {
+    const Pose t = cup_for(belief(c).arm(arm_of(c)), target_of(c));
+    return cmd::move_above(
+        arm_of(c),
+        Eigen::Vector3d(t.xyz.x(), t.xyz.y(), t.xyz.z() + top_of(held_type(c)) + o.place_above),
+        wrap_angle(t.rpy.z()));
+  }));
+  s.push_back(if_([=](const Context& c) { return !belief(c).arm(arm_of(c)).gripping; },
+                  {fail("dropped in transit")}));
+  s.push_back(command([=](const Context& c) {
+    const Pose t = target_of(c);
+    return cmd::descend_to(arm_of(c),
+                           t.xyz.z() + top_of(held_type(c)) + L::kCupMargin + o.place_gap);
+  }));
+  s.push_back(assign<Belief>("releasing", [=](Belief& b, const Context& c) {
+    b.arm(arm_of(c)).releasing = true;
+  }));
+  s.push_back(suction_off(arm_of));
+  s.push_back(assign<Belief>("part := released", [=](Belief& b, const Context& c) {
+    b.mark_released(arm_of(c), target_of(c));
+  }));
+  s.push_back(retreat_lift(arm_of, o));
+  return s;
+}
+
+std::vector<Stmt> cat(std::vector<Stmt> a, const std::vector<Stmt>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+}  // namespace raekit::domain::methods

@@ -1,0 +1,98 @@
+#pragma once
+/// Internal to the kitting methods (src/domain/methods/*.cpp): the typed view of the belief, the
+/// command statements, and the step sequences that several families share (a pick, a release,
+/// a retreat). Preconditions are in raekit/domain/preconditions.hpp, which tests include.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "raekit/acting/method.hpp"
+#include "raekit/acting/program.hpp"
+#include "raekit/domain/belief.hpp"
+#include "raekit/domain/methods.hpp"
+#include "raekit/domain/preconditions.hpp"
+#include "raekit/exec/commands.hpp"
+#include "raekit/sim/layout.hpp"
+
+namespace raekit::domain::methods {
+
+namespace L = sim::layout;
+namespace cmd = exec::cmd;
+using acting::Command;
+using acting::Context;
+using acting::MethodLibrary;
+using acting::MethodTemplate;
+using acting::Stmt;
+using acting::Step;
+using acting::Subtask;
+using acting::Task;
+using acting::Value;
+using acting::Values;
+using Options = MethodOptions;
+
+/// An int (an arm, a part id) computed from a method's context.
+using IntOf = std::function<int(const Context&)>;
+
+// ---- the typed view of the method's context ----
+
+/// The belief a condition or step reads.
+[[nodiscard]] inline const Belief& belief(const Context& c) { return c.as<Belief>(); }
+/// An int task argument or parameter (arms, AGVs, shipments, slots, part ids).
+[[nodiscard]] inline int to_int(const Value& v) { return static_cast<int>(v.as_int()); }
+/// The (order, shipment, slot) starting at task argument `first`.
+[[nodiscard]] SlotRef slot_ref(const Context& c, std::size_t first = 0);
+/// The same from a task (in preconditions).
+[[nodiscard]] SlotRef task_slot(const Task& t, std::size_t first = 0);
+/// The kit of the task's (order, shipment) arguments 0 and 1.
+[[nodiscard]] const Kit& task_kit(const Context& c);
+[[nodiscard]] Kit& task_kit(Belief& b, const Context& c);
+/// Task argument `i` as an int (preconditions and bindings).
+[[nodiscard]] inline int int_arg(const Task& t, std::size_t i) { return to_int(t.args.at(i)); }
+
+// ---- notes ----
+
+/// A note on slot `sl` of (order, shipment), in the one format lost_by_cause reads:
+/// "<order> shipment <n> <product> (<type>): <what>".
+[[nodiscard]] std::string slot_note(const std::string& order, int shipment, const Slot& sl,
+                                    const std::string& what);
+
+// ---- commands (built with exec::cmd, never by name) ----
+
+/// A command computed from the context when the step is reached.
+[[nodiscard]] Stmt command(std::function<Command(const Context&)> make);
+/// A constant command.
+[[nodiscard]] Stmt command(Command c);
+
+// ---- shared conditions and steps ----
+
+/// Height of a part's top above its origin.
+[[nodiscard]] double top_of(const std::string& type);
+/// Where arm `arm` throws parts away when it has to stop first (clear_hands): over the middle
+/// of the discard area.
+[[nodiscard]] Eigen::Vector3d throw_spot(int arm);
+/// The previous command returned result 1.
+[[nodiscard]] bool last_true(const Context& c);
+/// The order of the task (its first argument) was asked to pause for a higher-priority order.
+[[nodiscard]] bool paused(const Context& c);
+/// Straight up by lift_at (less near the trays, at the edge of the reach) from where arm
+/// `arm_of(c)` is.
+[[nodiscard]] Stmt retreat_lift(IntOf arm_of, const Options& o);
+/// The other arm's rail away from the work when its base is within 1.1 m (in y) of `y_of(c)`.
+[[nodiscard]] Stmt clear_other_arm(IntOf arm_of, std::function<double(const Context&)> y_of);
+/// The steps of a pick from above of believed part `part_of(c)` by `arm_of(c)`: pre-grasp,
+/// suction on, approach until contact, check the vacuum, lift. Belt parts: the arm waits at the
+/// intercept point until the part is due. A drop while lifting: the dropped-part recovery
+/// (`recover`), else the pick fails.
+[[nodiscard]] std::vector<Stmt> pick_steps(IntOf arm_of, IntOf part_of, bool belt, const Options& o,
+                                           bool recover = true);
+/// Release the held part of `arm_of(c)` at `target_of(c)` (the world origin of the part, with
+/// its yaw), then retreat.
+[[nodiscard]] std::vector<Stmt> release_steps(IntOf arm_of,
+                                              std::function<Pose(const Context&)> target_of,
+                                              const Options& o);
+/// `a` then `b`.
+[[nodiscard]] std::vector<Stmt> cat(std::vector<Stmt> a, const std::vector<Stmt>& b);
+
+}  // namespace raekit::domain::methods

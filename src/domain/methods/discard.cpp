@@ -1,0 +1,121 @@
+// discard(agv, part): pick a part from a tray and throw it away off the tray, or leave it.
+// let_go(arm): the event of a discard transit over the discard area.
+#include <fmt/format.h>
+
+#include "common.hpp"
+#include "families.hpp"
+
+namespace raekit::domain::methods {
+
+namespace {
+
+/// The let-go of a discard, wherever it happens (the event on the way, or at the transit's
+/// end): suction off, the part released on purpose.
+std::vector<Stmt> let_go_steps(IntOf arm_of) {
+  using namespace acting;
+  return {assign<Belief>("releasing",
+                         [=](Belief& b, const Context& c) { b.arm(arm_of(c)).releasing = true; }),
+          command([=](const Context& c) { return cmd::suction(arm_of(c), false); })};
+}
+
+}  // namespace
+
+void register_discard(MethodLibrary& lib, const Options& o) {
+  using namespace acting;
+  IntOf arm_param = [](const Context& c) { return to_int(c.param(0)); };
+  IntOf part_arg = [](const Context& c) { return to_int(c.arg(1)); };
+  lib.add(MethodTemplate{
+      .name = std::string(kThrowAwayMethod),
+      .task = "discard",
+      .parameters = {"arm"},
+      .params = [](const Task&, const State&) { return std::vector<Values>{{1}, {2}}; },
+      .applicable = applicable<Belief>([=](const Task& t, const Values& p, const Belief& b) {
+        return can_throw_away(b, to_int(p[0]), int_arg(t, 1), o);
+      }),
+      .body = program(cat(
+          {assign<Belief>("unreserve, tries += 1", [](Belief& b, const Context& c) {
+            if (BeliefPart* p = b.find(to_int(c.arg(1)))) {
+              p->reserved = false;
+              ++p->discard_tries;
+            }
+          })},
+          cat(pick_steps(arm_param, part_arg, false, o, false),
+              {
+                  // Away from the tray across the discard area; the let-go event (run.cpp posts
+                  // it when the moving cup is over the area) switches the suction off on the
+                  // way, so the part falls there while the arm keeps moving.
+                  assign<Belief>("throw armed",
+                                 [](Belief& b, const Context& c) {
+                                   b.arm(to_int(c.param(0))).throw_state = ArmBelief::Throw::Armed;
+                                 }),
+                  command([](const Context& c) {
+                    const int arm = to_int(c.param(0));
+                    return cmd::move_above(arm, discard_transit_end(arm), 0.0);
+                  }),
+                  while_(
+                      [](const Context& c) {
+                        const ArmBelief& a = belief(c).arm(to_int(c.param(0)));
+                        return a.throw_state == ArmBelief::Throw::Fired &&
+                               belief(c).time() - a.throw_fired_at < 2.0;
+                      },
+                      {command(cmd::wait(0.1))}),
+                  // No let-go on the way (e.g. a rollout without the run loop): let go here,
+                  // over the area's far side.
+                  if_([](const Context& c) { return belief(c).arm(to_int(c.param(0))).held != 0; },
+                      let_go_steps(arm_param)),
+                  assign<Belief>("part thrown away",
+                                 [](Belief& b, const Context& c) {
+                                   const int id = to_int(c.arg(1));
+                                   for (auto& k : b.kits)
+                                     for (auto& sl : k.slots)
+                                       if (sl.state == SlotState::Placed && sl.part == id) {
+                                         sl.state = SlotState::Pending;
+                                         sl.part = 0;
+                                         sl.checked = false;
+                                       }
+                                   b.mark_discarded(to_int(c.param(0)));
+                                   b.arm(to_int(c.param(0))).throw_state = ArmBelief::Throw::None;
+                                 }),
+              })))});
+  // Every arm's discard failed (a part that gives no grip, e.g. lying tilted on a tray wall):
+  // leave it there rather than fail the kit, and with it the whole order. A faulty part that
+  // fills a slot loses that slot (the next part would go on top of it); an unwanted one costs
+  // only the all-products bonus.
+  lib.add(MethodTemplate{
+      .name = "m_leave_on_tray",
+      .task = "discard",
+      // Only once every arm that reaches it has tried (a planner must not choose it first).
+      .applicable = applicable<Belief>([=](const Task& t, const Values&, const Belief& b) {
+        return can_leave_on_tray(b, int_arg(t, 1), o);
+      }),
+      .body = program({assign<Belief>("part left on the tray", [](Belief& b, const Context& c) {
+        const int id = to_int(c.arg(1));
+        BeliefPart* p = b.find(id);
+        if (p) p->left = true;
+        for (auto& k : b.kits)
+          for (auto& sl : k.slots)
+            if (sl.state == SlotState::Placed && sl.part == id && !k.cancelled) {
+              sl.state = SlotState::Lost;
+              sl.reason = "a faulty part there could not be removed";
+              b.notes.push_back(slot_note(k.order, k.shipment, sl, sl.reason));
+            }
+        b.notes.push_back(fmt::format("agv{}: could not remove {} (part {}) from the tray; left "
+                                      "there",
+                                      to_int(c.arg(0)), p ? p->type : std::string("a part"), id));
+      })})});
+
+  // let_go(arm): the event of a discard transit over the discard area (run.cpp posts it):
+  // suction off while the transit goes on.
+  IntOf arm_arg = [](const Context& c) { return to_int(c.arg(0)); };
+  lib.add(MethodTemplate{
+      .name = "m_let_go",
+      .task = "let_go",
+      .body = program(cat(let_go_steps(arm_arg),
+                          {assign<Belief>("thrown away", [](Belief& b, const Context& c) {
+                            ArmBelief& a = b.arm(to_int(c.arg(0)));
+                            b.mark_discarded(to_int(c.arg(0)));
+                            a.throw_state = ArmBelief::Throw::None;
+                          })}))});
+}
+
+}  // namespace raekit::domain::methods

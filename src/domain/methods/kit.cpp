@@ -1,0 +1,204 @@
+// build_kit(order, shipment): on an allowed, free AGV; rework; fill; check; deliver.
+// deliver_kit(order, shipment).
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "common.hpp"
+#include "families.hpp"
+
+namespace raekit::domain::methods {
+
+namespace {
+
+bool has_pending(const Kit& k) {
+  return std::any_of(k.slots.begin(), k.slots.end(),
+                     [](const Slot& s) { return s.state == SlotState::Pending; });
+}
+int first_pending(const Kit& k) {
+  for (std::size_t i = 0; i < k.slots.size(); ++i)
+    if (k.slots[i].state == SlotState::Pending) return static_cast<int>(i);
+  return -1;
+}
+int first_unchecked(const Kit& k) {
+  for (std::size_t i = 0; i < k.slots.size(); ++i)
+    if (k.slots[i].state == SlotState::Placed && !k.slots[i].checked) return static_cast<int>(i);
+  return -1;
+}
+/// The pending slot of `k` to fill next. Belt parts pass and are gone while bin parts wait, so
+/// a slot whose type is on the belt now comes first; then one whose type some arm can fetch;
+/// else the first (it waits for its part, m_fill_wait). In file order it filled a belt-only
+/// type's slot only when its turn came, after the belt had carried most of them away.
+int next_pending(const Belief& b, const Kit& k, const Options& o) {
+  int fetchable_slot = -1;
+  for (std::size_t i = 0; i < k.slots.size(); ++i) {
+    if (k.slots[i].state != SlotState::Pending) continue;
+    const std::string& type = k.slots[i].product.type;
+    if (!belt_fetchable(b, 1, type, o).empty() || !belt_fetchable(b, 2, type, o).empty())
+      return static_cast<int>(i);
+    if (fetchable_slot < 0 && any_fetchable(b, type, o)) fetchable_slot = static_cast<int>(i);
+  }
+  return fetchable_slot >= 0 ? fetchable_slot : first_pending(k);
+}
+
+/// check_part for the kit's first placed, unchecked slot.
+Stmt check_first_unchecked() {
+  return acting::step([](const Context& c) -> Step {
+    return Subtask{Task{"check_part", {c.arg(0), c.arg(1), first_unchecked(task_kit(c))}}, {}};
+  });
+}
+
+/// Rework when the kit is bound to an AGV: parts already on its tray at the target of a slot
+/// (the right type, not faulty, within 2 cm and 0.08 rad) fill it; every other slot not lost is
+/// pending again.
+void bind_agv(Belief& b, Kit& k, int agv) {
+  k.agv = agv;
+  for (std::size_t i = 0; i < k.slots.size(); ++i) {
+    Slot& sl = k.slots[i];
+    if (sl.state == SlotState::Placed && b.find(sl.part) && b.find(sl.part)->where == Where::Tray)
+      continue;
+    if (sl.state == SlotState::Lost) continue;
+    sl.state = SlotState::Pending;
+    const Eigen::Vector3d t = slot_target(k, static_cast<int>(i));
+    for (int id : b.on_tray(k.agv)) {
+      const BeliefPart* p = b.find(id);
+      bool taken = false;
+      for (const auto& other : k.slots)
+        if (other.state == SlotState::Placed && other.part == id) taken = true;
+      const double dyaw = std::abs(wrap_angle(p->pose.rpy.z() - sl.product.pose.rpy.z()));
+      if (!taken && !p->faulty && p->type == sl.product.type &&
+          (p->pose.xyz - t).head<2>().norm() < 0.02 && dyaw < 0.08) {
+        sl.state = SlotState::Placed;
+        sl.part = id;
+        break;
+      }
+    }
+  }
+}
+
+/// The notes at the end of a kit: slots left pending, flipped targets placed upright, placed
+/// parts no QC sensor saw.
+void note_kit_end(Belief& b, const Kit& k) {
+  for (const Slot& sl : k.slots) {
+    if (sl.state == SlotState::Pending)
+      b.notes.push_back(slot_note(k.order, k.shipment, sl, "out of time"));
+    if (sl.state == SlotState::Placed && sl.product.flipped())
+      b.notes.push_back(
+          slot_note(k.order, k.shipment, sl, "placed upright (flipping not supported)"));
+    if (sl.state == SlotState::Placed && !sl.checked)
+      b.notes.push_back(
+          slot_note(k.order, k.shipment, sl, "not quality-checked (sensor blackout)"));
+  }
+}
+
+}  // namespace
+
+void register_kit(MethodLibrary& lib, const Options& o) {
+  using namespace acting;
+  // The end of a kit (not when paused): the last check, the delivery, the notes.
+  const std::vector<Stmt> finish_kit = {
+      if_([=](const Context& c) {
+            return first_unchecked(task_kit(c)) >= 0 && !belief(c).blackout() &&
+                   !out_of_time(belief(c), o);
+          },
+          {check_first_unchecked()}),
+      if_(
+          [](const Context& c) {
+            const Kit& k = task_kit(c);
+            return std::any_of(k.slots.begin(), k.slots.end(), [](const Slot& s) {
+              return s.state == SlotState::Placed;
+            });
+          },
+          {subtask("deliver_kit", {arg(0), arg(1)})},
+          {assign<Belief>("nothing to deliver",
+                          [](Belief& b, const Context& c) {
+                            b.notes.push_back(fmt::format(
+                                "{} shipment {}: nothing placed, not delivered",
+                                c.arg(0).as_string(), to_int(c.arg(1))));
+                          })}),
+      assign<Belief>("kit finished",
+                     [](Belief& b, const Context& c) {
+                       Kit& k = task_kit(b, c);
+                       k.finished = true;
+                       note_kit_end(b, k);
+                     }),
+  };
+  lib.add(MethodTemplate{
+      .name = "m_on_agv",
+      .task = "build_kit",
+      .parameters = {"agv"},
+      .params = bindings<Belief>([](const Task& t, const Belief& b) {
+        std::vector<Values> out;
+        for (int a : agv_candidates(b, t.args.at(0).as_string(), int_arg(t, 1))) out.push_back({a});
+        return out;
+      }),
+      .applicable = applicable<Belief>([](const Task& t, const Values& p, const Belief& b) {
+        return can_build_on(b, t.args.at(0).as_string(), int_arg(t, 1), to_int(p[0]));
+      }),
+      .body = program({
+          assign<Belief>("kit.agv := agv",
+                         [](Belief& b, const Context& c) {
+                           bind_agv(b, task_kit(b, c), to_int(c.param(0)));
+                         }),
+          while_(
+              [=](const Context& c) {
+                const Kit& k = task_kit(c);
+                if (out_of_time(belief(c), o) || paused(c)) return false;
+                return !unwanted_on_tray(belief(c), k).empty() || has_pending(k) ||
+                       (first_unchecked(k) >= 0 && !belief(c).blackout());
+              },
+              {if_([](const Context& c) {
+                     return !unwanted_on_tray(belief(c), task_kit(c)).empty();
+                   },
+                   {step([](const Context& c) -> Step {
+                     const Kit& k = task_kit(c);
+                     return Subtask{
+                         Task{"discard", {k.agv, unwanted_on_tray(belief(c), k).front()}}, {}};
+                   })},
+                   {if_([](const Context& c) { return has_pending(task_kit(c)); },
+                        {step([=](const Context& c) -> Step {
+                          const Kit& k = task_kit(c);
+                          return Subtask{Task{"fill_slot", {c.arg(0), c.arg(1),
+                                                            next_pending(belief(c), k, o)}},
+                                         {}};
+                        })},
+                        {check_first_unchecked()})})}),
+          // Sensors blacked out with unchecked parts: wait a little for them to come back.
+          while_(
+              [=](const Context& c) {
+                const Kit& k = task_kit(c);
+                return belief(c).blackout() && first_unchecked(k) >= 0 &&
+                       !out_of_time(belief(c), o) && !paused(c);
+              },
+              {command(cmd::wait(1.0))}),
+          // Paused: leave the kit as it is (its AGV stays bound, its placed parts stay valid).
+          if_([](const Context& c) { return !paused(c); }, finish_kit),
+      })});
+
+  lib.add(MethodTemplate{
+      .name = "m_deliver",
+      .task = "deliver_kit",
+      .body = program({
+          subtask("clear_hands"),
+          // The intent, just before the command: the AGV leaves when the command starts (the
+          // World's submission time), and the command ends only when it is back, so the record
+          // cannot wait for the end. A record whose delivery never happened (the AGV was not at
+          // its station) is superseded by the next on that AGV (score_deliveries).
+          assign<Belief>("record delivery",
+                         [](Belief& b, const Context& c) {
+                           const Kit& k = task_kit(b, c);
+                           b.deliveries.push_back(
+                               DeliveryRecord{k.order, k.root, k.shipment, k.agv, b.time()});
+                         }),
+          command([](const Context& c) { return cmd::deliver(task_kit(c).agv); }),
+          assign<Belief>("kit delivered",
+                         [](Belief& b, const Context& c) {
+                           Kit& k = task_kit(b, c);
+                           k.delivered = true;
+                           for (int id : b.on_tray(k.agv)) b.remove_part(id);
+                         }),
+      })});
+}
+
+}  // namespace raekit::domain::methods

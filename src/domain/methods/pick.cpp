@@ -1,0 +1,94 @@
+// get_part(arm, type): which part (one instance per candidate), from where.
+// pick_from(arm, part): a known part (the relay's hand-off, a dropped part re-seen).
+#include "common.hpp"
+#include "families.hpp"
+
+namespace raekit::domain::methods {
+
+void register_pick(MethodLibrary& lib, const Options& o) {
+  using namespace acting;
+  // get_part's bindings and precondition for parts at `where`.
+  auto part_params = [=](Where where) {
+    return bindings<Belief>([=](const Task& t, const Belief& b) {
+      std::vector<Values> out;
+      for (int id : fetchable_at(b, int_arg(t, 0), t.args.at(1).as_string(), where, o))
+        out.push_back({id});
+      return out;
+    });
+  };
+  auto part_ok = [=](Where where) {
+    return applicable<Belief>([=](const Task& t, const Values& p, const Belief& b) {
+      return can_take(b, int_arg(t, 0), to_int(p[0]), where, o);
+    });
+  };
+  IntOf arm0 = [](const Context& c) { return to_int(c.arg(0)); };
+  IntOf part0 = [](const Context& c) { return to_int(c.param(0)); };
+  IntOf part_arg = [](const Context& c) { return to_int(c.arg(1)); };
+  // Wait for a belt part the belt prior expects soon, instead of fetching one from farther away
+  // (or through the other arm): whether that pays depends on when it comes, which RAE-Plan's
+  // rollouts sample.
+  lib.add(MethodTemplate{
+      .name = "m_await_belt",
+      .task = "get_part",
+      .applicable = applicable<Belief>([=](const Task& t, const Values&, const Belief& b) {
+        return belt_awaitable(b, int_arg(t, 0), t.args.at(1).as_string(), o);
+      }),
+      .body = program({
+          assign<Belief>("await since := now",
+                         [](Belief& b, const Context& c) {
+                           b.arm(to_int(c.arg(0))).await_since = b.time();
+                         }),
+          while_(
+              [=](const Context& c) {
+                const Belief& b = belief(c);
+                return belt_fetchable(b, to_int(c.arg(0)), c.arg(1).as_string(), o).empty() &&
+                       b.time() - b.arm(to_int(c.arg(0))).await_since < o.await_belt_max;
+              },
+              {command(cmd::wait(0.5))}),
+          step([=](const Context& c) -> Step {
+            // The one farthest along the belt: it comes into reach first.
+            const Belief& b = belief(c);
+            int best = 0;
+            for (int id : belt_fetchable(b, to_int(c.arg(0)), c.arg(1).as_string(), o))
+              if (!best || b.predicted(*b.find(id)).y() < b.predicted(*b.find(best)).y())
+                best = id;
+            if (!best) return Fail{"no belt part came"};
+            return Subtask{Task{"pick_from", {c.arg(0), best}}, {}};
+          }),
+      })});
+  lib.add(MethodTemplate{.name = "m_from_bin",
+                         .task = "get_part",
+                         .parameters = {"part"},
+                         .params = part_params(Where::Bin),
+                         .applicable = part_ok(Where::Bin),
+                         .body = program(pick_steps(arm0, part0, false, o))});
+  lib.add(MethodTemplate{.name = "m_from_belt",
+                         .task = "get_part",
+                         .parameters = {"part"},
+                         .params = part_params(Where::Belt),
+                         .applicable = part_ok(Where::Belt),
+                         .body = program(pick_steps(arm0, part0, true, o))});
+  // A part the cameras see on a tray that we did not put there (e.g. dropped): re-pick it.
+  lib.add(MethodTemplate{.name = "m_from_tray",
+                         .task = "get_part",
+                         .parameters = {"part"},
+                         .params = part_params(Where::Tray),
+                         .applicable = part_ok(Where::Tray),
+                         .body = program(pick_steps(arm0, part0, false, o))});
+  lib.add(MethodTemplate{
+      .name = "m_pick_bin",
+      .task = "pick_from",
+      .applicable = applicable<Belief>([](const Task& t, const Values&, const Belief& b) {
+        return pickable_from_bin(b, int_arg(t, 1));
+      }),
+      .body = program(pick_steps(arm0, part_arg, false, o))});
+  lib.add(MethodTemplate{
+      .name = "m_pick_belt",
+      .task = "pick_from",
+      .applicable = applicable<Belief>([](const Task& t, const Values&, const Belief& b) {
+        return pickable_from_belt(b, int_arg(t, 1));
+      }),
+      .body = program(pick_steps(arm0, part_arg, true, o))});
+}
+
+}  // namespace raekit::domain::methods

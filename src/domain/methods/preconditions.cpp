@@ -1,0 +1,214 @@
+// The methods' preconditions and bindings, one named function each (raekit/domain/preconditions.hpp).
+#include "raekit/domain/preconditions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "common.hpp"
+
+namespace raekit::domain {
+
+namespace L = sim::layout;
+
+const Kit& kit_of(const Belief& b, const std::string& order, int s) {
+  const Kit* k = b.kit(order, s);
+  if (!k) throw std::runtime_error(fmt::format("no kit {} shipment {}", order, s));
+  return *k;
+}
+Kit& kit_of(Belief& b, const std::string& order, int s) {
+  return const_cast<Kit&>(kit_of(static_cast<const Belief&>(b), order, s));
+}
+const Slot& slot_of(const Belief& b, const SlotRef& r) {
+  return kit_of(b, r.order, r.shipment).slots.at(r.slot);
+}
+Slot& slot_of(Belief& b, const SlotRef& r) {
+  return kit_of(b, r.order, r.shipment).slots.at(r.slot);
+}
+
+bool out_of_time(const Belief& b, const MethodOptions& o) {
+  return b.time_limit > 0 && b.time() > b.time_limit - o.time_reserve;
+}
+bool any_fetchable(const Belief& b, const std::string& type, const MethodOptions& o) {
+  return !fetchable(b, 1, type, o).empty() || !fetchable(b, 2, type, o).empty();
+}
+
+// ---- build_kit ----
+
+namespace {
+
+/// Slots of `kit` that some arm reaches on AGV `agv`.
+int reachable_slots(const Kit& kit, int agv) {
+  int n = 0;
+  for (std::size_t k = 0; k < kit.slots.size(); ++k)
+    if (arm_reaches_slot(1, agv, kit, static_cast<int>(k)) ||
+        arm_reaches_slot(2, agv, kit, static_cast<int>(k)))
+      ++n;
+  return n;
+}
+
+}  // namespace
+
+std::vector<int> agv_candidates(const Belief& b, const std::string& order, int shipment) {
+  const Kit* k = b.kit(order, shipment);
+  if (!k) return {};
+  if (k->agv) return {k->agv};
+  return allowed_agvs(k->destination);
+}
+
+bool can_build_on(const Belief& b, const std::string& order, int shipment, int agv) {
+  const Kit* k = b.kit(order, shipment);
+  if (!k || k->finished || !agv_free(b, agv, *k)) return false;
+  if (k->agv) return true;
+  // Only the near half of a tray is in reach: prefer the AGV where most slots are, among the
+  // free ones (an interrupted order may hold the other).
+  int best = 0;
+  for (int a : allowed_agvs(k->destination))
+    if (agv_free(b, a, *k)) best = std::max(best, reachable_slots(*k, a));
+  return reachable_slots(*k, agv) == best;
+}
+
+// ---- fill_slot ----
+
+bool slot_out_of_reach(const Belief& b, const SlotRef& r) {
+  const Kit& k = kit_of(b, r.order, r.shipment);
+  return !(k.agv &&
+           (arm_reaches_slot(1, k.agv, k, r.slot) || arm_reaches_slot(2, k.agv, k, r.slot)));
+}
+
+int failed_transfers(const Slot& sl) { return sl.failures + (sl.attempts - sl.transfers); }
+
+bool can_fill(const Belief& b, const SlotRef& r, bool again, const MethodOptions& o) {
+  const Slot& sl = slot_of(b, r);
+  const bool after_failure = sl.attempts > sl.transfers;
+  return !slot_out_of_reach(b, r) && after_failure == again && failed_transfers(sl) < 2 &&
+         sl.attempts < o.max_attempts && any_fetchable(b, sl.product.type, o) &&
+         !out_of_time(b, o);
+}
+
+bool should_wait_for_part(const Belief& b, const SlotRef& r, const MethodOptions& o) {
+  const Slot& sl = slot_of(b, r);
+  return !slot_out_of_reach(b, r) && !sl.waited && failed_transfers(sl) < 2 &&
+         sl.attempts < o.max_attempts && !any_fetchable(b, sl.product.type, o) &&
+         !out_of_time(b, o);
+}
+
+bool must_give_up(const Belief& b, const SlotRef& r, const MethodOptions& o) {
+  const Slot& sl = slot_of(b, r);
+  if (slot_out_of_reach(b, r)) return false;
+  return sl.attempts >= o.max_attempts || failed_transfers(sl) >= 2 ||
+         (sl.waited && !any_fetchable(b, sl.product.type, o)) || out_of_time(b, o);
+}
+
+// ---- transfer ----
+
+bool arm_reaches_slot_of(const Belief& b, const SlotRef& r, int arm) {
+  const Kit& k = kit_of(b, r.order, r.shipment);
+  return k.agv && arm_reaches_slot(arm, k.agv, k, r.slot);
+}
+
+bool can_transfer_direct(const Belief& b, const SlotRef& r, int arm, const MethodOptions& o) {
+  const std::string& type = slot_of(b, r).product.type;
+  return arm_reaches_slot_of(b, r, arm) &&
+         (!fetchable(b, arm, type, o).empty() || belt_awaitable(b, arm, type, o));
+}
+
+bool can_relay(const Belief& b, const SlotRef& r, int from, int to, const MethodOptions& o) {
+  const std::string& type = slot_of(b, r).product.type;
+  if (!arm_reaches_slot_of(b, r, to) || arm_reaches_slot_of(b, r, from)) return false;
+  // Worth it only for a part the tray's arm cannot fetch itself.
+  const auto mine = fetchable(b, to, type, o);
+  for (int id : fetchable(b, from, type, o))
+    if (std::find(mine.begin(), mine.end(), id) == mine.end()) return handoff_spot(b, nullptr);
+  return false;
+}
+
+// ---- get_part, pick_from ----
+
+std::vector<int> fetchable_at(const Belief& b, int arm, const std::string& type, Where where,
+                              const MethodOptions& o) {
+  std::vector<int> out;
+  for (int id : fetchable(b, arm, type, o))
+    if (b.find(id)->where == where) out.push_back(id);
+  return out;
+}
+
+bool can_take(const Belief& b, int arm, int part, Where where, const MethodOptions& o) {
+  const BeliefPart* p = b.find(part);
+  return p && p->where == where && !p->reserved && !p->faulty && arm_reaches_part(b, arm, *p, o);
+}
+
+bool pickable_from_bin(const Belief& b, int part) {
+  const BeliefPart* p = b.find(part);
+  return p && (p->where == Where::Bin || (p->where == Where::Tray && !p->ours));
+}
+
+bool pickable_from_belt(const Belief& b, int part) {
+  const BeliefPart* p = b.find(part);
+  return p && p->where == Where::Belt;
+}
+
+// ---- place_part, recover_part ----
+
+bool can_place(const Belief& b, int arm) { return b.arm(arm).held != 0; }
+
+bool can_recover_drop(const Belief& b, int arm) {
+  return b.arm(arm).held == 0 && b.arm(arm).drops > 0;
+}
+
+std::vector<int> dropped_candidates(const Belief& b, int arm, const std::string& type,
+                                    const MethodOptions& o) {
+  std::vector<int> out;
+  for (int id : fetchable(b, arm, type, o))
+    if ((b.predicted(*b.find(id)) - b.arm(arm).drop_at).head<2>().norm() < 0.6) out.push_back(id);
+  return out;
+}
+
+bool can_fetch_another(const Belief& b, int arm, const std::string& type,
+                       const MethodOptions& o) {
+  return !fetchable(b, arm, type, o).empty();
+}
+
+// ---- discard ----
+
+bool can_throw_away(const Belief& b, int arm, int part, const MethodOptions& o) {
+  const BeliefPart* p = b.find(part);
+  return p && arm_reaches_part(b, arm, *p, o);
+}
+
+bool can_leave_on_tray(const Belief& b, int part, const MethodOptions& o) {
+  const BeliefPart* p = b.find(part);
+  if (!p) return true;
+  int reaching = 0;
+  for (int arm : {1, 2}) reaching += arm_reaches_part(b, arm, *p, o) ? 1 : 0;
+  return p->discard_tries >= reaching;
+}
+
+// ---- clear_hands ----
+
+bool over_tray(const Belief& b, int arm) {
+  const Eigen::Vector3d tcp = b.arm(arm).tcp;
+  for (int agv = 1; agv <= 2; ++agv) {
+    const Eigen::Vector3d o = L::tray_origin(agv);
+    if (std::abs(tcp.x() - o.x()) < L::kTraySizeX / 2 + 0.12 &&
+        std::abs(tcp.y() - o.y()) < L::kTraySizeY / 2 + 0.12)
+      return true;
+  }
+  return false;
+}
+
+bool can_release_here(const Belief& b) {
+  bool any = false;
+  for (int arm : {1, 2}) {
+    if (!b.arm(arm).gripping) continue;
+    if (over_tray(b, arm)) return false;
+    any = true;
+  }
+  return any;
+}
+
+bool can_back_out(const Belief& b) { return b.arm(1).gripping || b.arm(2).gripping; }
+
+}  // namespace raekit::domain

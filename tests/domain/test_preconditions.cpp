@@ -1,0 +1,206 @@
+// The methods' preconditions as named functions (raekit/domain/preconditions.hpp), on hand-built
+// beliefs, and the order of the methods per task (RAE's order of preference).
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "domain/helpers.hpp"
+#include "raekit/domain/methods.hpp"
+#include "raekit/domain/preconditions.hpp"
+
+using namespace raekit;
+using namespace raekit::domain;
+using raekit::domain::testing::at;
+using raekit::domain::testing::in_bin;
+namespace L = raekit::sim::layout;
+
+namespace {
+
+/// An order of one shipment with one product of `type` at the tray's centre.
+orders::Order one_product(const std::string& id, const std::string& type,
+                          const std::string& destination = "any") {
+  orders::Product p;
+  p.name = "p0";
+  p.type = type;
+  orders::Order o;
+  o.id = id;
+  o.shipment_count = 1;
+  o.destinations = {destination};
+  o.products = {p};
+  return o;
+}
+
+const SlotRef kSlot{"o", 0, 0};
+
+}  // namespace
+
+// The split of the methods into one file per family must keep each task's methods in their
+// order: RAE (FirstSelector) takes the first applicable one.
+TEST(MethodOrder, EachTaskKeepsItsMethodsInOrder) {
+  const acting::MethodLibrary lib = make_library();
+  const std::map<std::string, std::vector<std::string>> expected = {
+      {"fulfil_order", {"m_fulfil"}},
+      {"build_kit", {"m_on_agv"}},
+      {"deliver_kit", {"m_deliver"}},
+      {"fill_slot", {"m_out_of_reach", "m_fill", "m_fill_again", "m_fill_wait", "m_give_up"}},
+      {"transfer", {"m_direct", "m_relay"}},
+      {"get_part", {"m_await_belt", "m_from_bin", "m_from_belt", "m_from_tray"}},
+      {"pick_from", {"m_pick_bin", "m_pick_belt"}},
+      {"place_part", {"m_place", "m_place_again", "m_recover"}},
+      {"recover_part", {"m_repick_dropped", "m_fetch_another"}},
+      {"check_part", {"m_qc_sense", "m_qc_deferred"}},
+      {"discard", {std::string(kThrowAwayMethod), "m_leave_on_tray"}},
+      {"let_go", {"m_let_go"}},
+      {"clear_hands", {"m_release_here", "m_clear", "m_back_out"}},
+  };
+  for (const auto& [task, names] : expected) {
+    std::vector<std::string> got;
+    for (const auto& m : lib.methods(task)) got.push_back(m.name);
+    EXPECT_EQ(got, names) << task;
+  }
+}
+
+TEST(Preconditions, OutOfTimeKeepsTheDeliveryReserve) {
+  Belief b;
+  MethodOptions o;
+  b.set_time(1000.0);
+  EXPECT_FALSE(out_of_time(b, o)) << "no time limit";
+  b.time_limit = 100.0;
+  b.set_time(100.0 - o.time_reserve - 1.0);
+  EXPECT_FALSE(out_of_time(b, o));
+  b.set_time(100.0 - o.time_reserve + 1.0);
+  EXPECT_TRUE(out_of_time(b, o));
+}
+
+TEST(Preconditions, BuildKitOnTheAllowedFreeAgv) {
+  Belief b;
+  b.announce(one_product("o", "gear_part", "agv2"));
+  EXPECT_EQ(agv_candidates(b, "o", 0), std::vector<int>{2});
+  EXPECT_TRUE(can_build_on(b, "o", 0, 2));
+  EXPECT_TRUE(agv_candidates(b, "nope", 0).empty());
+  EXPECT_FALSE(can_build_on(b, "nope", 0, 1));
+  // Another order's live kit holds agv2: not free.
+  b.announce(one_product("p", "gear_part", "agv2"));
+  b.kits[0].agv = 2;
+  EXPECT_FALSE(can_build_on(b, "p", 0, 2));
+  // Bound: only its AGV is a candidate; finished: no longer applicable.
+  EXPECT_EQ(agv_candidates(b, "o", 0), std::vector<int>{2});
+  b.kits[0].finished = true;
+  EXPECT_FALSE(can_build_on(b, "o", 0, 2));
+  EXPECT_TRUE(can_build_on(b, "p", 0, 2)) << "a finished kit frees its AGV";
+}
+
+TEST(Preconditions, FillWaitThenGiveUpThenFillAgain) {
+  Belief b;
+  MethodOptions o;
+  b.announce(one_product("o", "pulley_part"));
+  EXPECT_TRUE(slot_out_of_reach(b, kSlot)) << "no AGV bound yet";
+  b.kits[0].agv = 1;
+  ASSERT_FALSE(slot_out_of_reach(b, kSlot));
+  // No pulley anywhere: wait for one (once), then give up.
+  EXPECT_FALSE(can_fill(b, kSlot, false, o));
+  EXPECT_TRUE(should_wait_for_part(b, kSlot, o));
+  EXPECT_FALSE(must_give_up(b, kSlot, o));
+  Slot& sl = b.kits[0].slots[0];
+  sl.waited = true;
+  EXPECT_FALSE(should_wait_for_part(b, kSlot, o));
+  EXPECT_TRUE(must_give_up(b, kSlot, o));
+  // A pulley in reach: fill; right after a failed transfer, fill again instead.
+  b.add_part("pulley_part", in_bin(5), Where::Bin, 5);
+  EXPECT_TRUE(can_fill(b, kSlot, false, o));
+  EXPECT_FALSE(can_fill(b, kSlot, true, o));
+  EXPECT_FALSE(must_give_up(b, kSlot, o));
+  sl.attempts = 1;
+  EXPECT_EQ(failed_transfers(sl), 1);
+  EXPECT_FALSE(can_fill(b, kSlot, false, o));
+  EXPECT_TRUE(can_fill(b, kSlot, true, o));
+  // Two failed transfers: give up.
+  sl.failures = 1;
+  EXPECT_FALSE(can_fill(b, kSlot, true, o));
+  EXPECT_TRUE(must_give_up(b, kSlot, o));
+  EXPECT_THROW((void)can_fill(b, SlotRef{"nope", 0, 0}, false, o), std::runtime_error);
+}
+
+TEST(Preconditions, DirectTransferNeedsTheTrayArmAndAPart) {
+  Belief b;
+  MethodOptions o;
+  b.announce(one_product("o", "gear_part"));
+  b.kits[0].agv = 1;
+  EXPECT_TRUE(arm_reaches_slot_of(b, kSlot, 1));
+  EXPECT_FALSE(arm_reaches_slot_of(b, kSlot, 2)) << "agv1's tray is beyond arm2";
+  EXPECT_FALSE(can_transfer_direct(b, kSlot, 1, o)) << "no gear";
+  b.add_part("gear_part", in_bin(1), Where::Bin, 1);  // arm2 only
+  EXPECT_FALSE(can_transfer_direct(b, kSlot, 1, o));
+  EXPECT_TRUE(can_relay(b, kSlot, 2, 1, o));
+  EXPECT_FALSE(can_relay(b, kSlot, 1, 2, o)) << "arm2 does not reach the slot";
+  b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  EXPECT_TRUE(can_transfer_direct(b, kSlot, 1, o));
+}
+
+TEST(Preconditions, PartsByWhereTheyAre) {
+  Belief b;
+  MethodOptions o;
+  const int bin = b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  const int belt = b.add_part("gear_part", at(L::kBeltX, 3.0, L::kBeltTopZ), Where::Belt);
+  EXPECT_EQ(fetchable_at(b, 1, "gear_part", Where::Bin, o), std::vector<int>{bin});
+  EXPECT_EQ(fetchable_at(b, 1, "gear_part", Where::Belt, o), std::vector<int>{belt});
+  EXPECT_TRUE(can_take(b, 1, bin, Where::Bin, o));
+  EXPECT_FALSE(can_take(b, 1, bin, Where::Belt, o)) << "not where the method fetches from";
+  b.find(bin)->reserved = true;
+  EXPECT_FALSE(can_take(b, 1, bin, Where::Bin, o));
+  EXPECT_TRUE(pickable_from_bin(b, bin));
+  EXPECT_FALSE(pickable_from_bin(b, belt));
+  EXPECT_TRUE(pickable_from_belt(b, belt));
+  EXPECT_FALSE(pickable_from_belt(b, 999));
+}
+
+TEST(Preconditions, PlaceWhileHoldingRecoverAfterADrop) {
+  Belief b;
+  const int id = b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  EXPECT_FALSE(can_place(b, 1));
+  EXPECT_FALSE(can_recover_drop(b, 1));
+  b.mark_held(1, id);
+  EXPECT_TRUE(can_place(b, 1));
+  b.arm(1).held = 0;
+  b.arm(1).drops = 1;
+  EXPECT_FALSE(can_place(b, 1));
+  EXPECT_TRUE(can_recover_drop(b, 1));
+  EXPECT_FALSE(can_recover_drop(b, 2));
+}
+
+// m_leave_on_tray must not come before every reaching arm tried m_throw_away.
+TEST(Preconditions, LeaveOnTrayOnlyOnceEveryReachingArmTried) {
+  Belief b;
+  MethodOptions o;
+  EXPECT_TRUE(can_leave_on_tray(b, 42, o)) << "a part no longer believed";
+  EXPECT_FALSE(can_throw_away(b, 1, 42, o));
+  const int id = b.add_part("gear_part", at(L::tray_origin(1).x(), L::tray_origin(1).y() + 0.1,
+                                            L::kTrayZ),
+                            Where::Tray, 1);
+  int reaching = 0;
+  for (int arm : {1, 2}) reaching += can_throw_away(b, arm, id, o) ? 1 : 0;
+  ASSERT_GE(reaching, 1);
+  for (int tries = 0; tries < reaching; ++tries) {
+    b.find(id)->discard_tries = tries;
+    EXPECT_FALSE(can_leave_on_tray(b, id, o)) << tries << " tries";
+  }
+  b.find(id)->discard_tries = reaching;
+  EXPECT_TRUE(can_leave_on_tray(b, id, o));
+}
+
+TEST(Preconditions, ReleaseHereOnlyAwayFromTheTrays) {
+  Belief b;
+  EXPECT_FALSE(can_release_here(b)) << "nothing held";
+  EXPECT_FALSE(can_back_out(b));
+  b.set_arm(1, true, {}, L::tray_origin(1) + Eigen::Vector3d(0.1, 0.1, 0.1));
+  EXPECT_TRUE(over_tray(b, 1));
+  EXPECT_FALSE(can_release_here(b));
+  EXPECT_TRUE(can_back_out(b));
+  b.set_arm(1, true, {}, in_bin(5).xyz + Eigen::Vector3d(0, 0, 0.2));
+  EXPECT_FALSE(over_tray(b, 1));
+  EXPECT_TRUE(can_release_here(b));
+  b.set_arm(2, true, {}, L::tray_origin(2) + Eigen::Vector3d(-0.2, 0.3, 0.1));
+  EXPECT_FALSE(can_release_here(b)) << "the other arm grips over a tray";
+}
