@@ -5,6 +5,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "raekit/domain/sync.hpp"
 #include "raekit/exec/run_loop.hpp"
 
 namespace raekit::domain {
@@ -146,13 +147,8 @@ planning::RolloutFn make_kitting_rollout(sim::ModelPtr model, sim::PartRegistry 
     // proprioception and time, not camera reports (open loop: see docs/rae_plan.md).
     sim.advance = [cell_raw = cell.get(), &belief, t0, w0] {
       if (cell_raw->loop->step() == sim::StepStatus::Unstable) cell_raw->unstable = true;
-      sim::World& world = *cell_raw->world;
-      belief.set_time(t0 + world.time() - w0);
-      belief.set_blackout(false);
-      for (int a = 0; a < 2; ++a) {
-        const sim::ArmState st = world.arm_state(a);
-        belief.set_arm(a + 1, world.gripping(a), st.q, world.tcp_pose(a).xyz);
-      }
+      const sim::World& world = *cell_raw->world;
+      sync_belief(belief, world, t0 + world.time() - w0, false);
     };
     // The rollout's World does not recover (WorldOptions::recover is the run's): an unstable
     // step ends the rollout as a failure at once.

@@ -12,6 +12,7 @@
 #include "raekit/acting/engine.hpp"
 #include "raekit/common/error.hpp"
 #include "raekit/domain/engines.hpp"
+#include "raekit/domain/sync.hpp"
 #include "raekit/domain/trace.hpp"
 #include "raekit/exec/commands.hpp"
 #include "raekit/exec/platform.hpp"
@@ -146,25 +147,249 @@ std::size_t resume_position(const std::vector<std::string>& queue, const std::st
 /// AGV that no live kit of another order holds (otherwise it waits its turn, next in line).
 bool can_interrupt(const Belief& b, const std::string& id) {
   for (const auto& k : b.kits) {
-    if (k.order != id || k.cancelled || k.finished) continue;
+    if (!k.live_for(id)) continue;
     for (int a : allowed_agvs(k.destination))
       if (agv_free(b, a, k)) return true;
   }
   return false;
 }
 
-/// Whether arm `arm` is in a discard transit now: a stack of m_throw_away runs a move_above on it.
-bool throw_transit_running(const acting::Engine& engine, acting::Platform& platform, int arm) {
+/// The orders' schedule: which order RAE works on. It owns the queue of announced orders, their
+/// priorities (an update takes its original's place; a new order interrupts the one in progress
+/// when it can), the pauses (the interrupted order resumes right after the interrupting one)
+/// and the re-posts of an order that failed with work left. One fulfil_order stack at a time.
+class OrderScheduler {
+ public:
+  OrderScheduler(acting::Engine& engine, Belief& belief, JsonlTrace& trace, int order_retries)
+      : engine_(engine), belief_(belief), trace_(trace), order_retries_(order_retries) {}
+
+  /// One tick: the World's new announcements, the end of the order in progress, the next one.
+  void step(const sim::World& world) {
+    announce(world.announcements());
+    collect(world.time_up());
+    dispatch();
+  }
+  /// The order being fulfilled ("" = none).
+  [[nodiscard]] const std::string& current() const { return current_; }
+  /// No order in progress or waiting, and every order of `trial` announced.
+  [[nodiscard]] bool done(const orders::Trial& trial) const {
+    return current_.empty() && queue_.empty() && announced_ >= trial.orders.size();
+  }
+
+ private:
+  void announce(const std::vector<sim::Announcement>& ann) {
+    for (; announced_ < ann.size(); ++announced_) {
+      const orders::Order& o = ann[announced_].order;
+      belief_.announce(o);
+      trace_.event("announcement", {{"order", o.id}, {"replaces", o.replaces}});
+      if (!o.replaces.empty())
+        replace(o);
+      else if (!current_.empty() && can_interrupt(belief_, o.id))
+        interrupt(o.id);
+      else
+        queue_.push_back(o.id);
+    }
+  }
+
+  /// The update replaces the original: stop working on it, rework with the new order, in the
+  /// original's place (first, unless it was waiting behind an interruption).
+  void replace(const orders::Order& o) {
+    auto of_root = [&](const std::string& id) {
+      return id == o.replaces || id.rfind(o.replaces + "_update_", 0) == 0;
+    };
+    std::size_t pos = 0;
+    for (std::size_t i = queue_.size(); i-- > 0;) {
+      if (!of_root(queue_[i])) continue;
+      queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(i));
+      pos = i;  // ends at the first (front-most) entry of the replaced order
+    }
+    if (!current_.empty() && of_root(current_)) {
+      engine_.abort(stack_of_[current_], "replaced by " + o.id);
+      belief_.clear_reservations();
+      for (int a = 1; a <= 2; ++a) belief_.arm(a).releasing = false;
+      pos = 0;
+      if (paused_by_.count(current_)) {  // it was pausing: the update waits in its place
+        pos = resume_position(queue_, paused_by_[current_]);
+        paused_by_.erase(current_);
+      }
+      std::erase(belief_.paused, current_);
+      current_.clear();
+    }
+    queue_.insert(queue_.begin() + static_cast<std::ptrdiff_t>(std::min(pos, queue_.size())),
+                  o.id);
+  }
+
+  /// A new order while another is in progress has priority (ARIAC 2019's order interruption):
+  /// the current one pauses at its next safe point and resumes after it.
+  void interrupt(const std::string& id) {
+    if (!belief_.pausing(current_)) {
+      belief_.paused.push_back(current_);
+      paused_by_[current_] = id;
+      trace_.event("interruption", {{"order", current_}, {"by", id}});
+    }
+    queue_.insert(queue_.begin(), id);
+  }
+
+  /// The order in progress ended: resume it after the order that paused it, re-post it (failed
+  /// with work left, retries left, time left), or give it up.
+  void collect(bool time_up) {
+    if (current_.empty()) return;
+    const auto out = engine_.outcome(stack_of_[current_]);
+    if (!out) return;
+    const bool done = std::find(belief_.completed.begin(), belief_.completed.end(), current_) !=
+                      belief_.completed.end();
+    const auto by = paused_by_.find(current_);
+    if (by != paused_by_.end()) {
+      // Paused (or failed while pausing): resume after the interrupting order.
+      std::erase(belief_.paused, current_);
+      if (!done) {
+        queue_.insert(queue_.begin() +
+                          static_cast<std::ptrdiff_t>(resume_position(queue_, by->second)),
+                      current_);
+        trace_.event("paused", {{"order", current_}, {"by", by->second}});
+      }
+      paused_by_.erase(by);
+    } else if (!out->success && !done) {
+      if (belief_.has_live_kit(current_) && reposts_[current_] < order_retries_ && !time_up) {
+        ++reposts_[current_];
+        queue_.insert(queue_.begin(), current_);
+      } else {
+        belief_.notes.push_back(fmt::format("{}: fulfilment failed: {}", current_, out->reason));
+        belief_.completed.push_back(current_);
+        // Its kits are given up: their AGVs are free for the orders after it (agv_free).
+        for (auto& k : belief_.kits)
+          if (k.order == current_ && !k.cancelled) k.finished = true;
+      }
+    }
+    current_.clear();
+  }
+
+  /// No order in progress: post the first waiting one.
+  void dispatch() {
+    if (!current_.empty() || queue_.empty()) return;
+    current_ = queue_.front();
+    queue_.erase(queue_.begin());
+    stack_of_[current_] = engine_.post_task(acting::Task{"fulfil_order", {current_}});
+  }
+
+  acting::Engine& engine_;
+  Belief& belief_;
+  JsonlTrace& trace_;
+  const int order_retries_;
+  std::size_t announced_ = 0;                        // announcements read
+  std::vector<std::string> queue_;                   // order ids waiting for fulfilment
+  std::map<std::string, acting::StackId> stack_of_;  // order id -> its fulfil stack
+  std::map<std::string, int> reposts_;
+  std::string current_;                              // order being fulfilled
+  std::map<std::string, std::string> paused_by_;     // paused order -> the order interrupting it
+};
+
+/// Trace events for what the belief noticed: drops, and the start and end of a blackout.
+class BeliefEvents {
+ public:
+  void note(const Belief& belief, JsonlTrace& trace) {
+    for (int a = 0; a < 2; ++a) {
+      if (belief.arm(a + 1).drops != drops_[a]) {
+        drops_[a] = belief.arm(a + 1).drops;
+        trace.event("drop", {{"arm", a + 1}});
+      }
+    }
+    if (belief.blackout() != blackout_) {
+      blackout_ = belief.blackout();
+      trace.event(blackout_ ? "blackout_start" : "blackout_end");
+    }
+  }
+
+ private:
+  std::array<int, 2> drops_{0, 0};
+  bool blackout_ = false;
+};
+
+/// Whether arm `arm` is in a discard transit now: a stack of the discard method runs its
+/// move_above on it.
+bool discard_transit_running(const acting::Engine& engine, acting::Platform& platform, int arm) {
   for (const auto& st : engine.agenda()) {
     if (st.elements.empty()) continue;
     const acting::StackElement& top = st.elements.back();
-    if (!top.command || top.command->name != "move_above" || top.method.method != "m_throw_away" ||
-        exec::command_arm(*top.command) != arm)
+    if (!top.command || top.command->name != exec::cmd::kMoveAbove ||
+        top.method.method != kThrowAwayMethod || exec::command_arm(*top.command) != arm)
       continue;
     return platform.status(top.command_id).state == acting::CommandState::running;
   }
   return false;
 }
+
+/// The let-go events: an armed discard whose transit is over the discard area lets go now,
+/// while the arm moves (the part falls off every tray and bin).
+void post_let_go_events(Belief& belief, acting::Engine& engine, acting::Platform& platform,
+                        JsonlTrace& trace) {
+  for (int a = 1; a <= 2; ++a) {
+    ArmBelief& ab = belief.arm(a);
+    if (ab.throw_state != ArmBelief::Throw::Armed || !ab.gripping || ab.held == 0 ||
+        !over_discard_area(a, ab.tcp) || !discard_transit_running(engine, platform, a))
+      continue;
+    ab.throw_state = ArmBelief::Throw::Fired;
+    ab.throw_fired_at = belief.time();
+    engine.post_event(acting::Task{"let_go", {a}});
+    trace.event("let_go", {{"arm", a}});
+  }
+}
+
+/// What the run tells the outside after each engine step: completed orders to the World (its
+/// announcer), completions and deliveries to the trace, the status to the on_tick hook.
+class Publisher {
+ public:
+  Publisher(sim::World& world, const orders::Trial& trial,
+            const std::map<std::string, std::string>& colour_of, JsonlTrace& trace,
+            const RunHooks& hooks)
+      : world_(world), trial_(trial), colour_of_(colour_of), trace_(trace), hooks_(hooks) {}
+
+  void publish(const Belief& belief, const acting::Engine& engine, const std::string& current) {
+    for (; completed_seen_ < belief.completed.size(); ++completed_seen_) {
+      const std::string& id = belief.completed[completed_seen_];
+      world_.mark_order_completed(id);
+      trace_.event("order_completed", {{"order", id}});
+    }
+    for (; deliveries_seen_ < belief.deliveries.size(); ++deliveries_seen_) {
+      const auto& d = belief.deliveries[deliveries_seen_];
+      trace_.event("delivery", {{"order", d.order}, {"shipment", d.shipment}, {"agv", d.agv}});
+    }
+    if (hooks_.on_tick) hooks_.on_tick(world_, status(belief, engine, current));
+  }
+
+ private:
+  RunStatus status(const Belief& belief, const acting::Engine& engine, const std::string& current) {
+    RunStatus rs;
+    rs.time = world_.time();
+    rs.order = current;
+    std::string s = current.empty() ? "idle" : current;
+    if (!engine.agenda().empty()) s = acting::describe(engine.agenda().front());
+    rs.summary = fmt::format("t={:.1f} {}", world_.time(), s);
+    rs.arms = arm_activity(engine);
+    if (world_.announcements().size() != status_announced_ ||
+        world_.delivery_count() != status_deliveries_) {  // re-score only when it can change
+      status_announced_ = world_.announcements().size();
+      status_deliveries_ = world_.delivery_count();
+      std::vector<orders::Order> seen;
+      const metrics::TrialScore so_far =
+          score_deliveries(world_, belief, trial_, colour_of_, seen, nullptr);
+      status_score_ = {so_far.total, so_far.max};
+    }
+    rs.score = status_score_[0];
+    rs.max_score = status_score_[1];
+    rs.deliveries = static_cast<int>(world_.delivery_count());
+    return rs;
+  }
+
+  sim::World& world_;
+  const orders::Trial& trial_;
+  const std::map<std::string, std::string>& colour_of_;
+  JsonlTrace& trace_;
+  const RunHooks& hooks_;
+  std::size_t completed_seen_ = 0, deliveries_seen_ = 0;
+  std::size_t status_announced_ = 0, status_deliveries_ = 0;  // the overlay's score cache
+  std::array<int, 2> status_score_{0, 0};
+};
 
 }  // namespace
 
@@ -241,176 +466,26 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   const double max_time =
       opt.max_time > 0 ? opt.max_time : (trial.time_limit > 0 ? trial.time_limit + 5.0 : 1500.0);
 
-  std::size_t announced = 0;
-  std::vector<std::string> queue;                 // order ids waiting for fulfilment
-  std::map<std::string, acting::StackId> stack_of;  // order id -> its fulfil stack
-  std::map<std::string, int> reposts;
-  std::string current;                            // order being fulfilled
-  std::map<std::string, std::string> paused_by;   // paused order -> the order interrupting it
-  std::size_t completed_seen = 0;
-  bool blackout = false;
-  std::array<int, 2> drops{0, 0};
+  OrderScheduler scheduler(engine, belief, trace, opt.order_retries);
+  BeliefEvents belief_events;
+  Publisher publisher(world, trial, colour_of, trace, hooks);
   std::vector<std::string> warnings;
   bool unstable = false;
-  std::size_t deliveries_seen = 0;
-  std::size_t status_announced = 0, status_deliveries = 0;  // the overlay's score cache
-  std::array<int, 2> status_score{0, 0};
 
-  auto sync_proprioception = [&] {
-    belief.set_time(world.time());
-    belief.set_blackout(world.sensors_blacked_out());
-    for (int a = 0; a < 2; ++a) {
-      const sim::ArmState st = world.arm_state(a);
-      belief.set_arm(a + 1, world.gripping(a), st.q, world.tcp_pose(a).xyz);
-    }
-  };
-  sync_proprioception();
-
+  sync_belief(belief, world, world.time(), world.sensors_blacked_out());
   while (true) {
-    const sim::StepStatus status = loop.step();  // World::step, reports -> belief, platform
-    if (status == sim::StepStatus::Unstable) {
+    // World::step; its sensor reports -> belief (the subscription above); the platform.
+    if (loop.step() == sim::StepStatus::Unstable) {
       unstable = true;
       warnings.push_back(fmt::format("t={:.2f}: simulation unstable, run stopped", world.time()));
       break;
     }
-    sync_proprioception();
-    for (int a = 0; a < 2; ++a) {
-      if (belief.arm(a + 1).drops != drops[a]) {
-        drops[a] = belief.arm(a + 1).drops;
-        trace.event("drop", {{"arm", a + 1}});
-      }
-    }
-    if (belief.blackout() != blackout) {
-      blackout = belief.blackout();
-      trace.event(blackout ? "blackout_start" : "blackout_end");
-    }
-    // New announcements.
-    const auto& ann = world.announcements();
-    for (; announced < ann.size(); ++announced) {
-      const orders::Order& o = ann[announced].order;
-      belief.announce(o);
-      trace.event("announcement", {{"order", o.id}, {"replaces", o.replaces}});
-      auto of_root = [&](const std::string& id) {
-        return id == o.replaces || id.rfind(o.replaces + "_update_", 0) == 0;
-      };
-      if (!o.replaces.empty()) {
-        // The update replaces the original: stop working on it, rework with the new order,
-        // in the original's place (first, unless it was waiting behind an interruption).
-        std::size_t pos = 0;
-        for (std::size_t i = queue.size(); i-- > 0;) {
-          if (!of_root(queue[i])) continue;
-          queue.erase(queue.begin() + static_cast<std::ptrdiff_t>(i));
-          pos = i;  // ends at the first (front-most) entry of the replaced order
-        }
-        if (!current.empty() && of_root(current)) {
-          engine.abort(stack_of[current], "replaced by " + o.id);
-          belief.clear_reservations();
-          for (int a = 1; a <= 2; ++a) belief.arm(a).releasing = false;
-          pos = 0;
-          if (paused_by.count(current)) {  // it was pausing: the update waits in its place
-            pos = resume_position(queue, paused_by[current]);
-            paused_by.erase(current);
-          }
-          std::erase(belief.paused, current);
-          current.clear();
-        }
-        queue.insert(queue.begin() + static_cast<std::ptrdiff_t>(std::min(pos, queue.size())),
-                     o.id);
-      } else if (!current.empty() && can_interrupt(belief, o.id)) {
-        // A new order while another is in progress has priority (ARIAC 2019's order
-        // interruption): the current one pauses at its next safe point and resumes after it.
-        if (!belief.pausing(current)) {
-          belief.paused.push_back(current);
-          paused_by[current] = o.id;
-          trace.event("interruption", {{"order", current}, {"by", o.id}});
-        }
-        queue.insert(queue.begin(), o.id);
-      } else {
-        queue.push_back(o.id);
-      }
-    }
-    // The order being fulfilled ended?
-    if (!current.empty()) {
-      if (auto out = engine.outcome(stack_of[current])) {
-        const bool done = std::find(belief.completed.begin(), belief.completed.end(), current) !=
-                          belief.completed.end();
-        const auto by = paused_by.find(current);
-        if (by != paused_by.end()) {
-          // Paused (or failed while pausing): resume after the interrupting order.
-          std::erase(belief.paused, current);
-          if (!done) {
-            queue.insert(queue.begin() + static_cast<std::ptrdiff_t>(
-                                             resume_position(queue, by->second)),
-                         current);
-            trace.event("paused", {{"order", current}, {"by", by->second}});
-          }
-          paused_by.erase(by);
-        } else if (!out->success && !done) {
-          bool work_left = false;
-          for (const auto& k : belief.kits)
-            if (k.order == current && !k.cancelled && !k.finished) work_left = true;
-          if (work_left && reposts[current] < opt.order_retries && !world.time_up()) {
-            ++reposts[current];
-            queue.insert(queue.begin(), current);
-          } else {
-            belief.notes.push_back(fmt::format("{}: fulfilment failed: {}", current, out->reason));
-            belief.completed.push_back(current);
-            // Its kits are given up: their AGVs are free for the orders after it (agv_free).
-            for (auto& k : belief.kits)
-              if (k.order == current && !k.cancelled) k.finished = true;
-          }
-        }
-        current.clear();
-      }
-    }
-    if (current.empty() && !queue.empty()) {
-      current = queue.front();
-      queue.erase(queue.begin());
-      stack_of[current] = engine.post_task(acting::Task{"fulfil_order", {current}});
-    }
-    // A discard transit over the discard area: let go now, while the arm moves.
-    for (int a = 1; a <= 2; ++a) {
-      ArmBelief& ab = belief.arm(a);
-      if (ab.throw_state != ArmBelief::Throw::Armed || !ab.gripping || ab.held == 0 ||
-          !over_discard_area(a, ab.tcp) || !throw_transit_running(engine, platform, a))
-        continue;
-      ab.throw_state = ArmBelief::Throw::Fired;
-      ab.throw_fired_at = belief.time();
-      engine.post_event(acting::Task{"let_go", {a}});
-      trace.event("let_go", {{"arm", a}});
-    }
+    sync_belief(belief, world, world.time(), world.sensors_blacked_out());
+    belief_events.note(belief, trace);
+    scheduler.step(world);
+    post_let_go_events(belief, engine, platform, trace);
     engine.step();
-    for (; completed_seen < belief.completed.size(); ++completed_seen) {
-      const std::string& id = belief.completed[completed_seen];
-      world.mark_order_completed(id);
-      trace.event("order_completed", {{"order", id}});
-    }
-    for (; deliveries_seen < belief.deliveries.size(); ++deliveries_seen) {
-      const auto& d = belief.deliveries[deliveries_seen];
-      trace.event("delivery", {{"order", d.order}, {"shipment", d.shipment}, {"agv", d.agv}});
-    }
-    if (hooks.on_tick) {
-      RunStatus rs;
-      rs.time = world.time();
-      rs.order = current;
-      std::string s = current.empty() ? "idle" : current;
-      if (!engine.agenda().empty()) s = acting::describe(engine.agenda().front());
-      rs.summary = fmt::format("t={:.1f} {}", world.time(), s);
-      rs.arms = arm_activity(engine);
-      if (world.announcements().size() != status_announced ||
-          world.delivery_count() != status_deliveries) {  // re-score only when it can change
-        status_announced = world.announcements().size();
-        status_deliveries = world.delivery_count();
-        std::vector<orders::Order> seen;
-        const metrics::TrialScore so_far =
-            score_deliveries(world, belief, trial, colour_of, seen, nullptr);
-        status_score = {so_far.total, so_far.max};
-      }
-      rs.score = status_score[0];
-      rs.max_score = status_score[1];
-      rs.deliveries = static_cast<int>(world.delivery_count());
-      hooks.on_tick(world, rs);
-    }
+    publisher.publish(belief, engine, scheduler.current());
     // The end.
     if (world.time_up()) {
       trace.event("time_limit");
@@ -421,11 +496,11 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
       warnings.push_back(fmt::format("stopped at the maximum sim time {:.0f} s", max_time));
       break;
     }
-    if (current.empty() && queue.empty() && engine.idle() && announced >= trial.orders.size())
-      break;
+    if (scheduler.done(trial) && engine.idle()) break;
     if (!opt.quiet && std::fmod(world.time() + 1e-9, 30.0) < 0.0099)
       std::cerr << fmt::format("t={:.0f} s: {}\n", world.time(),
-                               current.empty() ? std::string("idle") : current);
+                               scheduler.current().empty() ? std::string("idle")
+                                                           : scheduler.current());
   }
 
   // ---- scoring: the only ground-truth read ----

@@ -89,26 +89,47 @@ struct CommandSpec {
 
 /// Typed builders of the commands above, so that callers do not spell names and argument lists.
 namespace cmd {
+/// The names, for code that must recognise a command it did not build (the run loop watching a
+/// discard transit); the table in platform.cpp declares the same.
+inline constexpr std::string_view kMoveAbove = "move_above";
+inline constexpr std::string_view kMoveHome = "move_home";
+inline constexpr std::string_view kRail = "rail";
+inline constexpr std::string_view kApproach = "approach";
+inline constexpr std::string_view kDescendTo = "descend_to";
+inline constexpr std::string_view kRetreat = "retreat";
+inline constexpr std::string_view kSuction = "suction";
+inline constexpr std::string_view kDeliver = "deliver";
+inline constexpr std::string_view kSense = "sense";
+inline constexpr std::string_view kWait = "wait";
+
 [[nodiscard]] inline acting::Command move_above(int arm, const Eigen::Vector3d& xyz, double yaw) {
-  return {"move_above", {arm, xyz.x(), xyz.y(), xyz.z(), yaw}};
+  return {std::string(kMoveAbove), {arm, xyz.x(), xyz.y(), xyz.z(), yaw}};
 }
-[[nodiscard]] inline acting::Command move_home(int arm) { return {"move_home", {arm}}; }
-[[nodiscard]] inline acting::Command rail(int arm, double y) { return {"rail", {arm, y}}; }
+[[nodiscard]] inline acting::Command move_home(int arm) {
+  return {std::string(kMoveHome), {arm}};
+}
+[[nodiscard]] inline acting::Command rail(int arm, double y) {
+  return {std::string(kRail), {arm, y}};
+}
 [[nodiscard]] inline acting::Command approach(int arm, double dz) {
-  return {"approach", {arm, dz}};
+  return {std::string(kApproach), {arm, dz}};
 }
 [[nodiscard]] inline acting::Command descend_to(int arm, double z) {
-  return {"descend_to", {arm, z}};
+  return {std::string(kDescendTo), {arm, z}};
 }
-[[nodiscard]] inline acting::Command retreat(int arm, double dz) { return {"retreat", {arm, dz}}; }
+[[nodiscard]] inline acting::Command retreat(int arm, double dz) {
+  return {std::string(kRetreat), {arm, dz}};
+}
 [[nodiscard]] inline acting::Command suction(int arm, bool on) {
-  return {"suction", {arm, on ? 1 : 0}};
+  return {std::string(kSuction), {arm, on ? 1 : 0}};
 }
-[[nodiscard]] inline acting::Command deliver(int agv) { return {"deliver", {agv}}; }
+[[nodiscard]] inline acting::Command deliver(int agv) { return {std::string(kDeliver), {agv}}; }
 [[nodiscard]] inline acting::Command sense(std::string camera) {
-  return {"sense", {std::move(camera)}};
+  return {std::string(kSense), {std::move(camera)}};
 }
-[[nodiscard]] inline acting::Command wait(double seconds) { return {"wait", {seconds}}; }
+[[nodiscard]] inline acting::Command wait(double seconds) {
+  return {std::string(kWait), {seconds}};
+}
 }  // namespace cmd
 
 }  // namespace raekit::exec
