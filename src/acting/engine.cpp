@@ -177,6 +177,7 @@ Engine::Result Engine::progress(RefinementStack& stack) {
   e.task = std::move(sub.task);
   e.method = std::move(candidates[k]);
   e.goal = std::move(sub.goal);
+  e.cost0 = stack.cost;
   stack.elements.push_back(std::move(e));
   return Result::running;
 }
@@ -187,6 +188,7 @@ Engine::Result Engine::pop(RefinementStack& stack) {
   // A goal's method ended without achieving it: that method failed.
   if (top.goal && !top.goal(state_))
     return retry(stack, "goal " + top.task.to_string() + " not achieved");
+  method_ended(stack, top, stack.elements.size() - 1, true, "");
   stack.elements.pop_back();
   if (stack.elements.empty()) {
     finish(stack, true, "");
@@ -202,6 +204,7 @@ Engine::Result Engine::retry(RefinementStack& stack, const std::string& reason) 
   stack.elements.pop_back();
   ++stats_.retries;
   ++stack.retries;
+  method_ended(stack, failed, stack.elements.size(), false, reason);
   for (Listener* l : listeners_) l->on_retry(stack.id, failed.task, failed.method, reason);
   if (options_.max_retries_per_stack > 0 && stack.retries > options_.max_retries_per_stack) {
     finish(stack, false, "failed to accomplish " + stack.task.to_string() + ": more than " +
@@ -228,6 +231,7 @@ Engine::Result Engine::retry(RefinementStack& stack, const std::string& reason) 
     e.method = std::move(candidates[k]);
     e.tried = std::move(failed.tried);
     e.goal = std::move(failed.goal);
+    e.cost0 = stack.cost;
     stack.elements.push_back(std::move(e));
     return Result::running;
   }
@@ -264,6 +268,9 @@ void Engine::finish(RefinementStack& stack, bool success, std::string reason) {
   } else {
     ++stats_.stacks_failed;
   }
+  // Methods still open end with their stack (an abort, or max_retries_per_stack), top first.
+  for (std::size_t d = stack.elements.size(); d-- > 0;)
+    method_ended(stack, stack.elements[d], d, false, reason);
   for (Listener* l : listeners_) l->on_stack_done(stack.id, stack.task, success, reason);
   Outcome o;
   o.id = stack.id;
@@ -276,6 +283,12 @@ void Engine::finish(RefinementStack& stack, bool success, std::string reason) {
   o.commands = stack.commands;
   o.cost = stack.cost;
   outcomes_.push_back(std::move(o));
+}
+
+void Engine::method_ended(const RefinementStack& stack, const StackElement& e, std::size_t depth,
+                          bool success, const std::string& reason) {
+  for (Listener* l : listeners_)
+    l->on_method_end(stack.id, e.task, e.method, depth, success, reason, stack.cost - e.cost0);
 }
 
 std::string describe(const RefinementStack& stack) {

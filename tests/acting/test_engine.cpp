@@ -572,6 +572,70 @@ TEST_F(Rae, AbortRemovesAStackAndCancelsItsCommand) {
                                           "1 failure slow(): aborted: order cancelled"}));
 }
 
+namespace {
+
+/// Records on_method_end (and on_retry, to check the order) as readable lines.
+struct MethodEnds : Listener {
+  Lines lines;
+  void on_method_end(StackId stack, const Task& task, const MethodInstance& method,
+                     std::size_t depth, bool success, const std::string& reason,
+                     double cost) override {
+    lines.push_back(std::to_string(stack) + " " + task.to_string() + " " + method.to_string() +
+                    " @" + std::to_string(depth) + (success ? " success" : " failure: " + reason) +
+                    " cost " + std::to_string(static_cast<int>(cost)));
+  }
+  void on_retry(StackId stack, const Task& task, const MethodInstance& method,
+                const std::string&) override {
+    lines.push_back(std::to_string(stack) + " retry " + method.to_string());
+  }
+};
+
+}  // namespace
+
+// Each method's end is reported once, with what its refinement cost (its subtasks' commands
+// included), so that a listener need not scan the agenda to see which decision ended how.
+TEST_F(Rae, MethodEndReportsSuccessOrFailureWithItsCost) {
+  add_fetch(lib);
+  world.bin_of = {{"bin1", "gear"}};
+  method("m_via_fetch", "deliver", program({subtask("fetch", {arg(0)}), cmd("put", {arg(0)})}));
+  method("m_direct", "deliver", program({cmd("teleport", {arg(0)})}));
+  platform.fail_always("grasp", "no suction");
+  platform.fail_always("tool_grasp", "tool broken");
+  platform.set_cost("teleport", 4.0);
+  MethodEnds ends;
+  make().add_listener(ends);
+  engine_->post_task({"deliver", {"gear"}});
+  run_steps();
+  EXPECT_EQ(ends.lines,
+            (Lines{"1 fetch(gear) m_hand(bin1) @1 failure: command grasp(bin1) failed: no suction "
+                   "cost 1",
+                   "1 retry m_hand(bin1)",
+                   "1 fetch(gear) m_tool() @1 failure: command tool_grasp(gear) failed: tool "
+                   "broken cost 1",
+                   "1 retry m_tool()",
+                   "1 deliver(gear) m_via_fetch() @0 failure: subtask fetch(gear) failed: command "
+                   "tool_grasp(gear) failed: tool broken cost 2",
+                   "1 retry m_via_fetch()",
+                   "1 deliver(gear) m_direct() @0 success cost 4"}));
+}
+
+TEST_F(Rae, MethodEndOfOpenMethodsWhenTheirStackIsAborted) {
+  method("m_top", "top", program({cmd("a"), subtask("sub")}));
+  method("m_sub", "sub", program({cmd("long")}));
+  platform.set_duration("long", 50);
+  platform.set_cost("a", 3.0);
+  MethodEnds ends;
+  make().add_listener(ends);
+  const StackId id = engine_->post_task({"top", {}});
+  for (int i = 0; i < 4; ++i) engine_->step();
+  ASSERT_EQ(engine_->agenda().at(0).elements.size(), 2u);
+  EXPECT_TRUE(ends.lines.empty());
+  EXPECT_TRUE(engine_->abort(id, "cancelled"));
+  // Top first; the running command was cancelled, not finished: m_sub cost nothing.
+  EXPECT_EQ(ends.lines, (Lines{"1 sub() m_sub() @1 failure: aborted: cancelled cost 0",
+                               "1 top() m_top() @0 failure: aborted: cancelled cost 3"}));
+}
+
 TEST_F(Rae, SimulatingOnAClonedStateLeavesTheRealStateAlone) {
   add_fetch(lib);
   world.bin_of = {{"bin1", "gear"}};

@@ -51,6 +51,7 @@ struct StackElement {
   CommandId command_id = 0;
   std::optional<CommandStatus> last; ///< status of m's previous command
   std::function<bool(const State&)> goal;  ///< set when τ is a goal (achieve g)
+  double cost0 = 0.0;                ///< the stack's cost when m was chosen (on_method_end)
 };
 
 /// A refinement stack σ: the external task or event at the bottom, the current refinement on top.
@@ -136,6 +137,9 @@ class Engine {
                      const std::vector<MethodInstance>& candidates, std::size_t depth,
                      std::size_t tried, bool in_retry);
   void finish(RefinementStack& stack, bool success, std::string reason);
+  /// on_method_end for element `e` at `depth` of `stack`.
+  void method_ended(const RefinementStack& stack, const StackElement& e, std::size_t depth,
+                    bool success, const std::string& reason);
 
   const MethodLibrary& library_;
   Platform& platform_;

@@ -33,6 +33,14 @@ class Listener {
   /// The method instance `method` for `task` failed (`reason`); RAE retries `task`.
   virtual void on_retry(StackId stack, const Task& task, const MethodInstance& method,
                         const std::string& reason) {}
+  /// The refinement of `task` by `method` ended, at `depth` in its stack (0: the stack's own
+  /// task): success when its body finished (and its goal, if any, holds); failure with `reason`
+  /// when it failed (on_retry follows), or when its stack ended with it still open (an abort, or
+  /// max_retries_per_stack). `cost`: the cost of the commands that finished while it was on the
+  /// stack, its subtasks' included. Called before on_retry and on_stack_done.
+  virtual void on_method_end(StackId stack, const Task& task, const MethodInstance& method,
+                             std::size_t depth, bool success, const std::string& reason,
+                             double cost) {}
   /// The stack finished: its task succeeded, or failed with `reason`.
   virtual void on_stack_done(StackId stack, const Task& task, bool success,
                              const std::string& reason) {}
