@@ -55,6 +55,10 @@ class Rae : public ::testing::Test {
     return out;
   }
 
+  /// deliver(part) by m_via_fetch (fetch, then put) or m_direct (teleport), where every fetch
+  /// method fails: m_hand's grasp and m_tool's tool_grasp.
+  void add_failing_deliver();
+
   World world;
   MemoryPlatform platform{world};
   MethodLibrary lib;
@@ -93,6 +97,15 @@ void add_fetch(MethodLibrary& lib) {
 }
 
 }  // namespace
+
+void Rae::add_failing_deliver() {
+  add_fetch(lib);
+  world.bin_of = {{"bin1", "gear"}};
+  method("m_via_fetch", "deliver", program({subtask("fetch", {arg(0)}), cmd("put", {arg(0)})}));
+  method("m_direct", "deliver", program({cmd("teleport", {arg(0)})}));
+  platform.fail_always("grasp", "no suction");
+  platform.fail_always("tool_grasp", "tool broken");
+}
 
 TEST_F(Rae, ProgressTakesOneStepPerIterationAndPopsAtTheMethodsEnd) {
   method("m_top", "top",
@@ -203,12 +216,7 @@ TEST_F(Rae, TriedMethodsStayExcludedEvenWhenStillApplicable) {
 }
 
 TEST_F(Rae, FailurePropagatesToTheParentWhichTriesAnotherMethod) {
-  add_fetch(lib);
-  world.bin_of = {{"bin1", "gear"}};
-  method("m_via_fetch", "deliver", program({subtask("fetch", {arg(0)}), cmd("put", {arg(0)})}));
-  method("m_direct", "deliver", program({cmd("teleport", {arg(0)})}));
-  platform.fail_always("grasp", "no suction");
-  platform.fail_always("tool_grasp", "tool broken");
+  add_failing_deliver();
   make();
   engine_->post_task({"deliver", {"gear"}});
   run_steps();
@@ -225,12 +233,7 @@ TEST_F(Rae, FailurePropagatesToTheParentWhichTriesAnotherMethod) {
 }
 
 TEST_F(Rae, FailureAtTheBottomIsFailedToAccomplishAndRemovesTheStack) {
-  add_fetch(lib);
-  world.bin_of = {{"bin1", "gear"}};
-  method("m_via_fetch", "deliver", program({subtask("fetch", {arg(0)}), cmd("put", {arg(0)})}));
-  method("m_direct", "deliver", program({cmd("teleport", {arg(0)})}));
-  platform.fail_always("grasp", "no suction");
-  platform.fail_always("tool_grasp", "tool broken");
+  add_failing_deliver();
   platform.fail_always("teleport", "physics");
   make();
   const StackId id = engine_->post_task({"deliver", {"gear"}});
@@ -595,12 +598,7 @@ struct MethodEnds : Listener {
 // Each method's end is reported once, with what its refinement cost (its subtasks' commands
 // included), so that a listener need not scan the agenda to see which decision ended how.
 TEST_F(Rae, MethodEndReportsSuccessOrFailureWithItsCost) {
-  add_fetch(lib);
-  world.bin_of = {{"bin1", "gear"}};
-  method("m_via_fetch", "deliver", program({subtask("fetch", {arg(0)}), cmd("put", {arg(0)})}));
-  method("m_direct", "deliver", program({cmd("teleport", {arg(0)})}));
-  platform.fail_always("grasp", "no suction");
-  platform.fail_always("tool_grasp", "tool broken");
+  add_failing_deliver();
   platform.set_cost("teleport", 4.0);
   MethodEnds ends;
   make().add_listener(ends);

@@ -1,5 +1,8 @@
 // get_part(arm, type): which part (one instance per candidate), from where.
 // pick_from(arm, part): a known part (the relay's hand-off, a dropped part re-seen).
+#include <string>
+#include <utility>
+
 #include "common.hpp"
 #include "families.hpp"
 
@@ -7,20 +10,6 @@ namespace raekit::domain::methods {
 
 void register_pick(MethodLibrary& lib, const Options& o) {
   using namespace acting;
-  // get_part's bindings and precondition for parts at `where`.
-  auto part_params = [=](Where where) {
-    return bindings<Belief>([=](const Task& t, const Belief& b) {
-      std::vector<Values> out;
-      for (int id : fetchable_at(b, int_arg(t, 0), t.args.at(1).as_string(), where, o))
-        out.push_back({id});
-      return out;
-    });
-  };
-  auto part_ok = [=](Where where) {
-    return applicable<Belief>([=](const Task& t, const Values& p, const Belief& b) {
-      return can_take(b, int_arg(t, 0), to_int(p[0]), where, o);
-    });
-  };
   IntOf arm0 = [](const Context& c) { return to_int(c.arg(0)); };
   IntOf part0 = [](const Context& c) { return to_int(c.param(0)); };
   IntOf part_arg = [](const Context& c) { return to_int(c.arg(1)); };
@@ -56,39 +45,39 @@ void register_pick(MethodLibrary& lib, const Options& o) {
             return Subtask{Task{"pick_from", {c.arg(0), best}}, {}};
           }),
       })});
-  lib.add(MethodTemplate{.name = "m_from_bin",
-                         .task = "get_part",
-                         .parameters = {"part"},
-                         .params = part_params(Where::Bin),
-                         .applicable = part_ok(Where::Bin),
-                         .body = program(pick_steps(arm0, part0, false, o))});
-  lib.add(MethodTemplate{.name = "m_from_belt",
-                         .task = "get_part",
-                         .parameters = {"part"},
-                         .params = part_params(Where::Belt),
-                         .applicable = part_ok(Where::Belt),
-                         .body = program(pick_steps(arm0, part0, true, o))});
+  // get_part(arm, type) by a part of the type at `where` (one instance per candidate part).
+  auto from = [=](std::string name, Where where) {
+    return MethodTemplate{
+        .name = std::move(name),
+        .task = "get_part",
+        .parameters = {"part"},
+        .params = bindings<Belief>([=](const Task& t, const Belief& b) {
+          std::vector<Values> out;
+          for (int id : fetchable_at(b, int_arg(t, 0), t.args.at(1).as_string(), where, o))
+            out.push_back({id});
+          return out;
+        }),
+        .applicable = applicable<Belief>([=](const Task& t, const Values& p, const Belief& b) {
+          return can_take(b, int_arg(t, 0), to_int(p[0]), where, o);
+        }),
+        .body = program(pick_steps(arm0, part0, where == Where::Belt, o))};
+  };
+  lib.add(from("m_from_bin", Where::Bin));
+  lib.add(from("m_from_belt", Where::Belt));
   // A part the cameras see on a tray that we did not put there (e.g. dropped): re-pick it.
-  lib.add(MethodTemplate{.name = "m_from_tray",
-                         .task = "get_part",
-                         .parameters = {"part"},
-                         .params = part_params(Where::Tray),
-                         .applicable = part_ok(Where::Tray),
-                         .body = program(pick_steps(arm0, part0, false, o))});
-  lib.add(MethodTemplate{
-      .name = "m_pick_bin",
-      .task = "pick_from",
-      .applicable = applicable<Belief>([](const Task& t, const Values&, const Belief& b) {
-        return pickable_from_bin(b, int_arg(t, 1));
-      }),
-      .body = program(pick_steps(arm0, part_arg, false, o))});
-  lib.add(MethodTemplate{
-      .name = "m_pick_belt",
-      .task = "pick_from",
-      .applicable = applicable<Belief>([](const Task& t, const Values&, const Belief& b) {
-        return pickable_from_belt(b, int_arg(t, 1));
-      }),
-      .body = program(pick_steps(arm0, part_arg, true, o))});
+  lib.add(from("m_from_tray", Where::Tray));
+  // pick_from(arm, part) where `pickable` says the known part is.
+  auto pick_known = [=](std::string name, bool (*pickable)(const Belief&, int), bool belt) {
+    return MethodTemplate{
+        .name = std::move(name),
+        .task = "pick_from",
+        .applicable = applicable<Belief>([=](const Task& t, const Values&, const Belief& b) {
+          return pickable(b, int_arg(t, 1));
+        }),
+        .body = program(pick_steps(arm0, part_arg, belt, o))};
+  };
+  lib.add(pick_known("m_pick_bin", pickable_from_bin, false));
+  lib.add(pick_known("m_pick_belt", pickable_from_belt, true));
 }
 
 }  // namespace raekit::domain::methods
