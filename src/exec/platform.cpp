@@ -355,7 +355,8 @@ double positive_dz(const CellPlatform::Process& p) {
 
 }  // namespace
 
-// Adding a command: a row here (and a builder in exec/commands.hpp).
+// Adding a command: a row here, and its name constant and typed builder in exec/commands.hpp
+// (docs/commands.md, "The command table").
 const std::vector<CellPlatform::CommandDef>& CellPlatform::commands() {
   using A = ArgType;
   const ArgSpec arm{"arm", A::arm};
@@ -364,7 +365,7 @@ const std::vector<CellPlatform::CommandDef>& CellPlatform::commands() {
     s.hold(p.arm, measured_config(s.world_, p.arm));
   };
   static const std::vector<CommandDef> table = {
-      {.spec = {.name = "move_above",
+      {.spec = {.name = cmd::kMoveAbove,
                 .args = {arm, {"x", A::number}, {"y", A::number}, {"z", A::number},
                          {"yaw", A::number}},
                 .motion = true},
@@ -375,7 +376,7 @@ const std::vector<CellPlatform::CommandDef>& CellPlatform::commands() {
        },
        .update = track,
        .cancel = stop_arm},
-      {.spec = {.name = "move_home", .args = {arm}, .motion = true},
+      {.spec = {.name = cmd::kMoveHome, .args = {arm}, .motion = true},
        .start = [](CellPlatform& s, Process& p) -> Fail {
          const auto& kin = s.collision_->kinematics(p.arm);
          ArmConfig goal = kin.home();
@@ -386,7 +387,7 @@ const std::vector<CellPlatform::CommandDef>& CellPlatform::commands() {
        },
        .update = track,
        .cancel = stop_arm},
-      {.spec = {.name = "rail", .args = {arm, {"y", A::number}}, .motion = true},
+      {.spec = {.name = cmd::kRail, .args = {arm, {"y", A::number}}, .motion = true},
        .start = [](CellPlatform& s, Process& p) -> Fail {
          const double y = num(p, 1);
          if (std::abs(y) > L::kRailTravel)
@@ -397,7 +398,7 @@ const std::vector<CellPlatform::CommandDef>& CellPlatform::commands() {
        },
        .update = track,
        .cancel = stop_arm},
-      {.spec = {.name = "approach", .args = {arm, {"dz", A::number}}, .motion = true},
+      {.spec = {.name = cmd::kApproach, .args = {arm, {"dz", A::number}}, .motion = true},
        .start = [](CellPlatform& s, Process& p) -> Fail {
          const double dz = positive_dz(p);
          p.approach = true;
@@ -405,20 +406,20 @@ const std::vector<CellPlatform::CommandDef>& CellPlatform::commands() {
        },
        .update = track,
        .cancel = stop_arm},
-      {.spec = {.name = "descend_to", .args = {arm, {"z", A::number}}, .motion = true},
+      {.spec = {.name = cmd::kDescendTo, .args = {arm, {"z", A::number}}, .motion = true},
        .start = [](CellPlatform& s, Process& p) -> Fail {
          return s.start_line(p, num(p, 1), s.opts_.cartesian_scale);
        },
        .update = track,
        .cancel = stop_arm},
-      {.spec = {.name = "retreat", .args = {arm, {"dz", A::number}}, .motion = true},
+      {.spec = {.name = cmd::kRetreat, .args = {arm, {"dz", A::number}}, .motion = true},
        .start = [](CellPlatform& s, Process& p) -> Fail {
          const double dz = positive_dz(p);
          return s.start_line(p, s.tcp_z(p.arm) + dz, s.opts_.grasp_scale);
        },
        .update = track,
        .cancel = stop_arm},
-      {.spec = {.name = "suction", .args = {arm, {"on", A::flag}}},
+      {.spec = {.name = cmd::kSuction, .args = {arm, {"on", A::flag}}},
        .start = [](CellPlatform& s, Process& p) -> Fail {
          p.suction_on = p.cmd.args[1].as_int() == 1;
          s.world_.set_suction(p.arm, p.suction_on);
@@ -431,7 +432,7 @@ const std::vector<CellPlatform::CommandDef>& CellPlatform::commands() {
              p.st.result = {g ? 1 : 0, g ? "gripping" : "empty"};
              s.finish(p, true);
            }},
-      {.spec = {.name = "deliver", .args = {{"agv", A::agv}}},
+      {.spec = {.name = cmd::kDeliver, .args = {{"agv", A::agv}}},
        .start = [](CellPlatform& s, Process& p) -> Fail {
          p.agv = static_cast<int>(p.cmd.args[0].as_int());
          if (s.world_.agv_phase(p.agv) != sim::AgvPhase::AtStation || !s.world_.deliver(p.agv))
@@ -447,7 +448,7 @@ const std::vector<CellPlatform::CommandDef>& CellPlatform::commands() {
              else if (s.elapsed(p) > s.opts_.deliver_timeout)
                s.finish(p, false, "timeout: the AGV did not return");
            }},
-      {.spec = {.name = "sense", .args = {{"camera", A::name}}},
+      {.spec = {.name = cmd::kSense, .args = {{"camera", A::name}}},
        .start = [](CellPlatform& s, Process& p) -> Fail {
          p.camera = p.cmd.args[0].as_string();
          const bool known = mj_name2id(s.world_.model(), mjOBJ_BODY, p.camera.c_str()) >= 0 &&
@@ -472,7 +473,7 @@ const std::vector<CellPlatform::CommandDef>& CellPlatform::commands() {
                return;
              }
            }},
-      {.spec = {.name = "wait", .args = {{"seconds", A::number}}},
+      {.spec = {.name = cmd::kWait, .args = {{"seconds", A::number}}},
        .start = [](CellPlatform&, Process& p) -> Fail {
          p.seconds = num(p, 0);
          if (p.seconds < 0) throw BadArgs("wait: seconds must be >= 0");

@@ -89,8 +89,8 @@ struct CommandSpec {
 
 /// Typed builders of the commands above, so that callers do not spell names and argument lists.
 namespace cmd {
-/// The names, for code that must recognise a command it did not build (the run loop watching a
-/// discard transit); the table in platform.cpp declares the same.
+/// The names, spelled once: the rows of the table in platform.cpp, these builders, and code that
+/// must recognise a command it did not build (the run loop watching a discard transit).
 inline constexpr std::string_view kMoveAbove = "move_above";
 inline constexpr std::string_view kMoveHome = "move_home";
 inline constexpr std::string_view kRail = "rail";
