@@ -45,131 +45,42 @@ nlohmann::json to_json(const planning::DecisionRecord& r) {
           {"fell_back", r.fell_back}};
 }
 
-/// What became of each planned decision: follows the chosen method instance on its stack and
-/// traces "plan_outcome" {decision, task, method, success, cost, reason} when it ends. A method
-/// failed when RAE retried it (on_retry); it succeeded when it left its stack another way (the
-/// engine reports no successful pop, so that is noticed at the stack's next event, before any
-/// later cost is added). Cost = the stack's cost while the method was on it.
+/// What became of each planned decision: traces "plan_outcome" {decision, stack, task, method,
+/// success, cost, reason} when the chosen method instance ends (Listener::on_method_end: popped
+/// on success, retried on failure, or still open when its stack ended). Cost = the stack's cost
+/// while the method was on it.
 class DecisionOutcomes final : public acting::Listener {
  public:
   explicit DecisionOutcomes(TraceFn trace) : trace_(std::move(trace)) {}
-  void set_engine(const acting::Engine* engine) { engine_ = engine; }
   /// A decision was planned (RaePlanSelector's callback, before the engine's on_decision).
   void planned(std::uint64_t decision) { planned_.insert(decision); }
 
-  void on_decision(acting::StackId stack, const acting::Task& task,
-                   const std::vector<acting::MethodInstance>& candidates, std::size_t chosen,
+  void on_decision(acting::StackId stack, const acting::Task&,
+                   const std::vector<acting::MethodInstance>&, std::size_t,
                    const acting::ChoiceContext& c) override {
-    // A choice at depth d: whatever was open at depth >= d on this stack has left it (a failure
-    // was already closed by on_retry).
-    close_from(stack, c.depth, true, "");
-    if (!planned_.erase(c.decision)) return;
-    open_.push_back({c.decision, stack, c.depth, task, candidates.at(chosen), stack_cost(stack)});
+    // The choice is the method at depth c.depth of the stack until on_method_end says it ended.
+    if (planned_.erase(c.decision)) open_[{stack, c.depth}] = c.decision;
   }
-  void on_command_start(acting::StackId stack, const acting::Command&,
-                        acting::CommandId) override {
-    check(stack);
-  }
-  void on_assign(acting::StackId stack, const std::string&) override { check(stack); }
-  void on_goal_skipped(acting::StackId stack, const acting::Task&) override { check(stack); }
-  void on_retry(acting::StackId stack, const acting::Task&, const acting::MethodInstance& method,
-                const std::string& reason) override {
-    // The failed element was popped: it was at depth == the stack's size now.
-    const std::size_t depth = stack_size(stack);
-    for (auto it = open_.begin(); it != open_.end();) {
-      if (it->stack == stack && it->depth == depth && it->method.same_as(method)) {
-        emit(*it, false, reason);
-        it = open_.erase(it);
-      } else {
-        ++it;
-      }
-    }
-    check(stack);
-  }
-  void on_stack_done(acting::StackId stack, const acting::Task&, bool success,
-                     const std::string& reason) override {
-    // Every failed method had its on_retry; what is still open ends with the stack (an abort
-    // is a failure). No check(): the finished stack's elements are already empty.
-    for (auto it = open_.begin(); it != open_.end();) {
-      if (it->stack == stack) {
-        emit(*it, success, success ? "" : reason);
-        it = open_.erase(it);
-      } else {
-        ++it;
-      }
-    }
+  void on_method_end(acting::StackId stack, const acting::Task& task,
+                     const acting::MethodInstance& method, std::size_t depth, bool success,
+                     const std::string& reason, double cost) override {
+    const auto it = open_.find({stack, depth});
+    if (it == open_.end()) return;
+    if (trace_)
+      trace_("plan_outcome", {{"decision", it->second},
+                              {"stack", stack},
+                              {"task", task.to_string()},
+                              {"method", method.to_string()},
+                              {"success", success},
+                              {"cost", cost},
+                              {"reason", success ? std::string() : reason}});
+    open_.erase(it);
   }
 
  private:
-  struct Open {
-    std::uint64_t decision;
-    acting::StackId stack;
-    std::size_t depth;
-    acting::Task task;
-    acting::MethodInstance method;
-    double cost0;
-  };
-
-  const acting::RefinementStack* find(acting::StackId stack) const {
-    if (!engine_) return nullptr;
-    for (const auto& s : engine_->agenda())
-      if (s.id == stack) return &s;
-    return nullptr;
-  }
-  std::size_t stack_size(acting::StackId stack) const {
-    const auto* s = find(stack);
-    return s ? s->elements.size() : 0;
-  }
-  double stack_cost(acting::StackId stack) const {
-    const auto* s = find(stack);
-    return s ? s->cost : last_cost_.count(stack) ? last_cost_.at(stack) : 0.0;
-  }
-  /// Open decisions of `stack` whose element is gone or replaced: they succeeded.
-  void check(acting::StackId stack) {
-    const auto* s = find(stack);
-    if (!s) return;
-    last_cost_[stack] = s->cost;
-    for (auto it = open_.begin(); it != open_.end();) {
-      const bool gone = it->stack == stack &&
-                        (it->depth >= s->elements.size() ||
-                         !s->elements[it->depth].method.same_as(it->method) ||
-                         s->elements[it->depth].task.to_string() != it->task.to_string());
-      if (gone) {
-        emit(*it, true, "");
-        it = open_.erase(it);
-      } else {
-        ++it;
-      }
-    }
-  }
-  void close_from(acting::StackId stack, std::size_t depth, bool success,
-                  const std::string& reason) {
-    check(stack);
-    for (auto it = open_.begin(); it != open_.end();) {
-      if (it->stack == stack && it->depth >= depth) {
-        emit(*it, success, reason);
-        it = open_.erase(it);
-      } else {
-        ++it;
-      }
-    }
-  }
-  void emit(const Open& o, bool success, const std::string& reason) {
-    if (!trace_) return;
-    trace_("plan_outcome", {{"decision", o.decision},
-                            {"stack", o.stack},
-                            {"task", o.task.to_string()},
-                            {"method", o.method.to_string()},
-                            {"success", success},
-                            {"cost", stack_cost(o.stack) - o.cost0},
-                            {"reason", reason}});
-  }
-
   TraceFn trace_;
-  const acting::Engine* engine_ = nullptr;
   std::set<std::uint64_t> planned_;
-  std::vector<Open> open_;
-  std::map<acting::StackId, double> last_cost_;  ///< a finished stack's last known cost
+  std::map<std::pair<acting::StackId, std::size_t>, std::uint64_t> open_;  ///< -> decision
 };
 
 EngineSelector make_rae_plan(const SelectorContext& c) {
@@ -201,7 +112,6 @@ EngineSelector make_rae_plan(const SelectorContext& c) {
   e.planned_decisions = [raw] { return static_cast<long>(raw->stats().decisions); };
   if (c.trace) {
     e.attach = [outcomes](acting::Engine& engine) {
-      outcomes->set_engine(&engine);
       engine.add_listener(*outcomes);
     };
   }

@@ -55,6 +55,10 @@ class Rae : public ::testing::Test {
     return out;
   }
 
+  /// deliver(part) by m_via_fetch (fetch, then put) or m_direct (teleport), where every fetch
+  /// method fails: m_hand's grasp and m_tool's tool_grasp.
+  void add_failing_deliver();
+
   World world;
   MemoryPlatform platform{world};
   MethodLibrary lib;
@@ -93,6 +97,15 @@ void add_fetch(MethodLibrary& lib) {
 }
 
 }  // namespace
+
+void Rae::add_failing_deliver() {
+  add_fetch(lib);
+  world.bin_of = {{"bin1", "gear"}};
+  method("m_via_fetch", "deliver", program({subtask("fetch", {arg(0)}), cmd("put", {arg(0)})}));
+  method("m_direct", "deliver", program({cmd("teleport", {arg(0)})}));
+  platform.fail_always("grasp", "no suction");
+  platform.fail_always("tool_grasp", "tool broken");
+}
 
 TEST_F(Rae, ProgressTakesOneStepPerIterationAndPopsAtTheMethodsEnd) {
   method("m_top", "top",
@@ -203,12 +216,7 @@ TEST_F(Rae, TriedMethodsStayExcludedEvenWhenStillApplicable) {
 }
 
 TEST_F(Rae, FailurePropagatesToTheParentWhichTriesAnotherMethod) {
-  add_fetch(lib);
-  world.bin_of = {{"bin1", "gear"}};
-  method("m_via_fetch", "deliver", program({subtask("fetch", {arg(0)}), cmd("put", {arg(0)})}));
-  method("m_direct", "deliver", program({cmd("teleport", {arg(0)})}));
-  platform.fail_always("grasp", "no suction");
-  platform.fail_always("tool_grasp", "tool broken");
+  add_failing_deliver();
   make();
   engine_->post_task({"deliver", {"gear"}});
   run_steps();
@@ -225,12 +233,7 @@ TEST_F(Rae, FailurePropagatesToTheParentWhichTriesAnotherMethod) {
 }
 
 TEST_F(Rae, FailureAtTheBottomIsFailedToAccomplishAndRemovesTheStack) {
-  add_fetch(lib);
-  world.bin_of = {{"bin1", "gear"}};
-  method("m_via_fetch", "deliver", program({subtask("fetch", {arg(0)}), cmd("put", {arg(0)})}));
-  method("m_direct", "deliver", program({cmd("teleport", {arg(0)})}));
-  platform.fail_always("grasp", "no suction");
-  platform.fail_always("tool_grasp", "tool broken");
+  add_failing_deliver();
   platform.fail_always("teleport", "physics");
   make();
   const StackId id = engine_->post_task({"deliver", {"gear"}});
@@ -570,6 +573,65 @@ TEST_F(Rae, AbortRemovesAStackAndCancelsItsCommand) {
   EXPECT_EQ(trace.lines().at(0), "3 start fast()");  // start/done are always paired
   EXPECT_EQ(trace.grep("failure"), (Lines{"3 failure fast(): aborted: not needed",
                                           "1 failure slow(): aborted: order cancelled"}));
+}
+
+namespace {
+
+/// Records on_method_end (and on_retry, to check the order) as readable lines.
+struct MethodEnds : Listener {
+  Lines lines;
+  void on_method_end(StackId stack, const Task& task, const MethodInstance& method,
+                     std::size_t depth, bool success, const std::string& reason,
+                     double cost) override {
+    lines.push_back(std::to_string(stack) + " " + task.to_string() + " " + method.to_string() +
+                    " @" + std::to_string(depth) + (success ? " success" : " failure: " + reason) +
+                    " cost " + std::to_string(static_cast<int>(cost)));
+  }
+  void on_retry(StackId stack, const Task& task, const MethodInstance& method,
+                const std::string&) override {
+    lines.push_back(std::to_string(stack) + " retry " + method.to_string());
+  }
+};
+
+}  // namespace
+
+// Each method's end is reported once, with what its refinement cost (its subtasks' commands
+// included), so that a listener need not scan the agenda to see which decision ended how.
+TEST_F(Rae, MethodEndReportsSuccessOrFailureWithItsCost) {
+  add_failing_deliver();
+  platform.set_cost("teleport", 4.0);
+  MethodEnds ends;
+  make().add_listener(ends);
+  engine_->post_task({"deliver", {"gear"}});
+  run_steps();
+  EXPECT_EQ(ends.lines,
+            (Lines{"1 fetch(gear) m_hand(bin1) @1 failure: command grasp(bin1) failed: no suction "
+                   "cost 1",
+                   "1 retry m_hand(bin1)",
+                   "1 fetch(gear) m_tool() @1 failure: command tool_grasp(gear) failed: tool "
+                   "broken cost 1",
+                   "1 retry m_tool()",
+                   "1 deliver(gear) m_via_fetch() @0 failure: subtask fetch(gear) failed: command "
+                   "tool_grasp(gear) failed: tool broken cost 2",
+                   "1 retry m_via_fetch()",
+                   "1 deliver(gear) m_direct() @0 success cost 4"}));
+}
+
+TEST_F(Rae, MethodEndOfOpenMethodsWhenTheirStackIsAborted) {
+  method("m_top", "top", program({cmd("a"), subtask("sub")}));
+  method("m_sub", "sub", program({cmd("long")}));
+  platform.set_duration("long", 50);
+  platform.set_cost("a", 3.0);
+  MethodEnds ends;
+  make().add_listener(ends);
+  const StackId id = engine_->post_task({"top", {}});
+  for (int i = 0; i < 4; ++i) engine_->step();
+  ASSERT_EQ(engine_->agenda().at(0).elements.size(), 2u);
+  EXPECT_TRUE(ends.lines.empty());
+  EXPECT_TRUE(engine_->abort(id, "cancelled"));
+  // Top first; the running command was cancelled, not finished: m_sub cost nothing.
+  EXPECT_EQ(ends.lines, (Lines{"1 sub() m_sub() @1 failure: aborted: cancelled cost 0",
+                               "1 top() m_top() @0 failure: aborted: cancelled cost 3"}));
 }
 
 TEST_F(Rae, SimulatingOnAClonedStateLeavesTheRealStateAlone) {
