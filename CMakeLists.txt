@@ -89,7 +89,7 @@ raekit_module(render DEPS raekit_sim raekit_osmesa PNG::PNG)
 raekit_module(metrics DEPS raekit_orders)
 raekit_module(motion DEPS raekit_sim raekit_ompl fcl assimp::assimp)
 raekit_module(acting DEPS)
-raekit_module(planning DEPS raekit_acting Threads::Threads)
+raekit_module(planning DEPS raekit_acting raekit_common Threads::Threads)
 # The execution platform: commands (move, approach, suction, deliver, sense) over the World.
 raekit_module(exec DEPS raekit_motion raekit_acting)
 raekit_module(domain DEPS raekit_planning raekit_exec raekit_metrics)

@@ -10,10 +10,13 @@
 #include <memory>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "command.hpp"
+#include "raekit/common/error.hpp"
+#include "raekit/common/params.hpp"
 #include "raekit/domain/engines.hpp"
 #include "raekit/domain/run.hpp"
 #include "raekit/metrics/result.hpp"
@@ -26,7 +29,24 @@ struct RunArgs {
   std::string out;
   raekit::render::RecorderOptions rec;
   std::string size = "640x480";
+  std::vector<std::string> params;  ///< --param NAME=VALUE, set through the engine's ParamSet
 };
+
+/// The engine's declared parameters set from --param (InputError naming a bad one: exit 2,
+/// before the cell is built).
+void apply_params(RunArgs& a) {
+  if (a.params.empty()) return;
+  const raekit::domain::EngineParamTargets t{&a.opts.plan, &a.opts.rollout_arrivals,
+                                             &a.opts.drop_region_prior};
+  const raekit::ParamSet ps = raekit::domain::engine_params(a.opts.engine, t);
+  for (const auto& p : a.params) {
+    try {
+      ps.set(p);
+    } catch (const std::invalid_argument& e) {
+      throw raekit::InputError("--param", 0, fmt::format("engine {}: {}", a.opts.engine, e.what()));
+    }
+  }
+}
 
 /// The name of "name(args...)".
 std::string head(const std::string& call) { return call.substr(0, call.find('(')); }
@@ -61,6 +81,7 @@ int run(RunArgs& a) {
       (void)recorder->on_tick(w, overlay_of(st));
     };
   }
+  apply_params(a);
   const raekit::metrics::RunResult r = raekit::domain::run_order(a.opts, hooks);
   if (recorder) std::cerr << recorder->finish().describe() << "\n";
   if (!a.out.empty()) raekit::metrics::write_result_atomic(a.out, r);
@@ -167,5 +188,8 @@ RAEKIT_COMMAND(
                }
              },
              "rae-plan: success_then_efficiency (default) or expected_efficiency");
+      sub.add_option("--param", a->params,
+                     "An engine parameter NAME=VALUE (repeatable), as the engine declares it "
+                     "(`raekit engines` lists them); the flags above are its aliases");
       return [a] { return run(*a); };
     });

@@ -119,16 +119,37 @@ EngineSelector make_rae_plan(const SelectorContext& c) {
   return e;
 }
 
-std::map<std::string, SelectorFactory>& registry() {
+struct Entry {
+  SelectorFactory factory;
+  EngineInfo info;
+};
+
+/// rae-plan's parameters: the look-ahead's own (RaePlanOptions) and the rollouts' priors.
+void declare_rae_plan(ParamSet& ps, const EngineParamTargets& t) {
+  t.plan->declare_params(ps);
+  ps.declare("belt_prior", "rollouts sample future belt arrivals from the belief's belt prior",
+             *t.rollout_arrivals);
+  ps.declare("drop_prior", "probability that a spot where a grip was lost is a drop region",
+             *t.drop_region_prior);
+}
+
+std::map<std::string, Entry>& registry() {
   // Built in here, not by a static registrar: this file is always linked (make_selector).
-  static std::map<std::string, SelectorFactory> r = {
+  static std::map<std::string, Entry> r = {
       {"rae",
-       [](const SelectorContext& c) {
-         EngineSelector e;
-         e.selector = std::make_unique<planning::ArbitrarySelector>(c.seed);
-         return e;
-       }},
-      {"rae-plan", make_rae_plan}};
+       {[](const SelectorContext& c) {
+          EngineSelector e;
+          e.selector = std::make_unique<planning::ArbitrarySelector>(c.seed);
+          return e;
+        },
+        {"RAE: at each choice an applicable method drawn from (seed, decision); a Retry "
+         "draws among the untried ones",
+         {}}}},
+      {"rae-plan",
+       {make_rae_plan,
+        {"RAE-Plan: at each choice, candidate methods simulated in rollouts from the belief; "
+         "the best by success, then efficiency, is executed",
+         declare_rae_plan}}}};
   return r;
 }
 std::mutex& registry_mutex() {
@@ -136,11 +157,22 @@ std::mutex& registry_mutex() {
   return m;
 }
 
+/// The entry of `name`; InputError naming the known engines when unknown. Caller holds the lock.
+const Entry& entry(const std::string& name) {
+  auto it = registry().find(name);
+  if (it == registry().end()) {
+    std::string known;
+    for (const auto& [n, g] : registry()) known += (known.empty() ? "" : ", ") + n;
+    throw InputError("engine", 0, fmt::format("unknown engine '{}' (known: {})", name, known));
+  }
+  return it->second;
+}
+
 }  // namespace
 
-void register_engine(const std::string& name, SelectorFactory factory) {
+void register_engine(const std::string& name, SelectorFactory factory, EngineInfo info) {
   std::lock_guard<std::mutex> lock(registry_mutex());
-  registry()[name] = std::move(factory);
+  registry()[name] = {std::move(factory), std::move(info)};
 }
 
 bool engine_known(const std::string& name) {
@@ -155,17 +187,27 @@ std::vector<std::string> engine_names() {
   return out;
 }
 
+EngineInfo engine_info(const std::string& name) {
+  std::lock_guard<std::mutex> lock(registry_mutex());
+  return entry(name).info;
+}
+
+ParamSet engine_params(const std::string& name, const EngineParamTargets& targets) {
+  const EngineInfo info = engine_info(name);
+  ParamSet ps;
+  if (info.params) {
+    if (!targets.plan || !targets.rollout_arrivals || !targets.drop_region_prior)
+      throw std::invalid_argument("engine_params: every target must be set");
+    info.params(ps, targets);
+  }
+  return ps;
+}
+
 EngineSelector make_selector(const std::string& name, const SelectorContext& ctx) {
   SelectorFactory f;
   {
     std::lock_guard<std::mutex> lock(registry_mutex());
-    auto it = registry().find(name);
-    if (it == registry().end()) {
-      std::string known;
-      for (const auto& [n, g] : registry()) known += (known.empty() ? "" : ", ") + n;
-      throw InputError("engine", 0, fmt::format("unknown engine '{}' (known: {})", name, known));
-    }
-    f = it->second;
+    f = entry(name).factory;
   }
   return f(ctx);
 }

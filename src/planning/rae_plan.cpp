@@ -29,6 +29,23 @@ Utility utility_from_string(const std::string& name) {
                               "' (success_then_efficiency, expected_efficiency)");
 }
 
+void RaePlanOptions::declare_params(ParamSet& ps) {
+  ps.declare("samples", "rollouts per candidate method (k)", samples);
+  ps.declare("breadth", "candidates evaluated per decision, in registration order (0: all)",
+             breadth);
+  ps.declare("depth", "refinement depth limit of a rollout", depth);
+  ps.declare("horizon", "simulated seconds a rollout may run (0: none)", horizon_s);
+  ps.declare("threads", "rollout worker threads", threads);
+  ps.declare("budget", "wall seconds per decision, reported (0: none; see strict_budget)",
+             decision_budget_s);
+  ps.declare("strict_budget", "past the budget, take RAE's choice (results then depend on load)",
+             strict_budget);
+  ps.declare("max_rollouts", "deterministic cap on rollouts per decision (0: none)", max_rollouts);
+  ps.declare({"utility", "candidate comparison: success_then_efficiency or expected_efficiency",
+              [this] { return std::string(to_string(utility)); },
+              [this](const std::string& v) { utility = utility_from_string(v); }});
+}
+
 void RaePlanOptions::validate() const {
   auto bad = [](const std::string& what) {
     throw std::invalid_argument("RaePlanOptions: " + what);

@@ -86,6 +86,30 @@ TEST(RunCli, BadPhysicsOptionsAreBadInput) {
   EXPECT_EQ(run("scene " + kDefault + " --timestep 0.003 -o /dev/null"), 2);
 }
 
+// Engine parameters are the engine's own: `raekit engines` lists rae-plan's, --param sets them,
+// and a name the engine does not declare (or a bad value) is refused before the cell is built.
+TEST(RunCli, EngineParametersAreDeclaredByTheEngine) {
+  const auto out = std::filesystem::temp_directory_path() / "raekit_cli_engines.txt";
+  ASSERT_EQ(std::system((std::string(RAEKIT_BINARY) + " engines > " + out.string()).c_str()), 0);
+  std::ifstream in(out);
+  const std::string listing((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* p : {"rae-plan:", "samples", "max_rollouts", "utility", "belt_prior",
+                        "drop_prior", "rae:", "(no parameters)"})
+    EXPECT_NE(listing.find(p), std::string::npos) << p << " in\n" << listing;
+  for (const auto& [args, needle] :
+       {std::pair<std::string, std::string>{"--engine rae-plan --param sample=3",
+                                            "unknown parameter sample (known: samples"},
+        {"--engine rae-plan --param samples=-1", "parameter samples: '-1'"},
+        {"--engine rae-plan --param samples=0", "samples"},  // RaePlanOptions::validate
+        {"--engine rae-plan --param utility=best", "unknown utility"},
+        {"--engine rae --param samples=2", "this engine has none"},
+        {"--engine rae-plan --param samples", "expected NAME=VALUE"}}) {
+    const Outcome o = run_err("run " + kDefault + " --quiet " + args);
+    EXPECT_EQ(o.code, 2) << args << ": " << o.err;
+    EXPECT_NE(o.err.find(needle), std::string::npos) << args << ": " << o.err;
+  }
+}
+
 // The physics a run used is in its result: the default (full) and --physics fast.
 TEST(RunCliSlow, PhysicsReachesTheResult) {
   const auto out = std::filesystem::temp_directory_path() / "raekit_cli_physics.json";
@@ -121,4 +145,16 @@ TEST(RunCliSlow, PlanningOptionsReachTheResult) {
   EXPECT_EQ(r["planned_decisions"].get<int>(), 1) << r.dump();
   EXPECT_GT(r["peak_rss_mb"].get<double>(), 10.0);
   EXPECT_LT(r["peak_rss_mb"].get<double>(), 1024.0);
+  // The same options as declared parameters: the same run.
+  std::filesystem::remove(out);
+  const Outcome p = run_err("run " + kDefault +
+                            " --engine rae-plan --param threads=1 --param samples=3 "
+                            "--param max_rollouts=2 --param breadth=2 --max-time 2 --seed 4 "
+                            "--quiet --out " + out.string());
+  ASSERT_EQ(p.code, 0) << p.err;
+  std::ifstream in2(out);
+  const auto q = nlohmann::json::parse(in2);
+  EXPECT_EQ(q["rollouts"], r["rollouts"]);
+  EXPECT_EQ(q["cost"], r["cost"]);
+  EXPECT_EQ(q["planned_decisions"], r["planned_decisions"]);
 }

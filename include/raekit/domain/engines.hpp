@@ -15,6 +15,7 @@
 #include "raekit/domain/belief.hpp"
 #include "raekit/domain/methods.hpp"
 #include "raekit/orders/trial.hpp"
+#include "raekit/common/params.hpp"
 #include "raekit/planning/rae_plan.hpp"
 #include "raekit/sim/scene.hpp"
 
@@ -53,9 +54,30 @@ struct EngineSelector {
 
 using SelectorFactory = std::function<EngineSelector(const SelectorContext&)>;
 
+/// Where an engine's parameters live: the run's options it may bind (RunOptions' fields).
+struct EngineParamTargets {
+  planning::RaePlanOptions* plan = nullptr;
+  bool* rollout_arrivals = nullptr;
+  double* drop_region_prior = nullptr;
+};
+/// Declares an engine's parameters in a ParamSet, bound to `targets` (OMPL's ParamSet: each
+/// planner declares its own; `raekit run --param NAME=VALUE` sets them, `raekit engines` lists).
+using ParamDeclarer = std::function<void(ParamSet&, const EngineParamTargets&)>;
+
+/// What `raekit engines` says of an engine.
+struct EngineInfo {
+  std::string description;
+  ParamDeclarer params;  ///< empty: no parameters
+};
+
 /// Registers (or replaces) engine `name`. Call it from a static registrar
 /// (RAEKIT_REGISTER_ENGINE) in the engine's own translation unit, linked into the binary.
-void register_engine(const std::string& name, SelectorFactory factory);
+void register_engine(const std::string& name, SelectorFactory factory, EngineInfo info = {});
+/// The description and parameters of engine `name`; InputError when unknown.
+[[nodiscard]] EngineInfo engine_info(const std::string& name);
+/// Engine `name`'s parameters bound to `targets` (every target must be set); InputError when
+/// the engine is unknown.
+[[nodiscard]] ParamSet engine_params(const std::string& name, const EngineParamTargets& targets);
 /// Is `name` a registered engine?
 [[nodiscard]] bool engine_known(const std::string& name);
 /// The registered engine names, sorted.

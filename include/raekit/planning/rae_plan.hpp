@@ -24,6 +24,7 @@
 #include "raekit/acting/method.hpp"
 #include "raekit/acting/selector.hpp"
 #include "raekit/acting/state.hpp"
+#include "raekit/common/params.hpp"
 #include "raekit/planning/selector.hpp"
 
 namespace raekit::planning {
@@ -112,6 +113,9 @@ struct RaePlanOptions {
   /// Throws std::invalid_argument when samples or threads is 0, or a number is negative/not
   /// finite, or min_cost is not positive.
   void validate() const;
+  /// Declare the tunable options in `ps`, bound to this object's fields (which must outlive it):
+  /// samples, breadth, depth, horizon, threads, budget, strict_budget, max_rollouts, utility.
+  void declare_params(ParamSet& ps);
 };
 
 /// The estimate of one candidate at a decision.
