@@ -308,6 +308,46 @@ TEST(RaePlanKittingSlow, PlannerNeverPeeks) {
   EXPECT_TRUE(info3.faulty[info3.matched[0]]);
 }
 
+// The rollout a planner runs depends on the belief and the static cell only: the same request
+// gives the same outcome when the ground truth handed to make_kitting_rollout is scrambled —
+// every faulty flag flipped, the hidden schedule moved (spawn times), a drop region over the
+// bin the gears are picked from, the orders replaced. (The bodies' spawn poses are kept: the
+// belief world still pairs believed parts with bodies by them, issue 17's "by construction".)
+TEST(RaePlanKittingSlow, ScrambledGroundTruthGivesTheSameRollouts) {
+  Watched w("default.yaml", 1.0);
+  const acting::MethodLibrary lib = make_library();
+  const acting::Task task{"get_part", {1, std::string("gear_part")}};
+  const auto cands = lib.instances(task, w.belief);
+  ASSERT_GE(cands.size(), 2u);
+
+  sim::PartRegistry scrambled = w.cell.parts;
+  for (auto& e : scrambled.parts) {
+    e.faulty = !e.faulty;
+    e.spawn_time += 3.0;
+  }
+  orders::Trial trial = w.trial;
+  orders::DropRegion drop;
+  drop.name = "over_the_bins";
+  drop.frame = "world";
+  drop.min = Eigen::Vector3d(-5, -5, 0);
+  drop.max = Eigen::Vector3d(5, 5, 3);
+  drop.type = "gear_part";
+  trial.drops.push_back(drop);
+  trial.orders.clear();
+
+  const planning::RolloutFn truth = make_kitting_rollout(w.cell.model, w.cell.parts, w.trial, lib);
+  const planning::RolloutFn other = make_kitting_rollout(w.cell.model, scrambled, trial, lib);
+  for (std::size_t c = 0; c < 2; ++c) {
+    const planning::RolloutOutcome a = truth(request(task, cands[c], w.belief, 11 + c));
+    const planning::RolloutOutcome b = other(request(task, cands[c], w.belief, 11 + c));
+    EXPECT_TRUE(a.success) << a.reason;
+    EXPECT_EQ(a.success, b.success) << cands[c].to_string() << ": " << b.reason;
+    EXPECT_EQ(a.cost, b.cost) << cands[c].to_string();
+    EXPECT_EQ(a.sim_time, b.sim_time) << cands[c].to_string();
+    EXPECT_EQ(a.reason, b.reason);
+  }
+}
+
 // rae-plan on the default order: every planned decision is in the trace with its candidates'
 // estimates and the choice, and each is followed by what actually happened to the chosen method.
 TEST(RaePlanKittingSlow, TraceHasDecisionsAndTheirOutcomes) {
