@@ -785,12 +785,17 @@ void World::update_sleep() {
         if (mover_distance(g, c[i]) < part_[i].radius + kTouchMargin) return true;
     return false;
   };
+  // A parked part (a belt arrival still in the staging area, or one gone off the belt end) never
+  // sleeps either: with the staged pulleys of orders/belt_pulley.yaml asleep the run scored 0
+  // instead of full physics' 3 on every seed (the first belt pulley was reached 0.5 s late and
+  // the arm's link struck it); with them awake it is full physics' run to the cost. Why a
+  // staged sleeper changes the arrival is not understood yet (docs/physics.md).
   // Sleep: at rest long enough, nothing moving near, and every awake part almost touching it
   // falls asleep with it (a group sleeps at once, or not at all: no sleeper beside an awake
   // neighbour that would wake it the next period).
   for (std::size_t i = 0; i < n; ++i)
     cand[i] = !part_[i].asleep && !held[i] && part_[i].still >= kSleepAfter && !mover_near(i) &&
-              !on_tray(i);
+              !on_tray(i) && !part_[i].parked;
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t i = 0; i < n; ++i) {

@@ -56,14 +56,18 @@ bool lost_mentions(const metrics::RunResult& r, const std::string& needle) {
 // it, within ARIAC's pose tolerance (docs/physics.md). final_01 seed 4 is the run where a gear
 // that slept on the tray ended outside the tolerance (parts on trays no longer sleep).
 TEST(DomainPhysicsSlow, WholeRunsEndAsInFullPhysics) {
-  for (const auto& [trial, seed] : {std::pair<const char*, int>{"ariac2019_final_01.yaml", 1},
-                                    {"ariac2019_final_01.yaml", 4},
-                                    {"ariac2019_qual_b_2.yaml", 1}}) {
+  // belt_pulley: the run where staged belt parts asleep changed the arrival (parked parts no
+  // longer sleep).
+  for (const auto& [trial, seed] :
+       {std::pair<std::string, int>{ariac("ariac2019_final_01.yaml"), 1},
+        {ariac("ariac2019_final_01.yaml"), 4},
+        {ariac("ariac2019_qual_b_2.yaml"), 1},
+        {order_path("belt_pulley.yaml"), 1}}) {
     std::map<std::string, Pose> last[2];
     metrics::RunResult r[2];
     for (int fast = 0; fast < 2; ++fast) {
       RunOptions o;
-      o.order = ariac(trial);
+      o.order = trial;
       o.quiet = true;
       o.seed = static_cast<std::uint64_t>(seed);
       o.physics = fast ? domain::PhysicsOptions::fast() : domain::PhysicsOptions::full();
@@ -73,7 +77,7 @@ TEST(DomainPhysicsSlow, WholeRunsEndAsInFullPhysics) {
       };
       r[fast] = domain::run_order(o, hooks);
     }
-    SCOPED_TRACE(std::string(trial) + " seed " + std::to_string(seed));
+    SCOPED_TRACE(trial + " seed " + std::to_string(seed));
     EXPECT_EQ(r[1].physics, (nlohmann::json{{"timestep", 0.002}, {"sleep", true}}));
     EXPECT_EQ(r[0].physics, (nlohmann::json{{"timestep", 0.002}, {"sleep", false}}));
     EXPECT_EQ(r[1].score, r[0].score) << describe(r[1]);
