@@ -16,9 +16,8 @@ RAEKIT_COMMAND("engines", "List the engines and the parameters each declares (ru
                  return []() -> int {
                    for (const auto& name : raekit::domain::engine_names()) {
                      raekit::domain::RunOptions defaults;  // the run's defaults, as bound
-                     const raekit::domain::EngineParamTargets t{
-                         &defaults.plan, &defaults.rollout_arrivals, &defaults.drop_region_prior};
-                     const raekit::ParamSet ps = raekit::domain::engine_params(name, t);
+                     defaults.engine = name;
+                     const raekit::ParamSet ps = defaults.engine_params();
                      std::cout << name << ": " << raekit::domain::engine_info(name).description
                                << "\n";
                      for (const auto& p : ps.params())

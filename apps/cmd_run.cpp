@@ -36,9 +36,7 @@ struct RunArgs {
 /// before the cell is built).
 void apply_params(RunArgs& a) {
   if (a.params.empty()) return;
-  const raekit::domain::EngineParamTargets t{&a.opts.plan, &a.opts.rollout_arrivals,
-                                             &a.opts.drop_region_prior};
-  const raekit::ParamSet ps = raekit::domain::engine_params(a.opts.engine, t);
+  const raekit::ParamSet ps = a.opts.engine_params();
   for (const auto& p : a.params) {
     try {
       ps.set(p);

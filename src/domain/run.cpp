@@ -27,7 +27,7 @@
 namespace raekit::domain {
 
 void PhysicsOptions::validate() const {
-  constexpr double kPeriod = 0.01;  // sim::WorldOptions::control_period
+  const double kPeriod = sim::WorldOptions{}.control_period;  // what the run's World steps
   const double n = kPeriod / timestep;
   if (!(timestep > 0.0) || timestep > kPeriod || std::abs(n - std::round(n)) > 1e-9)
     throw InputError("run", 0,
@@ -38,6 +38,10 @@ void PhysicsOptions::validate() const {
 
 nlohmann::json PhysicsOptions::to_json() const {
   return {{"timestep", timestep}, {"sleep", sleep}};
+}
+
+ParamSet RunOptions::engine_params() {
+  return domain::engine_params(engine, {&plan, &rollout_arrivals, &drop_region_prior});
 }
 
 void RunOptions::validate() const {

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "raekit/common/params.hpp"
 #include "raekit/domain/methods.hpp"
 #include "raekit/metrics/result.hpp"
 #include "raekit/planning/rae_plan.hpp"
@@ -56,6 +57,9 @@ struct RunOptions {
   double drop_region_prior = 0.5;
   /// The physics the run's World and its rollouts step (docs/physics.md, "Physics settings").
   PhysicsOptions physics;
+  /// The chosen engine's declared parameters, bound to these options' fields (engines.hpp:
+  /// engine_params); InputError when the engine is unknown.
+  [[nodiscard]] ParamSet engine_params();
   /// Throws InputError for an empty order path, negative max_time or order_retries, a
   /// drop_region_prior outside [0, 1], or invalid look-ahead options.
   void validate() const;
