@@ -2,6 +2,7 @@
 // Algorithms 3.1-3.3. The comments quote the pseudo-code; docs/rae.md maps it line by line.
 #include "raekit/acting/engine.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -48,7 +49,13 @@ bool Engine::step() {
   //     Progress(σ)
   //     if σ = ⟨⟩ then Agenda ← Agenda \ {σ}
   for (std::size_t i = 0; i < agenda_.size();) {
-    if (progress(agenda_[i]) == Result::running) {
+    const Result r = progress(agenda_[i]);
+    // Stacks spawned by a concurrent step join the agenda after the Progress that spawned them
+    // (appending during it would move the stack being progressed); they are progressed later in
+    // this same iteration, as stacks admitted in it are.
+    for (RefinementStack& s : spawned_) agenda_.push_back(std::move(s));
+    spawned_.clear();
+    if (r == Result::running) {
       ++i;
     } else {
       agenda_.erase(agenda_.begin() + static_cast<std::ptrdiff_t>(i));
@@ -71,6 +78,13 @@ bool Engine::abort(StackId id, const std::string& reason) {
   }
   for (auto it = agenda_.begin(); it != agenda_.end(); ++it) {
     if (it->id != id) continue;
+    // The stacks its concurrent steps spawned go first: they are part of its refinement.
+    std::vector<StackId> children;
+    for (const StackElement& e : it->elements)
+      children.insert(children.end(), e.children.begin(), e.children.end());
+    for (StackId c : children) abort(c, reason);
+    it = std::find_if(agenda_.begin(), agenda_.end(),
+                      [id](const RefinementStack& s) { return s.id == id; });
     for (const StackElement& e : it->elements)
       if (e.command) platform_.cancel(e.command_id);
     RefinementStack stack = std::move(*it);
@@ -91,31 +105,61 @@ std::size_t Engine::run(std::size_t max_steps) {
 }
 
 void Engine::admit(Input in) {
-  for (Listener* l : listeners_) l->on_stack_start(in.id, in.task, in.is_event);
   RefinementStack stack;
   stack.id = in.id;
-  stack.task = in.task;
+  stack.task = std::move(in.task);
   stack.is_event = in.is_event;
+  if (open(stack)) agenda_.push_back(std::move(stack));
+}
+
+bool Engine::open(RefinementStack& stack) {
+  for (Listener* l : listeners_) l->on_stack_start(stack.id, stack.task, stack.is_event);
   //     Candidates ← Instances(M, τ, ξ)
-  std::vector<MethodInstance> candidates = library_.instances(in.task, state_);
+  std::vector<MethodInstance> candidates = library_.instances(stack.task, state_);
   //     if Candidates = ∅ then output("failed to address" τ)
   if (candidates.empty()) {
-    finish(stack, false, "failed to address " + in.task.to_string() + ": no applicable method");
-    return;
+    finish(stack, false,
+           "failed to address " + stack.task.to_string() + ": no applicable method");
+    return false;
   }
   //     else arbitrarily choose m ∈ Candidates; Agenda ← Agenda ∪ {⟨(τ, m, nil, ∅)⟩}
-  const std::size_t k = choose(stack, in.task, candidates, 0, 0, false);
+  const std::size_t k = choose(stack, stack.task, candidates, 0, 0, false);
   StackElement e;
-  e.task = in.task;
+  e.task = stack.task;
   e.method = std::move(candidates[k]);
   stack.elements.push_back(std::move(e));
-  agenda_.push_back(std::move(stack));
+  return true;
+}
+
+// A concurrent subtask (section 3.2.4): a refinement stack of its own, opened as Rae opens the
+// stack of an external task, with the spawning stack as its parent.
+StackId Engine::spawn(const RefinementStack& parent, Task task) {
+  RefinementStack child;
+  child.id = next_id_++;
+  child.task = std::move(task);
+  child.parent = parent.id;
+  const StackId id = child.id;
+  for (Listener* l : listeners_) l->on_spawn(parent.id, id, child.task);
+  if (open(child)) spawned_.push_back(std::move(child));
+  return id;
 }
 
 // Progress(σ)
 Engine::Result Engine::progress(RefinementStack& stack) {
   //   (τ, m, i, tried) ← top(σ)
   StackElement& top = stack.elements.back();
+  //   m[i] is a concurrent step (section 3.2.4): wait until each of its stacks has ended
+  if (!top.children.empty()) {
+    std::string failed;
+    for (StackId c : top.children) {
+      const Outcome* o = find_outcome(c);
+      if (!o) return Result::running;
+      if (!o->success && failed.empty()) failed = o->task.to_string() + ": " + o->reason;
+    }
+    top.children.clear();
+    //   one of them failed: m failed there, Retry(σ)
+    if (!failed.empty()) return retry(stack, "concurrent subtask " + failed);
+  }
   //   if i ≠ nil and m[i] is a command then
   if (top.command) {
     //   case status(m[i])
@@ -125,12 +169,17 @@ Engine::Result Engine::progress(RefinementStack& stack) {
     const CommandId id = top.command_id;
     top.command.reset();
     top.last = status;
+    const bool tolerant = top.tolerant;
+    top.tolerant = false;
     stack.cost += status.cost;
     for (Listener* l : listeners_) l->on_command_end(stack.id, command, id, status);
     if (status.state == CommandState::failed) {  // failure: return Retry(σ)
       ++stats_.commands_failed;
-      return retry(stack, "command " + command.to_string() + " failed" +
+      // ... unless the body asked to see the failure (try_cmd): it continues with it in `last`.
+      if (!tolerant) {
+        return retry(stack, "command " + command.to_string() + " failed" +
                               (status.reason.empty() ? "" : ": " + status.reason));
+      }
     }
     // done: continue
   }
@@ -150,12 +199,24 @@ Engine::Result Engine::progress(RefinementStack& stack) {
     return Result::running;
   }
   //     command: trigger command m[i]; return σ
+  if (auto* t = std::get_if<TryCommand>(&next)) {
+    top.tolerant = true;
+    Command c = std::move(t->command);  // `t` points into `next`
+    next = std::move(c);
+  }
   if (auto* c = std::get_if<Command>(&next)) {
     top.command_id = platform_.start(*c);
     top.command = *c;
     ++stats_.commands_started;
     ++stack.commands;
     for (Listener* l : listeners_) l->on_command_start(stack.id, *c, top.command_id);
+    return Result::running;
+  }
+  //     concurrent subtasks: a stack for each; σ waits for them (above)
+  if (auto* cc = std::get_if<Concurrent>(&next)) {
+    std::vector<StackId> children;
+    for (Task& t : cc->tasks) children.push_back(spawn(stack, std::move(t)));
+    stack.elements.back().children = std::move(children);
     return Result::running;
   }
   //     task or goal: Candidates ← Instances(M, m[i], ξ)
@@ -276,6 +337,7 @@ void Engine::finish(RefinementStack& stack, bool success, std::string reason) {
   o.id = stack.id;
   o.task = stack.task;
   o.is_event = stack.is_event;
+  o.parent = stack.parent;
   o.success = success;
   o.reason = std::move(reason);
   o.finished_step = stats_.steps;
@@ -287,6 +349,11 @@ void Engine::finish(RefinementStack& stack, bool success, std::string reason) {
 
 void Engine::method_ended(const RefinementStack& stack, const StackElement& e, std::size_t depth,
                           bool success, const std::string& reason) {
+  // The instance's finally update, on every way out (its end, its failure, its stack's end).
+  if (e.method.finally) {
+    const Context ctx{state_, e.task, e.method.params, nullptr};
+    e.method.finally(state_, ctx);
+  }
   for (Listener* l : listeners_)
     l->on_method_end(stack.id, e.task, e.method, depth, success, reason, stack.cost - e.cost0);
 }
@@ -302,9 +369,15 @@ std::string describe(const RefinementStack& stack) {
 }
 
 std::optional<Outcome> Engine::outcome(StackId id) const {
-  for (const Outcome& o : outcomes_)
-    if (o.id == id) return o;
+  if (const Outcome* o = find_outcome(id)) return *o;
   return std::nullopt;
+}
+
+const Outcome* Engine::find_outcome(StackId id) const {
+  // Latest first: a waiting parent asks about stacks that have just ended.
+  for (auto it = outcomes_.rbegin(); it != outcomes_.rend(); ++it)
+    if (it->id == id) return &*it;
+  return nullptr;
 }
 
 }  // namespace raekit::acting

@@ -9,6 +9,10 @@ void TraceRecorder::on_stack_start(StackId stack, const Task& task, bool is_even
   lines_.push_back(id(stack) + " start " + task.to_string() + (is_event ? " event" : ""));
 }
 
+void TraceRecorder::on_spawn(StackId parent, StackId child, const Task& task) {
+  lines_.push_back(id(parent) + " spawn " + id(child) + " " + task.to_string());
+}
+
 void TraceRecorder::on_decision(StackId stack, const Task& task,
                                 const std::vector<MethodInstance>& candidates, std::size_t chosen,
                                 const ChoiceContext&) {

@@ -34,7 +34,7 @@ std::vector<MethodInstance> MethodLibrary::instances(const Task& task, const Sta
         m.params ? m.params(task, state) : std::vector<Values>{Values{}};
     for (const Values& params : bindings) {
       if (m.applicable && !m.applicable(task, params, state)) continue;
-      out.push_back(MethodInstance{m.name, task, params, m.body});
+      out.push_back(MethodInstance{m.name, task, params, m.body, m.finally});
     }
   }
   return out;

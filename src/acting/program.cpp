@@ -73,6 +73,25 @@ Stmt cmd(std::string name, std::vector<Arg> args) {
   });
 }
 
+Stmt try_cmd(std::string name, std::vector<Arg> args) {
+  return leaf([name = std::move(name), args = std::move(args)](const Context& c) -> Step {
+    return TryCommand{Command{name, eval_all(args, c)}};
+  });
+}
+
+Stmt concurrent(std::vector<TaskSpec> tasks) {
+  return leaf([tasks = std::move(tasks)](const Context& c) -> Step {
+    Concurrent out;
+    for (const TaskSpec& t : tasks) out.tasks.push_back(Task{t.name, eval_all(t.args, c)});
+    return out;
+  });
+}
+
+Stmt concurrent_of(std::function<std::vector<Task>(const Context&)> tasks) {
+  if (!tasks) throw std::invalid_argument("concurrent_of: no task list");
+  return leaf([tasks = std::move(tasks)](const Context& c) -> Step { return Concurrent{tasks(c)}; });
+}
+
 Stmt subtask(std::string name, std::vector<Arg> args) {
   return leaf([name = std::move(name), args = std::move(args)](const Context& c) -> Step {
     return Subtask{Task{name, eval_all(args, c)}, {}};

@@ -50,6 +50,10 @@ struct StackElement {
   std::optional<Command> command;    ///< the current step when it is a running command
   CommandId command_id = 0;
   std::optional<CommandStatus> last; ///< status of m's previous command
+  bool tolerant = false;             ///< the running command is a TryCommand (failure: go on)
+  /// The stacks of m's current concurrent step (empty when m is not at one); m waits until all
+  /// have ended.
+  std::vector<StackId> children;
   std::function<bool(const State&)> goal;  ///< set when τ is a goal (achieve g)
   double cost0 = 0.0;                ///< the stack's cost when m was chosen (on_method_end)
 };
@@ -59,6 +63,7 @@ struct RefinementStack {
   StackId id = 0;
   Task task;                          ///< the external task or event
   bool is_event = false;
+  StackId parent = 0;                 ///< the stack whose concurrent step spawned it (0: none)
   std::vector<StackElement> elements; ///< bottom first
   std::size_t retries = 0;            ///< Retry calls on this stack
   std::size_t commands = 0;           ///< commands triggered for this stack
@@ -74,6 +79,7 @@ struct Outcome {
   StackId id = 0;
   Task task;
   bool is_event = false;
+  StackId parent = 0;           ///< the spawning stack of a concurrent subtask (0: none)
   bool success = false;
   std::string reason;           ///< "failed to accomplish τ ...", "failed to address τ: ...",
                                 ///< "aborted: ..."
@@ -103,7 +109,8 @@ class Engine {
   /// stack in the agenda (in creation order), removing finished ones. Returns !idle().
   bool step();
   /// Removes stack `id` from the agenda (or its task from the input queue), cancelling its running
-  /// command on the platform and reporting it failed with "aborted: <reason>". Returns false when
+  /// command on the platform and reporting it failed with "aborted: <reason>"; the stacks its
+  /// concurrent steps spawned are aborted first. Returns false when
   /// `id` is neither queued nor in the agenda. Not to be called from a listener during step().
   bool abort(StackId id, const std::string& reason);
   /// step() until idle or `max_steps` iterations; returns the iterations run.
@@ -130,6 +137,13 @@ class Engine {
   enum class Result { running, finished_success, finished_failure };
 
   void admit(Input input);
+  /// Chooses the first method of a new stack (Rae's admission); false when none applies (the
+  /// stack then finished, "failed to address").
+  bool open(RefinementStack& stack);
+  /// A stack for one task of a concurrent step of `parent`; joins the agenda after the current
+  /// Progress. Returns its id (its outcome is already recorded when it failed to be addressed).
+  StackId spawn(const RefinementStack& parent, Task task);
+  [[nodiscard]] const Outcome* find_outcome(StackId id) const;
   Result progress(RefinementStack& stack);
   Result retry(RefinementStack& stack, const std::string& reason);
   Result pop(RefinementStack& stack);
@@ -149,6 +163,7 @@ class Engine {
   std::vector<Listener*> listeners_;
   std::deque<Input> input_;
   std::vector<RefinementStack> agenda_;
+  std::vector<RefinementStack> spawned_;  // stacks spawned during the current Progress
   std::vector<Outcome> outcomes_;
   EngineStats stats_;
   StackId next_id_ = 1;

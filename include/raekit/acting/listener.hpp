@@ -17,6 +17,9 @@ class Listener {
   virtual ~Listener() = default;
   /// A new stack for an external task or event (before its first choice).
   virtual void on_stack_start(StackId stack, const Task& task, bool is_event) {}
+  /// A concurrent step of stack `parent` spawned stack `child` for `task` (on_stack_start for the
+  /// child follows).
+  virtual void on_spawn(StackId parent, StackId child, const Task& task) {}
   /// A method instance was chosen for `task` among `candidates`.
   virtual void on_decision(StackId stack, const Task& task,
                            const std::vector<MethodInstance>& candidates, std::size_t chosen,
@@ -47,13 +50,14 @@ class Listener {
 };
 
 /// A listener keeping one readable line per event, e.g. "1 decision fetch(a) -> m_direct(a) of 2".
-/// Lines: "<stack> start <task> [event]", "<stack> decision <task> -> <instance> of <n>",
+/// Lines: "<stack> start <task> [event]", "<parent> spawn <child> <task>", "<stack> decision <task> -> <instance> of <n>",
 /// "<stack> command <cmd>", "<stack> end <cmd> <done|failed>[: reason]", "<stack> assign <label>",
 /// "<stack> skip <task>", "<stack> retry <task> <instance>: <reason>",
 /// "<stack> success <task>" / "<stack> failure <task>: <reason>".
 class TraceRecorder : public Listener {
  public:
   void on_stack_start(StackId stack, const Task& task, bool is_event) override;
+  void on_spawn(StackId parent, StackId child, const Task& task) override;
   void on_decision(StackId stack, const Task& task, const std::vector<MethodInstance>& candidates,
                    std::size_t chosen, const ChoiceContext& context) override;
   void on_command_start(StackId stack, const Command& command, CommandId id) override;

@@ -13,6 +13,9 @@
 
 namespace raekit::acting {
 
+/// An update of ξ run when a method instance ends, whichever way (MethodTemplate::finally).
+using Finally = std::function<void(State&, const Context&)>;
+
 /// A method instance: a method template with its parameters bound, refining one task. `body` is a
 /// fresh copy of the template's body (its program counter at the start).
 struct MethodInstance {
@@ -20,6 +23,7 @@ struct MethodInstance {
   Task task;           ///< the task it refines
   Values params;       ///< bound parameters
   Body body;           ///< the step generator
+  Finally finally = {};  ///< the template's finally update (may be empty)
 
   /// "m_fetch_from_bin(bin3)".
   [[nodiscard]] std::string to_string() const;
@@ -61,6 +65,10 @@ struct MethodTemplate {
   ParamGenerator params = {};                ///< empty: exactly one binding, no parameters
   Applicability applicable = {};             ///< empty: always applicable
   Body body = {};                            ///< the body, copied fresh into each instance
+  /// Applied to ξ when an instance ends, however it ends: after its last step, when it fails
+  /// (before Retry), or when its stack ends with it open (an abort). For what a method holds
+  /// while it runs, e.g. a resource claim, so that no way out leaks it. Context::last is null.
+  Finally finally = {};
 
   /// Throws std::invalid_argument when a name is empty or the body is missing.
   void validate() const;

@@ -70,6 +70,19 @@ class Stmt {
 [[nodiscard]] Stmt seq(std::vector<Stmt> body);
 /// Trigger command name(args) and wait for it; the method fails if the command fails.
 [[nodiscard]] Stmt cmd(std::string name, std::vector<Arg> args = {});
+/// Trigger command name(args) and wait for it; if it fails the method goes on, with the failed
+/// status in Context::last (TryCommand).
+[[nodiscard]] Stmt try_cmd(std::string name, std::vector<Arg> args = {});
+/// A task name(args) of a concurrent statement.
+struct TaskSpec {
+  std::string name;
+  std::vector<Arg> args = {};
+};
+/// Refine these tasks concurrently, each in a refinement stack of its own (Concurrent); the
+/// method continues when all have ended and fails if one of them failed.
+[[nodiscard]] Stmt concurrent(std::vector<TaskSpec> tasks);
+/// The same with the tasks computed when the statement is reached (e.g. one per item of ξ).
+[[nodiscard]] Stmt concurrent_of(std::function<std::vector<Task>(const Context&)> tasks);
 /// Refine subtask name(args) with a method chosen among its applicable instances.
 [[nodiscard]] Stmt subtask(std::string name, std::vector<Arg> args = {});
 /// Achieve goal g through task name(args): skipped if g holds; retried if a method ends without g.

@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "raekit/acting/state.hpp"
 #include "raekit/acting/value.hpp"
@@ -51,6 +52,19 @@ struct Subtask {
   std::function<bool(const State&)> goal;  ///< empty for a plain task
 };
 
+/// Step: trigger a command whose failure does not fail the method: the body continues with the
+/// failed status in Context::last (e.g. to wait and try again after a transient refusal).
+struct TryCommand {
+  Command command;
+};
+
+/// Step: refine these tasks concurrently (section 3.2.4 of the book): each in a refinement stack
+/// of its own, progressed alongside the others; the method resumes when every one has ended,
+/// and fails (Retry) if one of them failed. No tasks: nothing to wait for.
+struct Concurrent {
+  std::vector<Task> tasks;
+};
+
 /// Step: the method's body is finished (it succeeded).
 struct Done {};
 
@@ -60,7 +74,7 @@ struct Fail {
 };
 
 /// One step of a method body.
-using Step = std::variant<Assign, Command, Subtask, Done, Fail>;
+using Step = std::variant<Assign, Command, Subtask, Done, Fail, TryCommand, Concurrent>;
 
 /// What a body sees when asked for its next step.
 struct Context {
