@@ -157,6 +157,11 @@ void Belief::clear_reservations() {
     if (p.where != Where::Held) p.reserved = false;
 }
 
+void Belief::clear_reservations(int arm) {
+  for (auto& p : parts_)
+    if (p.where != Where::Held && (p.reserved_by == arm || p.reserved_by == 0)) p.reserved = false;
+}
+
 void Belief::mark_held(int arm, int id) {
   ArmBelief& a = arms_.at(arm - 1);
   a.held = id;

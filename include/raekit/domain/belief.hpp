@@ -59,6 +59,7 @@ struct BeliefPart {
   double seen_at = 0.0;    ///< sim time of the last detection (or of our own placement)
   bool faulty = false;     ///< a QC sensor reported it faulty
   bool reserved = false;   ///< a method is fetching it
+  int reserved_by = 0;     ///< the arm whose pick reserved it (0: unknown)
   bool ours = false;       ///< placed on a tray by us (we know which slot it fills)
   int discard_tries = 0;   ///< m_throw_away started on it
   bool left = false;       ///< a tray part we could not remove (discard failed): left there
@@ -89,6 +90,10 @@ struct ArmBelief {
   Throw throw_state = Throw::None;
   double throw_fired_at = 0.0;  ///< sim time the let-go was posted
   double await_since = 0.0;     ///< sim time m_await_belt started waiting for a belt part
+  /// Who holds the arm (our own claim, arm_owner()): the kit whose method uses it; "" = free.
+  /// Taken when a transfer or a discard starts, released when it ends, however it ends.
+  std::string owner;
+  int conflict_waits = 0;       ///< waits of the current motion refused for the other arm
 };
 
 /// A belt part seen for the first time: when it was on the belt's start (its sighting moved back at
@@ -219,6 +224,9 @@ class Belief : public acting::CloneableState<Belief> {
   void remove_part(int id);
   /// Clears `reserved` on every part not held.
   void clear_reservations();
+  /// Clears `reserved` on the parts not held that arm 1..2's pick reserved (the other arm's
+  /// reservation stands: it may be fetching it for another kit).
+  void clear_reservations(int arm);
   /// The arm grips part `id`.
   void mark_held(int arm, int id);
   /// The arm released its part at `pose` (we put it there): located by locate().

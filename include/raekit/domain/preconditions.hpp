@@ -4,6 +4,7 @@
 /// public so that tests can state a method's condition without running the engine. The method
 /// each serves is named in its comment; docs/domain.md has the task tree.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "raekit/domain/belief.hpp"
@@ -30,6 +31,20 @@ struct SlotRef {
 [[nodiscard]] bool out_of_time(const Belief& b, const MethodOptions& o);
 /// Some arm can fetch a part of `type` now (fetchable()).
 [[nodiscard]] bool any_fetchable(const Belief& b, const std::string& type, const MethodOptions& o);
+
+// ---- arms as resources ----
+
+/// The claim key of the kit on AGV `agv` (ArmBelief::owner): one live kit per AGV (agv_free),
+/// so the AGV names the kit whose methods hold an arm. "kit@agv1".
+[[nodiscard]] std::string arm_owner(int agv);
+/// The claim key of the kit of (order, shipment): its AGV's (arm_owner), "" when unbound.
+[[nodiscard]] std::string slot_owner(const Belief& b, const SlotRef& r);
+/// Arm 1..2 is free for `owner`: no kit claims it, or `owner` does.
+[[nodiscard]] bool arm_free_for(const Belief& b, int arm, const std::string& owner);
+/// The kits of order `order` to build now, at most one per AGV, each with its AGV (shipment,
+/// agv), in shipment order: bound kits on their AGV if free, then kits allowed one AGV, then
+/// "any" kits on a free AGV reaching the most of its slots (ties: the lower number).
+[[nodiscard]] std::vector<std::pair<int, int>> kit_round(const Belief& b, const std::string& order);
 
 // ---- build_kit ----
 
@@ -64,14 +79,18 @@ struct SlotRef {
 
 /// Arm 1..2 reaches the slot's target on its kit's (bound) AGV.
 [[nodiscard]] bool arm_reaches_slot_of(const Belief& b, const SlotRef& r, int arm);
-/// m_direct(arm): the arm reaches the slot, and can fetch a part of its type or wait for one on
-/// the belt (belt_awaitable).
+/// m_direct(arm): the arm is free for the slot's kit (arm_free_for), reaches the slot, and can
+/// fetch a part of its type or wait for one on the belt (belt_awaitable).
 [[nodiscard]] bool can_transfer_direct(const Belief& b, const SlotRef& r, int arm,
                                        const MethodOptions& o);
-/// m_relay(from, to): only `to` reaches the slot, `from` can fetch a part of its type that `to`
-/// cannot, and a hand-off spot is free.
+/// m_relay(from, to): both arms are free for the slot's kit, only `to` reaches the slot, `from`
+/// can fetch a part of its type that `to` cannot, and a hand-off spot is free.
 [[nodiscard]] bool can_relay(const Belief& b, const SlotRef& r, int from, int to,
                              const MethodOptions& o);
+/// fill_slot's wait for an arm: no transfer method applies, but one would if the arms other
+/// kits claim were free (so the slot waits instead of failing a transfer).
+[[nodiscard]] bool transfer_waits_for_arm(const Belief& b, const SlotRef& r,
+                                          const MethodOptions& o);
 
 // ---- get_part, pick_from ----
 
@@ -104,8 +123,10 @@ struct SlotRef {
 
 // ---- discard ----
 
-/// m_throw_away(arm): the part is believed and in the arm's reach.
-[[nodiscard]] bool can_throw_away(const Belief& b, int arm, int part, const MethodOptions& o);
+/// m_throw_away(arm): the part is believed and in the arm's reach, and the arm is free for the
+/// kit on the tray's AGV `agv` (0: any free arm).
+[[nodiscard]] bool can_throw_away(const Belief& b, int arm, int part, const MethodOptions& o,
+                                  int agv = 0);
 /// m_leave_on_tray: every arm that reaches the part has tried to discard it (a planner must not
 /// choose it first), or the part is no longer believed.
 [[nodiscard]] bool can_leave_on_tray(const Belief& b, int part, const MethodOptions& o);
@@ -114,10 +135,13 @@ struct SlotRef {
 
 /// The cup of arm 1..2 is over a tray (with a 0.12 m margin).
 [[nodiscard]] bool over_tray(const Belief& b, int arm);
-/// m_release_here: some arm grips, and none that grips is over a tray (a part let go there lies
-/// in the slot whose place just failed and blocks it).
-[[nodiscard]] bool can_release_here(const Belief& b);
-/// m_back_out: some arm grips.
-[[nodiscard]] bool can_back_out(const Belief& b);
+/// clear_hands(owner): arm 1..2 is one to clear: it grips, and `owner` claims it or nobody does
+/// (an arm another kit holds is that kit's to clear).
+[[nodiscard]] bool clears_arm(const Belief& b, int arm, const std::string& owner = "");
+/// m_release_here: some arm to clear (clears_arm), and none of those is over a tray (a part let
+/// go there lies in the slot whose place just failed and blocks it).
+[[nodiscard]] bool can_release_here(const Belief& b, const std::string& owner = "");
+/// m_back_out: some arm to clear (clears_arm).
+[[nodiscard]] bool can_back_out(const Belief& b, const std::string& owner = "");
 
 }  // namespace raekit::domain

@@ -73,23 +73,113 @@ Stmt suction_on(IntOf arm_of) {
 
 }  // namespace
 
+std::string kit_owner(const Context& c) {
+  const Kit& k = task_kit(c);
+  return k.agv ? arm_owner(k.agv) : std::string();
+}
+
+Stmt claim_arms(std::function<std::vector<int>(const Context&)> arms_of, OwnerOf owner_of,
+                const Options& o) {
+  using namespace acting;
+  auto all_free = [=](const Context& c) {
+    for (int a : arms_of(c))
+      if (!arm_free_for(belief(c), a, owner_of(c))) return false;
+    return true;
+  };
+  return seq({
+      while_([=](const Context& c) { return !all_free(c) && !out_of_time(belief(c), o); },
+             {command(cmd::wait(0.5))}),
+      if_([=](const Context& c) { return !all_free(c); }, {fail("arm claimed by another kit")}),
+      assign<Belief>("claim arms",
+                     [=](Belief& b, const Context& c) {
+                       for (int a : arms_of(c)) b.arm(a).owner = owner_of(c);
+                     }),
+  });
+}
+
+acting::Finally release_arms(OwnerOf owner_of) {
+  return [owner_of = std::move(owner_of)](acting::State& s, const Context& c) {
+    Belief& b = acting::state_as<Belief>(s);
+    const std::string owner = owner_of(c);
+    for (int a : {1, 2})
+      if (!owner.empty() && b.arm(a).owner == owner) b.arm(a).owner.clear();
+  };
+}
+
+namespace {
+
+/// The previous command was refused or stopped for the other arm.
+bool other_arm_in_the_way(const Context& c) {
+  if (!c.last || c.last->state != acting::CommandState::failed) return false;
+  const std::string& r = c.last->reason;
+  return r.find("arm conflict") != std::string::npos ||
+         r.find("arm proximity") != std::string::npos;
+}
+
+}  // namespace
+
+Stmt motion(IntOf arm_of, std::function<Command(const Context&)> make) {
+  using namespace acting;
+  constexpr int kMaxWaits = 20;
+  auto try_it = acting::step([=](const Context& c) -> Step { return TryCommand{make(c)}; });
+  return seq({
+      try_it,
+      while_(
+          [=](const Context& c) {
+            return other_arm_in_the_way(c) && belief(c).arm(arm_of(c)).conflict_waits < kMaxWaits;
+          },
+          {assign<Belief>("conflict waits += 1",
+                          [=](Belief& b, const Context& c) { ++b.arm(arm_of(c)).conflict_waits; }),
+           command(cmd::wait(0.5)), try_it}),
+      // (Control structures yield no step: a motion that went through at once costs no tick.)
+      if_([=](const Context& c) { return belief(c).arm(arm_of(c)).conflict_waits > 0; },
+          {assign<Belief>("conflict waits := 0",
+                          [=](Belief& b, const Context& c) { b.arm(arm_of(c)).conflict_waits = 0; })}),
+      if_([](const Context& c) { return c.last && c.last->state == CommandState::failed; },
+          {acting::step([](const Context& c) -> Step {
+            return Fail{"motion failed" + (c.last->reason.empty() ? "" : ": " + c.last->reason)};
+          })}),
+  });
+}
+
 Stmt retreat_lift(IntOf arm_of, const Options& o) {
-  return command([=](const Context& c) {
+  return motion(arm_of, [=](const Context& c) {
     return cmd::retreat(arm_of(c), lift_at(belief(c), arm_of(c), o));
   });
 }
 
 Stmt clear_other_arm(IntOf arm_of, std::function<double(const Context&)> y_of) {
-  return acting::if_(
-      [=](const Context& c) {
-        const int other = 3 - arm_of(c);
-        const double base_y = L::kArmBaseY[other - 1] + belief(c).arm(other).q[0];
-        return std::abs(base_y - y_of(c)) < 1.1;
-      },
-      {command([=](const Context& c) {
-        const int other = 3 - arm_of(c);
-        return cmd::rail(other, other == 1 ? L::kRailTravel : -L::kRailTravel);
-      })});
+  using namespace acting;
+  auto near = [=](const Context& c) {
+    const int other = 3 - arm_of(c);
+    const double base_y = L::kArmBaseY[other - 1] + belief(c).arm(other).q[0];
+    return std::abs(base_y - y_of(c)) < 1.1;
+  };
+  IntOf other_of = [=](const Context& c) { return 3 - arm_of(c); };
+  auto rail_away = motion(other_of, [=](const Context& c) {
+    const int other = 3 - arm_of(c);
+    return cmd::rail(other, other == 1 ? L::kRailTravel : -L::kRailTravel);
+  });
+  auto mine = [=](const Context& c) { return belief(c).arm(arm_of(c)).owner; };
+  return seq({
+      // Ours already (a relay holds both arms, or nothing is claimed: no kit runs concurrently).
+      if_([=](const Context& c) {
+            return near(c) && belief(c).arm(3 - arm_of(c)).owner == mine(c);
+          },
+          {rail_away}),
+      // Free: claimed for the move only (this method's finally releases it if the move fails).
+      if_([=](const Context& c) {
+            return near(c) && belief(c).arm(3 - arm_of(c)).owner.empty() && !mine(c).empty();
+          },
+          {assign<Belief>("claim other arm",
+                          [=](Belief& b, const Context& c) {
+                            b.arm(3 - arm_of(c)).owner = b.arm(arm_of(c)).owner;
+                          }),
+           rail_away,
+           assign<Belief>("release other arm", [=](Belief& b, const Context& c) {
+             b.arm(3 - arm_of(c)).owner.clear();
+           })}),
+  });
 }
 
 std::vector<Stmt> pick_steps(IntOf arm_of, IntOf part_of, bool belt, const Options& o,
@@ -97,10 +187,11 @@ std::vector<Stmt> pick_steps(IntOf arm_of, IntOf part_of, bool belt, const Optio
   using namespace acting;
   std::vector<Stmt> s;
   s.push_back(assign<Belief>("reserve part", [=](Belief& b, const Context& c) {
-    b.clear_reservations();
+    b.clear_reservations(arm_of(c));
     BeliefPart* p = b.find(part_of(c));
     if (!p) return;
     p->reserved = true;
+    p->reserved_by = arm_of(c);
     if (belt) {
       const BeltReach r = belt_reach(arm_of(c));
       const Eigen::Vector3d x = b.predicted(*p);
@@ -120,7 +211,7 @@ std::vector<Stmt> pick_steps(IntOf arm_of, IntOf part_of, bool belt, const Optio
     return cmd::move_above(arm_of(c), Eigen::Vector3d(x.x(), x.y(), x.z() + top_of(p.type) + dz),
                            wrap_angle(p.pose.rpy.z()));
   };
-  s.push_back(command([=](const Context& c) { return above(c, belt ? o.belt_hover : o.pregrasp); }));
+  s.push_back(motion(arm_of, [=](const Context& c) { return above(c, belt ? o.belt_hover : o.pregrasp); }));
   s.push_back(suction_on(arm_of));
   if (belt) {
     // Wait until the part is due under the cup, then approach. Lost or due already: suction off
@@ -139,17 +230,17 @@ std::vector<Stmt> pick_steps(IntOf arm_of, IntOf part_of, bool belt, const Optio
           return !dt || *dt < 0.0;
         },
         {suction_off(arm_of),
-         command([=](const Context& c) { return cmd::retreat(arm_of(c), o.lift); }),
+         motion(arm_of, [=](const Context& c) { return cmd::retreat(arm_of(c), o.lift); }),
          step([=](const Context& c) -> Step {
            return Fail{belief(c).find(part_of(c)) ? "belt part missed" : "belt part lost"};
          })}));
     s.push_back(command(
         [=](const Context& c) { return cmd::wait(std::max(0.0, due_in(c).value_or(0.0))); }));
-    s.push_back(command([=](const Context& c) {
+    s.push_back(motion(arm_of, [=](const Context& c) {
       return cmd::approach(arm_of(c), o.belt_hover + o.approach_extra);
     }));
   } else {
-    s.push_back(command([=](const Context& c) {
+    s.push_back(motion(arm_of, [=](const Context& c) {
       return cmd::approach(arm_of(c), o.pregrasp + o.approach_extra);
     }));
   }
@@ -182,7 +273,7 @@ std::vector<Stmt> pick_steps(IntOf arm_of, IntOf part_of, bool belt, const Optio
     // (arm1 only: the camera is beyond arm2's reach).
     const Eigen::Vector3d show(L::kBeltX - 0.1, 2.9, L::kBeltTopZ + 0.25);
     s.push_back(if_([=](const Context& c) { return can_reach(arm_of(c), show, 0.0); },
-                    {command([=](const Context& c) {
+                    {motion(arm_of, [=](const Context& c) {
                        return cmd::move_above(arm_of(c), show, belief(c).arm(arm_of(c)).grip_yaw);
                      }),
                      command(cmd::sense("logical_camera_belt")),
@@ -200,7 +291,7 @@ std::vector<Stmt> release_steps(IntOf arm_of, std::function<Pose(const Context&)
     return p ? p->type : std::string();
   };
   s.push_back(clear_other_arm(arm_of, [=](const Context& c) { return target_of(c).xyz.y(); }));
-  s.push_back(command([=](const Context& c) {
+  s.push_back(motion(arm_of, [=](const Context& c) {
     const Pose t = cup_for(belief(c).arm(arm_of(c)), target_of(c));
     return cmd::move_above(
         arm_of(c),
@@ -209,7 +300,7 @@ std::vector<Stmt> release_steps(IntOf arm_of, std::function<Pose(const Context&)
   }));
   s.push_back(if_([=](const Context& c) { return !belief(c).arm(arm_of(c)).gripping; },
                   {fail("dropped in transit")}));
-  s.push_back(command([=](const Context& c) {
+  s.push_back(motion(arm_of, [=](const Context& c) {
     const Pose t = target_of(c);
     return cmd::descend_to(arm_of(c),
                            t.xyz.z() + top_of(held_type(c)) + L::kCupMargin + o.place_gap);

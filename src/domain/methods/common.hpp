@@ -34,6 +34,8 @@ using Options = MethodOptions;
 
 /// An int (an arm, a part id) computed from a method's context.
 using IntOf = std::function<int(const Context&)>;
+/// A claim key (arm_owner) computed from a method's context.
+using OwnerOf = std::function<std::string(const Context&)>;
 
 // ---- the typed view of the method's context ----
 
@@ -65,6 +67,25 @@ using IntOf = std::function<int(const Context&)>;
 /// A constant command.
 [[nodiscard]] Stmt command(Command c);
 
+// ---- arms as resources ----
+
+/// The claim key of the kit of the task's (order, shipment) arguments 0 and 1.
+[[nodiscard]] std::string kit_owner(const Context& c);
+/// Wait (0.5 s at a time, while there is time) until every arm of `arms_of(c)` is free for
+/// `owner_of(c)`, then claim them all in one step: the check and the claim happen in one Progress,
+/// so two stacks cannot both take an arm, and a method holds all of its arms or none (no
+/// deadlock between a relay waiting for one arm and a direct transfer holding it). Fails when
+/// time runs out first.
+[[nodiscard]] Stmt claim_arms(std::function<std::vector<int>(const Context&)> arms_of,
+                              OwnerOf owner_of, const Options& o);
+/// A finally update (MethodTemplate::finally): every arm `owner_of(c)` claims is free again.
+[[nodiscard]] acting::Finally release_arms(OwnerOf owner_of);
+/// An arm motion that waits and tries again (0.5 s, up to 20 times) when the platform refuses it
+/// for the other arm's committed motion ("arm conflict") or stops it for coming too close to the
+/// other arm ("arm proximity"): with both arms at work those are passing, not failures of the
+/// transfer. Any other failure (or the last try's) fails the method as a command would.
+[[nodiscard]] Stmt motion(IntOf arm_of, std::function<Command(const Context&)> make);
+
 // ---- shared conditions and steps ----
 
 /// Height of a part's top above its origin.
@@ -79,7 +100,9 @@ using IntOf = std::function<int(const Context&)>;
 /// Straight up by lift_at (less near the trays, at the edge of the reach) from where arm
 /// `arm_of(c)` is.
 [[nodiscard]] Stmt retreat_lift(IntOf arm_of, const Options& o);
-/// The other arm's rail away from the work when its base is within 1.1 m (in y) of `y_of(c)`.
+/// The other arm's rail away from the work when its base is within 1.1 m (in y) of `y_of(c)`,
+/// when that arm is ours to move: already claimed by this kit, or free (claimed for the move).
+/// An arm another kit holds is left alone; the platform's conflict checks keep the two apart.
 [[nodiscard]] Stmt clear_other_arm(IntOf arm_of, std::function<double(const Context&)> y_of);
 /// The steps of a pick from above of believed part `part_of(c)` by `arm_of(c)`: pre-grasp,
 /// suction on, approach until contact, check the vacuum, lift. Belt parts: the arm waits at the

@@ -18,6 +18,9 @@ std::vector<Stmt> let_go_steps(IntOf arm_of) {
           command([=](const Context& c) { return cmd::suction(arm_of(c), false); })};
 }
 
+/// discard(agv, part)'s claim key: the kit on the tray's AGV.
+std::string tray_owner(const Context& c) { return arm_owner(to_int(c.arg(0))); }
+
 }  // namespace
 
 void register_discard(MethodLibrary& lib, const Options& o) {
@@ -30,10 +33,12 @@ void register_discard(MethodLibrary& lib, const Options& o) {
       .parameters = {"arm"},
       .params = [](const Task&, const State&) { return std::vector<Values>{{1}, {2}}; },
       .applicable = applicable<Belief>([=](const Task& t, const Values& p, const Belief& b) {
-        return can_throw_away(b, to_int(p[0]), int_arg(t, 1), o);
+        return can_throw_away(b, to_int(p[0]), int_arg(t, 1), o, int_arg(t, 0));
       }),
       .body = program(cat(
-          {assign<Belief>("unreserve, tries += 1", [](Belief& b, const Context& c) {
+          {claim_arms([](const Context& c) { return std::vector<int>{to_int(c.param(0))}; },
+                      tray_owner, o),
+           assign<Belief>("unreserve, tries += 1", [](Belief& b, const Context& c) {
             if (BeliefPart* p = b.find(to_int(c.arg(1)))) {
               p->reserved = false;
               ++p->discard_tries;
@@ -48,7 +53,7 @@ void register_discard(MethodLibrary& lib, const Options& o) {
                                  [](Belief& b, const Context& c) {
                                    b.arm(to_int(c.param(0))).throw_state = ArmBelief::Throw::Armed;
                                  }),
-                  command([](const Context& c) {
+                  motion(arm_param, [](const Context& c) {
                     const int arm = to_int(c.param(0));
                     return cmd::move_above(arm, discard_transit_end(arm), 0.0);
                   }),
@@ -76,7 +81,8 @@ void register_discard(MethodLibrary& lib, const Options& o) {
                                    b.mark_discarded(to_int(c.param(0)));
                                    b.arm(to_int(c.param(0))).throw_state = ArmBelief::Throw::None;
                                  }),
-              })))});
+              }))),
+      .finally = release_arms(tray_owner)});
   // Every arm's discard failed (a part that gives no grip, e.g. lying tilted on a tray wall):
   // leave it there rather than fail the kit, and with it the whole order. A faulty part that
   // fills a slot loses that slot (the next part would go on top of it); an unwanted one costs

@@ -1,5 +1,6 @@
-// clear_hands(): let go of whatever an arm still holds (after an abort, before a transfer or a
-// delivery).
+// clear_hands([owner]): let go of whatever an arm still holds (after an abort, before a transfer
+// or a delivery): the arms `owner` (a kit's claim key) holds and the free ones, never an arm
+// another kit holds (it may be carrying that kit's part). No owner: the free arms only.
 #include "common.hpp"
 #include "families.hpp"
 
@@ -16,13 +17,23 @@ std::vector<Stmt> drop_here(int arm) {
           assign<Belief>("dropped", [=](Belief& b, const Context&) { b.mark_discarded(arm); })};
 }
 
+/// clear_hands(owner)'s owner: its argument, "" (no kit: only unclaimed arms) without one.
+std::string owner_arg(const Task& t) { return t.args.empty() ? std::string() : t.args[0].as_string(); }
+
+/// Whether clear_hands clears arm `arm` (clears_arm: it grips and its owner is the task's or
+/// nobody).
+bool clears(const Context& c, int arm) { return clears_arm(belief(c), arm, owner_arg(c.task)); }
+
 /// One arm's part: (back out straight up,) over the discard area, let go.
 Stmt clear_arm(int arm, bool back_out, const Options& o) {
   std::vector<Stmt> body;
-  if (back_out) body.push_back(retreat_lift([=](const Context&) { return arm; }, o));
-  body.push_back(command(cmd::move_above(arm, throw_spot(arm), 0.0)));
+  IntOf arm_of = [=](const Context&) { return arm; };
+  if (back_out) body.push_back(retreat_lift(arm_of, o));
+  body.push_back(motion(arm_of, [=](const Context&) {
+    return cmd::move_above(arm, throw_spot(arm), 0.0);
+  }));
   body = cat(std::move(body), drop_here(arm));
-  return acting::if_([=](const Context& c) { return belief(c).arm(arm).gripping; }, body);
+  return acting::if_([=](const Context& c) { return clears(c, arm); }, body);
 }
 
 }  // namespace
@@ -37,10 +48,12 @@ void register_hands(MethodLibrary& lib, const Options& o) {
       .name = "m_release_here",
       .task = "clear_hands",
       .applicable = applicable<Belief>(
-          [](const Task&, const Values&, const Belief& b) { return can_release_here(b); }),
+          [](const Task& t, const Values&, const Belief& b) {
+            return can_release_here(b, owner_arg(t));
+          }),
       .body = program({
-          if_([](const Context& c) { return belief(c).arm(1).gripping; }, drop_here(1)),
-          if_([](const Context& c) { return belief(c).arm(2).gripping; }, drop_here(2)),
+          if_([](const Context& c) { return clears(c, 1); }, drop_here(1)),
+          if_([](const Context& c) { return clears(c, 2); }, drop_here(2)),
       })});
   lib.add(MethodTemplate{
       .name = "m_clear",
@@ -55,7 +68,7 @@ void register_hands(MethodLibrary& lib, const Options& o) {
       .name = "m_back_out",
       .task = "clear_hands",
       .applicable = applicable<Belief>(
-          [](const Task&, const Values&, const Belief& b) { return can_back_out(b); }),
+          [](const Task& t, const Values&, const Belief& b) { return can_back_out(b, owner_arg(t)); }),
       .body = program({clear_arm(1, true, o), clear_arm(2, true, o)})});
 }
 

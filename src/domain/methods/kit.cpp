@@ -180,7 +180,11 @@ void register_kit(MethodLibrary& lib, const Options& o) {
       .name = "m_deliver",
       .task = "deliver_kit",
       .body = program({
-          subtask("clear_hands"),
+          // The arms this kit holds (none between transfers) and free ones: never the other
+          // kit's, which builds on meanwhile.
+          step([](const Context& c) -> Step {
+            return Subtask{Task{"clear_hands", {arm_owner(task_kit(c).agv)}}, {}};
+          }),
           // The intent, just before the command: the AGV leaves when the command starts (the
           // World's submission time), and the command ends only when it is back, so the record
           // cannot wait for the end. A record whose delivery never happened (the AGV was not at

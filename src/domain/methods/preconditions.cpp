@@ -2,6 +2,7 @@
 #include "raekit/domain/preconditions.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -35,6 +36,20 @@ bool any_fetchable(const Belief& b, const std::string& type, const MethodOptions
   return !fetchable(b, 1, type, o).empty() || !fetchable(b, 2, type, o).empty();
 }
 
+// ---- arms as resources ----
+
+std::string arm_owner(int agv) { return fmt::format("kit@agv{}", agv); }
+
+std::string slot_owner(const Belief& b, const SlotRef& r) {
+  const Kit& k = kit_of(b, r.order, r.shipment);
+  return k.agv ? arm_owner(k.agv) : std::string();
+}
+
+bool arm_free_for(const Belief& b, int arm, const std::string& owner) {
+  const std::string& holder = b.arm(arm).owner;
+  return holder.empty() || holder == owner;
+}
+
 // ---- build_kit ----
 
 namespace {
@@ -50,6 +65,38 @@ int reachable_slots(const Kit& kit, int agv) {
 }
 
 }  // namespace
+
+std::vector<std::pair<int, int>> kit_round(const Belief& b, const std::string& order) {
+  std::vector<std::pair<const Kit*, int>> picked;
+  std::array<bool, 3> taken{false, false, false};
+  auto take = [&](const Kit& k, int agv) {
+    picked.push_back({&k, agv});
+    taken[agv] = true;
+  };
+  for (const Kit& k : b.kits)  // bound kits stay on their AGV
+    if (k.live_for(order) && k.agv && !taken[k.agv] && agv_free(b, k.agv, k)) take(k, k.agv);
+  for (const Kit& k : b.kits) {  // then the kits that have one AGV to go on
+    const auto allowed = allowed_agvs(k.destination);
+    if (k.live_for(order) && !k.agv && allowed.size() == 1 && !taken[allowed[0]] &&
+        agv_free(b, allowed[0], k))
+      take(k, allowed[0]);
+  }
+  for (const Kit& k : b.kits) {  // then "any"
+    if (!k.live_for(order) || k.agv || allowed_agvs(k.destination).size() == 1) continue;
+    int best = 0, best_n = -1;
+    for (int a : allowed_agvs(k.destination)) {
+      if (taken[a] || !agv_free(b, a, k)) continue;
+      const int n = reachable_slots(k, a);
+      if (n > best_n) best = a, best_n = n;
+    }
+    if (best) take(k, best);
+  }
+  std::sort(picked.begin(), picked.end(),
+            [](const auto& x, const auto& y) { return x.first->shipment < y.first->shipment; });
+  std::vector<std::pair<int, int>> out;
+  for (const auto& [k, a] : picked) out.push_back({k->shipment, a});
+  return out;
+}
 
 std::vector<int> agv_candidates(const Belief& b, const std::string& order, int shipment) {
   const Kit* k = b.kit(order, shipment);
@@ -109,13 +156,17 @@ bool arm_reaches_slot_of(const Belief& b, const SlotRef& r, int arm) {
   return k.agv && arm_reaches_slot(arm, k.agv, k, r.slot);
 }
 
-bool can_transfer_direct(const Belief& b, const SlotRef& r, int arm, const MethodOptions& o) {
+namespace {
+
+/// m_direct(arm) whoever holds the arm.
+bool direct_possible(const Belief& b, const SlotRef& r, int arm, const MethodOptions& o) {
   const std::string& type = slot_of(b, r).product.type;
   return arm_reaches_slot_of(b, r, arm) &&
          (!fetchable(b, arm, type, o).empty() || belt_awaitable(b, arm, type, o));
 }
 
-bool can_relay(const Belief& b, const SlotRef& r, int from, int to, const MethodOptions& o) {
+/// m_relay(from, to) whoever holds the arms.
+bool relay_possible(const Belief& b, const SlotRef& r, int from, int to, const MethodOptions& o) {
   const std::string& type = slot_of(b, r).product.type;
   if (!arm_reaches_slot_of(b, r, to) || arm_reaches_slot_of(b, r, from)) return false;
   // Worth it only for a part the tray's arm cannot fetch itself.
@@ -123,6 +174,27 @@ bool can_relay(const Belief& b, const SlotRef& r, int from, int to, const Method
   for (int id : fetchable(b, from, type, o))
     if (std::find(mine.begin(), mine.end(), id) == mine.end()) return handoff_spot(b, nullptr);
   return false;
+}
+
+}  // namespace
+
+bool can_transfer_direct(const Belief& b, const SlotRef& r, int arm, const MethodOptions& o) {
+  return arm_free_for(b, arm, slot_owner(b, r)) && direct_possible(b, r, arm, o);
+}
+
+bool can_relay(const Belief& b, const SlotRef& r, int from, int to, const MethodOptions& o) {
+  const std::string owner = slot_owner(b, r);
+  return arm_free_for(b, from, owner) && arm_free_for(b, to, owner) &&
+         relay_possible(b, r, from, to, o);
+}
+
+bool transfer_waits_for_arm(const Belief& b, const SlotRef& r, const MethodOptions& o) {
+  bool now = false, unclaimed = false;
+  for (int arm : {1, 2}) {
+    now = now || can_transfer_direct(b, r, arm, o) || can_relay(b, r, 3 - arm, arm, o);
+    unclaimed = unclaimed || direct_possible(b, r, arm, o) || relay_possible(b, r, 3 - arm, arm, o);
+  }
+  return unclaimed && !now;
 }
 
 // ---- get_part, pick_from ----
@@ -173,9 +245,10 @@ bool can_fetch_another(const Belief& b, int arm, const std::string& type,
 
 // ---- discard ----
 
-bool can_throw_away(const Belief& b, int arm, int part, const MethodOptions& o) {
+bool can_throw_away(const Belief& b, int arm, int part, const MethodOptions& o, int agv) {
   const BeliefPart* p = b.find(part);
-  return p && arm_reaches_part(b, arm, *p, o);
+  const bool free = agv ? arm_free_for(b, arm, arm_owner(agv)) : b.arm(arm).owner.empty();
+  return p && free && arm_reaches_part(b, arm, *p, o);
 }
 
 bool can_leave_on_tray(const Belief& b, int part, const MethodOptions& o) {
@@ -199,16 +272,22 @@ bool over_tray(const Belief& b, int arm) {
   return false;
 }
 
-bool can_release_here(const Belief& b) {
+bool clears_arm(const Belief& b, int arm, const std::string& owner) {
+  return b.arm(arm).gripping && arm_free_for(b, arm, owner);
+}
+
+bool can_release_here(const Belief& b, const std::string& owner) {
   bool any = false;
   for (int arm : {1, 2}) {
-    if (!b.arm(arm).gripping) continue;
+    if (!clears_arm(b, arm, owner)) continue;
     if (over_tray(b, arm)) return false;
     any = true;
   }
   return any;
 }
 
-bool can_back_out(const Belief& b) { return b.arm(1).gripping || b.arm(2).gripping; }
+bool can_back_out(const Belief& b, const std::string& owner) {
+  return clears_arm(b, 1, owner) || clears_arm(b, 2, owner);
+}
 
 }  // namespace raekit::domain

@@ -47,6 +47,9 @@ void register_slot(MethodLibrary& lib, const Options& o) {
     sl.failures += sl.attempts - sl.transfers;
     sl.transfers = sl.attempts;
   });
+  auto waits_for_arm = [=](const Context& c) {
+    return transfer_waits_for_arm(belief(c), slot_ref(c), o);
+  };
   auto transfer_loop = while_(
       [=](const Context& c) {
         const Slot& sl = slot_of(belief(c), slot_ref(c));
@@ -54,12 +57,19 @@ void register_slot(MethodLibrary& lib, const Options& o) {
                any_fetchable(belief(c), sl.product.type, o) && !out_of_time(belief(c), o) &&
                !paused(c);
       },
-      {assign<Belief>("attempts += 1",
-                      [](Belief& b, const Context& c) { ++slot_of(b, slot_ref(c)).attempts; }),
-       subtask("transfer", {arg(0), arg(1), arg(2)}),
-       assign<Belief>("transfers += 1",
-                      [](Belief& b, const Context& c) { ++slot_of(b, slot_ref(c)).transfers; }),
-       subtask("check_part", {arg(0), arg(1), arg(2)})});
+      {// The arm(s) the transfer needs are another kit's for now: wait, without an attempt.
+       while_(
+           [=](const Context& c) {
+             return waits_for_arm(c) && !out_of_time(belief(c), o) && !paused(c);
+           },
+           {command(cmd::wait(0.5))}),
+       if_([=](const Context& c) { return !waits_for_arm(c); },
+           {assign<Belief>("attempts += 1",
+                           [](Belief& b, const Context& c) { ++slot_of(b, slot_ref(c)).attempts; }),
+            subtask("transfer", {arg(0), arg(1), arg(2)}),
+            assign<Belief>("transfers += 1",
+                           [](Belief& b, const Context& c) { ++slot_of(b, slot_ref(c)).transfers; }),
+            subtask("check_part", {arg(0), arg(1), arg(2)})})});
   lib.add(MethodTemplate{
       .name = "m_fill",
       .task = "fill_slot",

@@ -14,6 +14,14 @@ Stmt get_part_for_slot() {
   });
 }
 
+/// clear_hands(the kit's claim key): the arms this kit holds (and free ones), never the other
+/// kit's.
+Stmt clear_hands_of_kit() {
+  return acting::step([](const Context& c) -> Step {
+    return Subtask{Task{"clear_hands", {kit_owner(c)}}, {}};
+  });
+}
+
 }  // namespace
 
 void register_transfer(MethodLibrary& lib, const Options& o) {
@@ -27,10 +35,13 @@ void register_transfer(MethodLibrary& lib, const Options& o) {
         return can_transfer_direct(b, task_slot(t), to_int(p[0]), o);
       }),
       .body = program({
-          subtask("clear_hands"),
+          claim_arms([](const Context& c) { return std::vector<int>{to_int(c.param(0))}; },
+                     kit_owner, o),
+          clear_hands_of_kit(),
           get_part_for_slot(),
           subtask("place_part", {param(0), arg(0), arg(1), arg(2)}),
-      })});
+      }),
+      .finally = release_arms(kit_owner)});
   // One arm fetches and puts the part down at a hand-off spot in bin 3 or 4; the tray's arm
   // picks it up there and places it.
   lib.add(MethodTemplate{
@@ -43,7 +54,8 @@ void register_transfer(MethodLibrary& lib, const Options& o) {
       }),
       .body = program(cat(
           {
-              subtask("clear_hands"),
+              claim_arms([](const Context& c) { return std::vector<int>{1, 2}; }, kit_owner, o),
+              clear_hands_of_kit(),
               get_part_for_slot(),
               assign<Belief>("hand-off spot",
                              [](Belief& b, const Context& c) {
@@ -62,7 +74,8 @@ void register_transfer(MethodLibrary& lib, const Options& o) {
                             },
                             o),
               {
-                  command([](const Context& c) { return cmd::move_home(to_int(c.param(0))); }),
+                  motion([](const Context& c) { return to_int(c.param(0)); },
+                         [](const Context& c) { return cmd::move_home(to_int(c.param(0))); }),
                   step([](const Context& c) -> Step {
                     // The part we just put down at the spot.
                     const Belief& b = belief(c);
@@ -72,7 +85,8 @@ void register_transfer(MethodLibrary& lib, const Options& o) {
                     return Fail{"hand-off part not found"};
                   }),
                   subtask("place_part", {param(1), arg(0), arg(1), arg(2)}),
-              })))});
+              }))),
+      .finally = release_arms(kit_owner)});
 }
 
 }  // namespace raekit::domain::methods
