@@ -1,7 +1,9 @@
 #include "raekit/domain/run.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -69,6 +71,37 @@ struct CostListener : acting::Listener {
                       const acting::CommandStatus& s) override {
     cost += s.cost;
   }
+};
+
+/// Each arm's busy time: sim seconds with at least one command running on it (exec::command_arm;
+/// a let-go's suction switch may overlap its discard's transit, counted once).
+class ArmBusy : public acting::Listener {
+ public:
+  explicit ArmBusy(std::function<double()> now) : now_(std::move(now)) {}
+  void on_command_start(acting::StackId, const acting::Command& c, acting::CommandId id) override {
+    const int a = exec::command_arm(c);
+    if (a < 1 || a > 2) return;
+    arm_of_[id] = a;
+    if (running_[a - 1]++ == 0) since_[a - 1] = now_();
+  }
+  void on_command_end(acting::StackId, const acting::Command&, acting::CommandId id,
+                      const acting::CommandStatus&) override {
+    const auto it = arm_of_.find(id);
+    if (it == arm_of_.end()) return;
+    const int a = it->second;
+    arm_of_.erase(it);
+    if (--running_[a - 1] == 0) busy_[a - 1] += now_() - since_[a - 1];
+  }
+  /// Arm 1..2's busy seconds so far (a command still running counts up to now).
+  [[nodiscard]] double busy(int arm) const {
+    return busy_[arm - 1] + (running_[arm - 1] > 0 ? now_() - since_[arm - 1] : 0.0);
+  }
+
+ private:
+  std::function<double()> now_;
+  std::map<acting::CommandId, int> arm_of_;
+  std::array<int, 2> running_{0, 0};
+  std::array<double, 2> since_{0.0, 0.0}, busy_{0.0, 0.0};
 };
 
 std::string root_of(const orders::Order& o) { return o.replaces.empty() ? o.id : o.replaces; }
@@ -479,8 +512,10 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   EngineSelector selector = make_selector(opt.engine, sctx);
   acting::Engine engine(library, platform, *selector.selector, belief);
   CostListener costs;
+  ArmBusy arm_busy([&world] { return world.time(); });
   engine.add_listener(trace);
   engine.add_listener(costs);
+  engine.add_listener(arm_busy);
   if (selector.attach) selector.attach(engine);  // e.g. rae-plan's decision outcomes
   loop.subscribe([&belief](const std::vector<sim::SensorReport>& r) { belief.observe(r); });
 
@@ -559,6 +594,10 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   r.rollouts = selector.rollouts ? selector.rollouts() : 0;
   r.planned_decisions = selector.planned_decisions ? selector.planned_decisions() : 0;
   r.peak_rss_mb = peak_rss_mb();
+  if (r.sim_time > 0) {
+    r.arm1_busy = arm_busy.busy(1) / r.sim_time;
+    r.arm2_busy = arm_busy.busy(2) / r.sim_time;
+  }
   r.physics = opt.physics.to_json();
   if (world.recoveries() > 0) r.recoveries["physics re-seat"] = world.recoveries();
   r.finalize();

@@ -107,6 +107,8 @@ void to_json(nlohmann::json& j, const RunResult& r) {
       {"decisions", r.decisions},
       {"planned_decisions", r.planned_decisions},
       {"peak_rss_mb", r.peak_rss_mb},
+      {"arm1_busy", r.arm1_busy},
+      {"arm2_busy", r.arm2_busy},
       {"threads", r.threads},
       {"physics", r.physics},
       {"shipments", r.shipments},
@@ -146,6 +148,8 @@ void from_json(const nlohmann::json& j, RunResult& r) {
     j.at("decisions").get_to(x.decisions);
     x.planned_decisions = j.value("planned_decisions", 0L);  // added later
     x.peak_rss_mb = j.value("peak_rss_mb", 0.0);
+    x.arm1_busy = j.value("arm1_busy", -1.0);  // added later
+    x.arm2_busy = j.value("arm2_busy", -1.0);
     j.at("threads").get_to(x.threads);
     x.physics = j.value("physics", nlohmann::json::object());  // added later
     x.shipments = j.at("shipments");

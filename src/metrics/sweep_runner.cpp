@@ -388,6 +388,12 @@ bool same_outcome(const RunResult& a, const RunResult& b) {
     ja.erase("physics");
     jb.erase("physics");
   }
+  if (a.arm1_busy < 0 || b.arm1_busy < 0) {  // -1: written before the busy fractions existed
+    for (const char* k : {"arm1_busy", "arm2_busy"}) {
+      ja.erase(k);
+      jb.erase(k);
+    }
+  }
   if (a.planned_decisions == 0 || b.planned_decisions == 0) {  // 0: also "written before it"
     ja.erase("planned_decisions");
     jb.erase("planned_decisions");

@@ -19,6 +19,11 @@ class FakeCellPlatform : public acting::Platform {
   explicit FakeCellPlatform(Belief& belief) : belief_(belief) {}
   /// Commands named `name` fail (the next `count` times).
   void fail_next(const std::string& name, int count = 1) { fail_[name] += count; }
+  /// The same, with reason `reason` (e.g. the platform's "arm conflict: ...").
+  void fail_next(const std::string& name, int count, const std::string& reason) {
+    fail_[name] += count;
+    reason_[name] = reason;
+  }
   /// The next grasp gets no grip.
   void no_grip_next(int count = 1) { no_grip_ += count; }
   /// The held part of the arm is lost at the next move_above.
@@ -38,7 +43,7 @@ class FakeCellPlatform : public acting::Platform {
     if (fail_[c.name] > 0) {
       --fail_[c.name];
       s.state = acting::CommandState::failed;
-      s.reason = c.name + ": scripted failure";
+      s.reason = reason_.count(c.name) ? reason_[c.name] : c.name + ": scripted failure";
     } else if (c.name == "suction") {
       const int arm = static_cast<int>(c.args[0].as_int());
       if (c.args[1].as_int() == 1) {
@@ -80,6 +85,7 @@ class FakeCellPlatform : public acting::Platform {
   std::function<void(const acting::Command&)> on_done;
 
  private:
+  std::map<std::string, std::string> reason_;
   struct Run {
     acting::Command command;
     int polls = 0;

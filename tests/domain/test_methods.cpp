@@ -10,6 +10,7 @@
 #include "domain/helpers.hpp"
 #include "raekit/acting/engine.hpp"
 #include "raekit/domain/methods.hpp"
+#include "raekit/domain/preconditions.hpp"
 #include "raekit/domain/reach.hpp"
 #include "raekit/domain/run.hpp"
 
@@ -221,13 +222,17 @@ struct FakeRun {
   void run(const std::string& id, std::size_t max_steps = 5000) {
     acting::Engine engine(lib, platform, first, b);
     engine.add_listener(trace);
-    engine.post_task(acting::Task{"fulfil_order", {id}});
+    const acting::StackId root = engine.post_task(acting::Task{"fulfil_order", {id}});
     for (std::size_t i = 0; i < max_steps && engine.step(); ++i) b.set_time(b.time() + 0.1);
     ASSERT_TRUE(engine.idle()) << "did not finish";
-    ASSERT_EQ(engine.outcomes().size(), 1u);
-    success = engine.outcomes()[0].success;
-    reason = engine.outcomes()[0].reason;
+    // Kits on both AGVs are built in stacks of their own (concurrent build_kit): their outcomes
+    // come first, the order's last.
+    ASSERT_TRUE(engine.outcome(root));
+    success = engine.outcome(root)->success;
+    reason = engine.outcome(root)->reason;
+    stacks = engine.outcomes().size();
   }
+  std::size_t stacks = 0;
   /// Runs `task` alone (not an order) until idle; its one outcome lands in success/reason.
   void run_task(const acting::Task& task, std::size_t max_steps = 500) {
     acting::Engine engine(lib, platform, first, b);
@@ -558,4 +563,92 @@ TEST(MethodsOnFakePlatform, APartThatCannotBeDiscardedIsLeftAndTheKitDelivered) 
     noted |= n == fmt::format("agv1: could not remove disk_part (part {}) from the tray; left there",
                               stray);
   EXPECT_TRUE(noted);
+}
+
+// Issue 19: the kits of an order on both AGVs are built at once, each by the arm on its side,
+// and every arm claim is released at the end.
+TEST(MethodsOnFakePlatform, KitsOnBothAgvsAreBuiltAtOnceByTheirArms) {
+  FakeRun r;
+  r.b.announce(order("o", {product("p0", "gear_part", 0.1, 0.1)}, {"agv1", "agv2"}));
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);  // arm1's side
+  r.b.add_part("gear_part", in_bin(2), Where::Bin, 2);  // arm2's side
+  r.run("o");
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_EQ(r.stacks, 3u) << "fulfil_order and a stack per kit";
+  EXPECT_EQ(r.trace.grep("spawn").size(), 2u);
+  EXPECT_TRUE(r.b.kits[0].delivered);
+  EXPECT_TRUE(r.b.kits[1].delivered);
+  EXPECT_EQ(r.platform.deliveries, 2);
+  // Interleaved: arm2's first motion starts before arm1's part is released on agv1.
+  const auto& st = r.platform.started;
+  auto first = [&](const std::string& prefix) {
+    for (std::size_t i = 0; i < st.size(); ++i)
+      if (st[i].rfind(prefix, 0) == 0) return static_cast<long>(i);
+    return -1L;
+  };
+  ASSERT_GE(first("move_above(2, "), 0);
+  ASSERT_GE(first("suction(1, 0)"), 0);
+  EXPECT_LT(first("move_above(2, "), first("suction(1, 0)"));
+  EXPECT_TRUE(r.b.arm(1).owner.empty());
+  EXPECT_TRUE(r.b.arm(2).owner.empty());
+}
+
+TEST(MethodsOnFakePlatform, AFailedTransferReleasesItsArm) {
+  FakeRun r;
+  r.b.announce(order("o", {product("p0", "gear_part", 0.1, 0.1)}, {"agv1"}));
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  r.b.kits[0].agv = 1;
+  r.platform.fail_next("approach", 50);
+  r.run_task(acting::Task{"transfer", {std::string("o"), 0, 0}});
+  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.trace.grep("claim arms").empty());
+  EXPECT_TRUE(r.b.arm(1).owner.empty()) << "released by m_direct's finally";
+  EXPECT_TRUE(r.b.arm(2).owner.empty());
+}
+
+TEST(MethodsOnFakePlatform, ATransferWaitsForItsArmHeldByTheOtherKit) {
+  FakeRun r;
+  r.b.announce(order("o", {product("p0", "gear_part", 0.1, 0.1)}, {"agv1"}));
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  r.b.kits[0].agv = 1;
+  r.b.arm(1).owner = arm_owner(2);
+  int waits = 0;  // the other kit lets go of arm1 after three waits
+  r.platform.on_done = [&](const acting::Command& c) {
+    if (c.name == "wait" && ++waits == 3) r.b.arm(1).owner.clear();
+  };
+  r.run_task(acting::Task{"fill_slot", {std::string("o"), 0, 0}});
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_EQ(r.b.kits[0].slots[0].state, SlotState::Placed);
+  EXPECT_EQ(r.b.kits[0].slots[0].attempts, 1) << "waiting is no attempt";
+  EXPECT_EQ(r.b.kits[0].slots[0].failures, 0);
+  const auto& st = r.platform.started;
+  const auto move = std::find_if(st.begin(), st.end(), [](const std::string& c) {
+    return c.rfind("move_above(1", 0) == 0;
+  });
+  ASSERT_NE(move, st.end());
+  EXPECT_EQ(std::count(st.begin(), move, std::string("wait(0.5)")), 3);
+  EXPECT_TRUE(r.b.arm(1).owner.empty());
+}
+
+// With both arms at work the platform refuses a motion that would pass the other arm's committed
+// one ("arm conflict") or stops it when the arms come close ("arm proximity"): the motion waits
+// and goes again instead of failing the pick; other failures still fail it.
+TEST(MethodsOnFakePlatform, AMotionRefusedForTheOtherArmWaitsAndGoesAgain) {
+  FakeRun r;
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  r.platform.fail_next("move_above", 2, "move_above(1, ...): arm conflict: the motion passes");
+  r.platform.fail_next("approach", 1, "approach(1, ...): arm proximity: clearance 0.05 m");
+  r.run_task(kGetGear1);
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_TRUE(r.trace.grep("retry").empty());
+  const auto& st = r.platform.started;
+  EXPECT_EQ(std::count(st.begin(), st.end(), std::string("wait(0.5)")), 3);
+  EXPECT_EQ(r.b.arm(1).conflict_waits, 0) << "reset for the next motion";
+  FakeRun f;
+  f.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  f.platform.fail_next("move_above", 1, "move_above(1, ...): no plan: timeout");
+  f.run_task(kGetGear1);
+  EXPECT_FALSE(f.success);
+  EXPECT_NE(f.reason.find("motion failed: move_above(1, ...): no plan"), std::string::npos)
+      << f.reason;
 }

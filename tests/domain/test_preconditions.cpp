@@ -204,3 +204,144 @@ TEST(Preconditions, ReleaseHereOnlyAwayFromTheTrays) {
   b.set_arm(2, true, {}, L::tray_origin(2) + Eigen::Vector3d(-0.2, 0.3, 0.1));
   EXPECT_FALSE(can_release_here(b)) << "the other arm grips over a tray";
 }
+
+// ---- arms as resources (issue 19) ----
+
+/// An order of two shipments of one `type` product each, for `dest0` and `dest1`.
+orders::Order two_kits(const std::string& id, const std::string& dest0,
+                       const std::string& dest1) {
+  orders::Order o = one_product(id, "gear_part");
+  o.shipment_count = 2;
+  o.destinations = {dest0, dest1};
+  return o;
+}
+
+TEST(ArmClaims, AnArmIsFreeForItsOwnerAndForNobodyElse) {
+  Belief b;
+  EXPECT_EQ(arm_owner(1), "kit@agv1");
+  EXPECT_TRUE(arm_free_for(b, 1, arm_owner(1)));
+  EXPECT_TRUE(arm_free_for(b, 1, "")) << "unclaimed: free for anyone";
+  b.arm(1).owner = arm_owner(1);
+  EXPECT_TRUE(arm_free_for(b, 1, arm_owner(1)));
+  EXPECT_FALSE(arm_free_for(b, 1, arm_owner(2)));
+  EXPECT_FALSE(arm_free_for(b, 1, ""));
+  EXPECT_TRUE(arm_free_for(b, 2, arm_owner(2)));
+}
+
+TEST(ArmClaims, DirectTransferNeedsItsArmUnclaimedByAnotherKit) {
+  Belief b;
+  MethodOptions o;
+  b.announce(one_product("o", "gear_part"));
+  b.kits[0].agv = 1;
+  EXPECT_EQ(slot_owner(b, kSlot), "kit@agv1");
+  b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  ASSERT_TRUE(can_transfer_direct(b, kSlot, 1, o));
+  b.arm(1).owner = arm_owner(2);
+  EXPECT_FALSE(can_transfer_direct(b, kSlot, 1, o)) << "arm1 works the kit on agv2";
+  EXPECT_TRUE(transfer_waits_for_arm(b, kSlot, o)) << "it would go, were arm1 free: wait";
+  b.arm(1).owner = arm_owner(1);
+  EXPECT_TRUE(can_transfer_direct(b, kSlot, 1, o)) << "our own claim";
+  EXPECT_FALSE(transfer_waits_for_arm(b, kSlot, o));
+}
+
+TEST(ArmClaims, RelayNeedsBothArmsFree) {
+  Belief b;
+  MethodOptions o;
+  b.announce(one_product("o", "gear_part"));
+  b.kits[0].agv = 1;
+  b.add_part("gear_part", in_bin(1), Where::Bin, 1);  // arm2 only
+  ASSERT_TRUE(can_relay(b, kSlot, 2, 1, o));
+  EXPECT_FALSE(transfer_waits_for_arm(b, kSlot, o));
+  b.arm(2).owner = arm_owner(2);
+  EXPECT_FALSE(can_relay(b, kSlot, 2, 1, o)) << "arm2 is the other kit's";
+  EXPECT_TRUE(transfer_waits_for_arm(b, kSlot, o));
+  b.arm(2).owner.clear();
+  b.arm(1).owner = arm_owner(2);
+  EXPECT_FALSE(can_relay(b, kSlot, 2, 1, o)) << "arm1 is the other kit's";
+  // Nothing to transfer at all: no wait either (the slot's methods decide).
+  b.arm(1).owner.clear();
+  Belief none;
+  none.announce(one_product("o", "gear_part"));
+  none.kits[0].agv = 1;
+  none.arm(1).owner = arm_owner(2);
+  EXPECT_FALSE(transfer_waits_for_arm(none, kSlot, o));
+}
+
+TEST(ArmClaims, ThrowAwayOnlyWithAnArmFreeForTheTraysKit) {
+  Belief b;
+  MethodOptions o;
+  const int id = b.add_part("gear_part", at(L::tray_origin(1).x(), L::tray_origin(1).y() + 0.1,
+                                            L::kTrayZ),
+                            Where::Tray, 1);
+  ASSERT_TRUE(can_throw_away(b, 1, id, o, 1));
+  b.arm(1).owner = arm_owner(2);
+  EXPECT_FALSE(can_throw_away(b, 1, id, o, 1));
+  b.arm(1).owner = arm_owner(1);
+  EXPECT_TRUE(can_throw_away(b, 1, id, o, 1));
+  EXPECT_FALSE(can_throw_away(b, 1, id, o)) << "no kit named: only an unclaimed arm";
+}
+
+TEST(ArmClaims, ClearHandsLeavesTheOtherKitsArmAlone) {
+  Belief b;
+  b.set_arm(1, true, {}, in_bin(5).xyz + Eigen::Vector3d(0, 0, 0.2));
+  b.set_arm(2, true, {}, in_bin(2).xyz + Eigen::Vector3d(0, 0, 0.2));
+  b.arm(2).owner = arm_owner(2);
+  EXPECT_TRUE(clears_arm(b, 1, arm_owner(1))) << "unclaimed";
+  EXPECT_FALSE(clears_arm(b, 2, arm_owner(1))) << "the other kit carries its part";
+  EXPECT_TRUE(clears_arm(b, 2, arm_owner(2)));
+  EXPECT_FALSE(clears_arm(b, 2, "")) << "no owner: the free arms only";
+  // arm1's part was released: only arm2 grips, and it is not ours.
+  b.set_arm(1, false, {}, in_bin(5).xyz);
+  EXPECT_FALSE(can_release_here(b, arm_owner(1)));
+  EXPECT_FALSE(can_back_out(b, arm_owner(1)));
+  EXPECT_TRUE(can_back_out(b, arm_owner(2)));
+  // Over a tray but another kit's: it does not stop us from releasing ours here.
+  b.set_arm(1, true, {}, in_bin(5).xyz + Eigen::Vector3d(0, 0, 0.2));
+  b.set_arm(2, true, {}, L::tray_origin(2) + Eigen::Vector3d(-0.2, 0.3, 0.1));
+  EXPECT_TRUE(can_release_here(b, arm_owner(1)));
+  EXPECT_FALSE(can_release_here(b, arm_owner(2)));
+}
+
+TEST(ArmClaims, ReservationsArePerArm) {
+  Belief b;
+  const int a = b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  const int c = b.add_part("gear_part", in_bin(2), Where::Bin, 2);
+  b.find(a)->reserved = true;
+  b.find(a)->reserved_by = 1;
+  b.find(c)->reserved = true;
+  b.find(c)->reserved_by = 2;
+  b.clear_reservations(1);
+  EXPECT_FALSE(b.find(a)->reserved);
+  EXPECT_TRUE(b.find(c)->reserved) << "arm2 may be fetching it for the other kit";
+  b.clear_reservations();
+  EXPECT_FALSE(b.find(c)->reserved);
+}
+
+TEST(KitRound, KitsOnDifferentAgvsAreBuiltAtOnce) {
+  Belief b;
+  b.announce(two_kits("o", "agv2", "agv1"));
+  using Round = std::vector<std::pair<int, int>>;
+  EXPECT_EQ(kit_round(b, "o"), (Round{{0, 2}, {1, 1}}));
+  // Both on agv1: one at a time.
+  Belief same;
+  same.announce(two_kits("o", "agv1", "agv1"));
+  EXPECT_EQ(kit_round(same, "o"), (Round{{0, 1}}));
+  // "any" takes the AGV the other kit leaves free.
+  Belief any;
+  any.announce(two_kits("o", "any", "agv1"));
+  EXPECT_EQ(kit_round(any, "o"), (Round{{0, 2}, {1, 1}}));
+  Belief both_any;
+  both_any.announce(two_kits("o", "any", "any"));
+  EXPECT_EQ(kit_round(both_any, "o"), (Round{{0, 1}, {1, 2}}));
+  // A bound kit keeps its AGV; another order's live kit holds agv2.
+  Belief held;
+  held.announce(two_kits("o", "any", "any"));
+  held.announce(one_product("p", "gear_part", "agv2"));
+  held.kits[2].agv = 2;
+  held.kits[1].agv = 1;
+  EXPECT_EQ(kit_round(held, "o"), (Round{{1, 1}}));
+  // Finished kits are not built again.
+  b.kits[0].finished = true;
+  EXPECT_EQ(kit_round(b, "o"), (Round{{1, 1}}));
+  EXPECT_TRUE(kit_round(b, "nope").empty());
+}

@@ -104,6 +104,8 @@ TEST(Result, JsonRoundTrip) {
   r.lost_by_cause = {{"out of time", 2}, {"pose miss", 1}};
   r.planned_decisions = 5;
   r.peak_rss_mb = 212.5;
+  r.arm1_busy = 0.25;
+  r.arm2_busy = 0.5;
   r.recoveries = {{"physics re-seat", 2}};
   const nlohmann::json j = to_json(r);
   const RunResult b = run_result_from_json(nlohmann::json::parse(j.dump()));
@@ -130,6 +132,8 @@ TEST(Result, JsonRoundTrip) {
   EXPECT_EQ(b.planned_decisions, 5);
   EXPECT_EQ(b.recoveries, r.recoveries);
   EXPECT_DOUBLE_EQ(b.peak_rss_mb, 212.5);
+  EXPECT_DOUBLE_EQ(b.arm1_busy, 0.25);
+  EXPECT_DOUBLE_EQ(b.arm2_busy, 0.5);
   EXPECT_EQ(b.lost_by_cause, r.lost_by_cause);
   EXPECT_EQ(b.warnings, r.warnings);
   EXPECT_EQ(to_json(b), j);
@@ -140,7 +144,11 @@ TEST(Result, JsonRoundTrip) {
   old.erase("planned_decisions");
   old.erase("peak_rss_mb");
   old.erase("recoveries");
+  old.erase("arm1_busy");
+  old.erase("arm2_busy");
   const RunResult o = run_result_from_json(old);
+  EXPECT_DOUBLE_EQ(o.arm1_busy, -1.0);
+  EXPECT_DOUBLE_EQ(o.arm2_busy, -1.0);
   EXPECT_TRUE(o.recoveries.empty());
   EXPECT_EQ(o.planned_decisions, 0);
   EXPECT_DOUBLE_EQ(o.peak_rss_mb, 0.0);

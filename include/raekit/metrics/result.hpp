@@ -40,6 +40,10 @@ struct RunResult {
   long planned_decisions = 0;   ///< decisions that ran rollouts (more than one candidate)
   /// Peak resident memory of the process that ran it (MiB; getrusage's ru_maxrss); 0 unknown.
   double peak_rss_mb = 0.0;
+  /// Each arm's busy fraction: sim seconds with a command running on the arm (a motion, a
+  /// suction switch) over the run's sim time; -1: unknown (written before the fields existed).
+  double arm1_busy = -1.0;
+  double arm2_busy = -1.0;
   int threads = 1;
   /// The physics that ran it ({"timestep": s, "sleep": bool}; domain::PhysicsOptions); empty:
   /// unknown (written before the field existed: timestep 0.002 s, no sleep).
