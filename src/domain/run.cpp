@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <set>
 
 #include <fmt/format.h>
 #include <sys/resource.h>
@@ -218,6 +219,7 @@ class OrderScheduler {
   /// One tick: the World's new announcements, the end of the order in progress, the next one.
   void step(const sim::World& world) {
     announce(world.announcements());
+    interrupt_deferred();
     collect(world.time_up());
     dispatch();
   }
@@ -239,7 +241,29 @@ class OrderScheduler {
       else if (!current_.empty() && can_interrupt(belief_, o.id))
         interrupt(o.id);
       else
-        queue_.push_back(o.id);
+        defer(o.id);
+    }
+  }
+
+  /// A new order that cannot interrupt yet (the order in progress holds every AGV it may go on)
+  /// waits in line, and interrupts as soon as one is free (interrupt_deferred).
+  void defer(const std::string& id) {
+    queue_.push_back(id);
+    if (!current_.empty()) deferred_.insert(id);
+  }
+
+  /// A deferred order interrupts once an AGV it may use is free: with the kits of an order built
+  /// at once on both AGVs, one of them delivered frees its AGV while the other is still built
+  /// (without this the new order, which has the priority, waited for the whole order).
+  void interrupt_deferred() {
+    if (current_.empty() || belief_.pausing(current_)) return;
+    for (auto it = queue_.begin(); it != queue_.end(); ++it) {
+      if (!deferred_.count(*it) || !can_interrupt(belief_, *it)) continue;
+      const std::string id = *it;
+      queue_.erase(it);
+      deferred_.erase(id);
+      interrupt(id);
+      return;
     }
   }
 
@@ -252,6 +276,7 @@ class OrderScheduler {
     std::size_t pos = 0;
     for (std::size_t i = queue_.size(); i-- > 0;) {
       if (!of_root(queue_[i])) continue;
+      deferred_.erase(queue_[i]);
       queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(i));
       pos = i;  // ends at the first (front-most) entry of the replaced order
     }
@@ -321,6 +346,7 @@ class OrderScheduler {
     if (!current_.empty() || queue_.empty()) return;
     current_ = queue_.front();
     queue_.erase(queue_.begin());
+    deferred_.erase(current_);  // its turn came
     stack_of_[current_] = engine_.post_task(acting::Task{"fulfil_order", {current_}});
   }
 
@@ -334,6 +360,7 @@ class OrderScheduler {
   std::map<std::string, int> reposts_;
   std::string current_;                              // order being fulfilled
   std::map<std::string, std::string> paused_by_;     // paused order -> the order interrupting it
+  std::set<std::string> deferred_;                   // new orders waiting for an AGV to interrupt
 };
 
 /// Trace events for what the belief noticed: drops, and the start and end of a blackout.
