@@ -283,7 +283,12 @@ class OrderScheduler {
     if (!current_.empty() && of_root(current_)) {
       engine_.abort(stack_of_[current_], "replaced by " + o.id);
       belief_.clear_reservations();
-      for (int a = 1; a <= 2; ++a) belief_.arm(a).releasing = false;
+      // The aborted order's claims went with it (its methods' finally updates); one order
+      // runs at a time, so no claim can be another order's.
+      for (int a = 1; a <= 2; ++a) {
+        belief_.arm(a).releasing = false;
+        belief_.arm(a).owner.clear();
+      }
       pos = 0;
       if (paused_by_.count(current_)) {  // it was pausing: the update waits in its place
         pos = resume_position(queue_, paused_by_[current_]);

@@ -48,6 +48,12 @@ void JsonlTrace::on_stack_start(acting::StackId stack, const acting::Task& task,
          {"is_event", is_event}});
 }
 
+void JsonlTrace::on_spawn(acting::StackId parent, acting::StackId child,
+                          const acting::Task& task) {
+  write({{"k", "spawn"}, {"t", clock_()}, {"stack", parent}, {"child", child},
+         {"task", task.to_string()}});
+}
+
 void JsonlTrace::on_decision(acting::StackId stack, const acting::Task& task,
                              const std::vector<acting::MethodInstance>& candidates,
                              std::size_t chosen, const acting::ChoiceContext& context) {

@@ -38,6 +38,7 @@ class JsonlTrace : public acting::Listener {
   [[nodiscard]] std::size_t lines() const { return lines_; }
 
   void on_stack_start(acting::StackId stack, const acting::Task& task, bool is_event) override;
+  void on_spawn(acting::StackId parent, acting::StackId child, const acting::Task& task) override;
   void on_decision(acting::StackId stack, const acting::Task& task,
                    const std::vector<acting::MethodInstance>& candidates, std::size_t chosen,
                    const acting::ChoiceContext& context) override;

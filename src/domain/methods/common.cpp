@@ -74,8 +74,9 @@ Stmt suction_on(IntOf arm_of) {
 }  // namespace
 
 std::string kit_owner(const Context& c) {
-  const Kit& k = task_kit(c);
-  return k.agv ? arm_owner(k.agv) : std::string();
+  // Never throws: a finally update may run after the kit was replaced (an update's abort).
+  const Kit* k = belief(c).kit(c.arg(0).as_string(), to_int(c.arg(1)));
+  return k && k->agv ? arm_owner(k->agv) : std::string();
 }
 
 Stmt claim_arms(std::function<std::vector<int>(const Context&)> arms_of, OwnerOf owner_of,
