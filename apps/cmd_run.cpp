@@ -158,8 +158,8 @@ RAEKIT_COMMAND(
                a->opts.physics = v == "fast" ? raekit::domain::PhysicsOptions::fast()
                                              : raekit::domain::PhysicsOptions::full();
              },
-             "full (default: every part integrated, the reference) or fast (resting parts asleep: "
-             "about half the cost); docs/physics.md")
+             "fast (default: resting parts asleep, about 2.5x cheaper) or full (every part "
+             "integrated, the reference fast is tested against); docs/physics.md")
           ->check(CLI::IsMember({"fast", "full"}));
       sub.add_option("--timestep", a->opts.physics.timestep,
                      "MuJoCo timestep in s (divides the 10 ms control period; coarser ones were measured "

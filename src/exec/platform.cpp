@@ -86,6 +86,8 @@ motion::PlannerOptions PlatformOptions::default_planner() {
 void PlatformOptions::validate() const {
   planner.validate();
   limits.validate();
+  transit_limits.validate();
+  carry_limits.validate();
   cartesian.validate();
   auto pos = [](double v, const char* n) {
     if (!(v > 0) || !std::isfinite(v))
@@ -225,13 +227,14 @@ std::optional<std::string> CellPlatform::check_conflict(int arm,
   return std::nullopt;
 }
 
-void CellPlatform::start_arm_motion(Process& p, std::vector<ArmConfig> path,
-                                    double cartesian_scale) {
-  p.traj = cartesian_scale > 0
-               ? motion::Trajectory::along_path(path, opts_.limits.scaled(cartesian_scale))
-               : motion::Trajectory::stop_at_waypoints(path, opts_.limits);
+const motion::TrajectoryLimits& CellPlatform::transit_limits(int arm) const {
+  return world_.gripping(arm) ? opts_.carry_limits : opts_.transit_limits;
+}
+
+void CellPlatform::start_arm_motion(Process& p, motion::Trajectory traj) {
+  p.traj = std::move(traj);
   p.timeout = p.traj.duration() * opts_.timeout_factor + opts_.timeout_extra;
-  p.last_ref = path.front();
+  p.last_ref = p.traj.waypoints().front();
   arm_cmd_[p.arm] = p.id;
   const auto s = p.traj.sample(0);
   world_.set_arm_reference(p.arm, to_vector(s.q), to_vector(s.qd), to_vector(s.qdd));
@@ -311,12 +314,12 @@ std::optional<std::string> CellPlatform::plan_transit(Process& p, const ArmConfi
       if (res.status == motion::PlanStatus::InvalidStart) break;
       continue;
     }
-    const auto traj = motion::Trajectory::stop_at_waypoints(res.path, opts_.limits);
+    auto traj = motion::Trajectory::stop_at_waypoints(res.path, transit_limits(arm));
     if (auto c = check_conflict(arm, traj)) {
       last = *c;
       continue;
     }
-    start_arm_motion(p, res.path);
+    start_arm_motion(p, std::move(traj));
     return std::nullopt;
   }
   return last;
@@ -530,9 +533,9 @@ std::optional<std::string> CellPlatform::start_line(Process& p, double z, double
                        line.message.empty() ? "" : ": " + line.message);
   auto path = line.path;
   if (path.size() < 2) path.push_back(path.back());
-  const auto traj = motion::Trajectory::along_path(path, opts_.limits.scaled(scale));
+  auto traj = motion::Trajectory::along_path(path, opts_.limits.scaled(scale));
   if (auto c = check_conflict(p.arm, traj)) return c;
-  start_arm_motion(p, path, scale);
+  start_arm_motion(p, std::move(traj));
   return std::nullopt;
 }
 

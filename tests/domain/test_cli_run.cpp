@@ -110,10 +110,10 @@ TEST(RunCli, EngineParametersAreDeclaredByTheEngine) {
   }
 }
 
-// The physics a run used is in its result: the default (full) and --physics fast.
+// The physics a run used is in its result: the default (fast) and --physics full.
 TEST(RunCliSlow, PhysicsReachesTheResult) {
   const auto out = std::filesystem::temp_directory_path() / "raekit_cli_physics.json";
-  for (const auto& [args, sleep] : {std::pair<std::string, bool>{"", false}, {"--physics fast", true}}) {
+  for (const auto& [args, sleep] : {std::pair<std::string, bool>{"", true}, {"--physics full", false}}) {
     std::filesystem::remove(out);
     const Outcome o = run_err("run " + kDefault + " --max-time 1 --quiet --out " + out.string() + " " + args);
     ASSERT_EQ(o.code, 0) << o.err;

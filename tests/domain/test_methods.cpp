@@ -293,6 +293,39 @@ TEST(MethodsOnFakePlatform, FaultyPartIsThrownAwayAndReplaced) {
   EXPECT_FALSE(r.trace.grep("part thrown away").empty());
 }
 
+// Placed during a blackout, the parts wait for their checks; when the sensors come back, a check
+// that finds a faulty part is followed by its replacement and the other checks, all before the
+// delivery (the kit was delivered after that one check, its slot empty: generated trial 1).
+TEST(MethodsOnFakePlatform, FaultyPartFoundAfterABlackoutIsReplacedBeforeTheDelivery) {
+  FakeRun r;
+  r.b.announce(order("o", {product("p0", "gear_part", 0.1, 0.0),
+                           product("p1", "gear_part", -0.1, 0.0)}));
+  for (double dy : {-0.1, 0.0, 0.1}) r.b.add_part("gear_part", in_bin(5, dy), Where::Bin, 5);
+  r.b.set_blackout(true);
+  bool flagged = false;
+  r.platform.on_done = [&](const acting::Command& c) {
+    if (c.name == "wait" && r.b.blackout()) r.b.set_blackout(false);  // the sensors are back
+    if (c.name == "sense" && !flagged) {
+      flagged = true;  // slot 0's part is faulty
+      r.b.observe({report("quality_control_sensor_1", r.b.time(),
+                          {{"", at(L::kAgvX + 0.1, L::kAgvY[0], L::kTrayZ)}})});
+    }
+  };
+  r.run("o");
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_TRUE(flagged);
+  const Kit& k = r.b.kits[0];
+  EXPECT_TRUE(k.delivered);
+  EXPECT_EQ(r.platform.deliveries, 1);
+  for (const auto& sl : k.slots) {
+    EXPECT_EQ(sl.state, SlotState::Placed);
+    EXPECT_TRUE(sl.checked);
+  }
+  EXPECT_EQ(k.slots[0].attempts, 2) << "the faulty part was replaced";
+  EXPECT_FALSE(r.trace.grep("decision discard").empty());
+  for (const auto& n : r.b.notes) EXPECT_EQ(n.find("not quality-checked"), std::string::npos) << n;
+}
+
 TEST(MethodsOnFakePlatform, DroppedPartIsRecoveredWithAnotherPart) {
   FakeRun r;
   r.b.announce(order("o", {product("p0", "gear_part", 0.0, 0.0)}));

@@ -172,3 +172,29 @@ TEST(ExecMonitorsSlow, PressingIntoTheBinFloorFailsWithAMonitorReason) {
   (void)c.loop->run_until([] { return false; }, 0.5);
   EXPECT_GT(c.world->tcp_pose(0).xyz.z(), L::kBinFloorZ - 0.01);
 }
+
+// PlatformOptions::carry_limits: a transit while the cup grips runs at the carry limits, one
+// with an empty cup at the transit limits. Halving the carry limits doubles (or more: the
+// trapezoid's acceleration is scaled by the square) the loaded transit and leaves the empty one.
+TEST(ExecCarrySlow, TransitsWithAPartRunAtTheCarryLimits) {
+  auto durations = [](const PlatformOptions& po) {
+    Cell c(po);
+    std::vector<double> d;
+    for (const auto& cmd : pick_place_commands(4)) {
+      const double t0 = c.world->time();
+      const auto st = c.run(cmd);
+      EXPECT_EQ(st.state, CommandState::done) << cmd.to_string() << ": " << st.reason;
+      d.push_back(c.world->time() - t0);
+    }
+    return d;
+  };
+  const PlatformOptions fast;
+  PlatformOptions slow_carry;
+  slow_carry.carry_limits = fast.carry_limits.scaled(0.5);
+  const auto a = durations(fast), b = durations(slow_carry);
+  ASSERT_EQ(a.size(), 8u);
+  ASSERT_EQ(b.size(), 8u);
+  EXPECT_NEAR(b[0], a[0], 0.02) << "the empty transit to the bin";
+  EXPECT_GT(b[4], 1.8 * a[4]) << "the loaded transit to the tray";
+  EXPECT_NEAR(b[7], a[7], 0.02) << "the Cartesian retreat after the release";
+}

@@ -18,20 +18,20 @@
 
 namespace raekit::domain {
 
-/// How the cell is simulated: "full" (the default: every part integrated, the reference) or
-/// "fast" (resting parts asleep: about half the cost). fast is not yet the default: over the
-/// development suite it scores as full does in aggregate, but two pinned runs differ
-/// (docs/physics.md, "Physics settings"). A coarser timestep was measured and rejected.
+/// How the cell is simulated: "fast" (the default: resting parts asleep, about 2.5x cheaper) or
+/// "full" (every part integrated, the reference that DomainPhysicsSlow compares fast against:
+/// same scores, final poses within ARIAC's tolerance). A coarser timestep was measured and
+/// rejected (docs/physics.md, "Physics settings").
 struct PhysicsOptions {
   /// MuJoCo's timestep (s); the 10 ms control period must be a whole number of them.
   double timestep = kSceneTimestep;
   /// Parts at rest sleep in the World and in rollouts (sim::WorldOptions::sleep).
-  bool sleep = false;
+  bool sleep = true;
 
   static constexpr double kSceneTimestep = 0.002;  ///< the scene file's own (scenes/cell.xml)
-  /// The reference physics: the scene's timestep, every part integrated (the default).
+  /// The reference physics: the scene's timestep, every part integrated.
   [[nodiscard]] static PhysicsOptions full() { return {kSceneTimestep, false}; }
-  /// Resting parts asleep (sim::WorldOptions::sleep), the scene's timestep.
+  /// Resting parts asleep (sim::WorldOptions::sleep), the scene's timestep (the default).
   [[nodiscard]] static PhysicsOptions fast() { return {kSceneTimestep, true}; }
   /// Throws InputError unless 0 < timestep <= 10 ms and 10 ms is a whole number of timesteps.
   void validate() const;

@@ -33,7 +33,17 @@ struct PlatformOptions {
   /// query that exhausts either fails with "planning cap hit" and is counted in
   /// planner_cap_hits().
   motion::PlannerOptions planner = default_planner();
-  /// Transit (move_above, move_home, rail) velocity/acceleration limits.
+  /// Planned transits (move_above, move_home, rail) with an empty cup. Half the UR10's limits:
+  /// at the UR10's own (x 1.0) a transfer took 17 s instead of 19.6 s, but over the development
+  /// suite links brushed parts on the trays when leaving them ("unexpected contact": tracking
+  /// error max 11 mm against 5.6 mm) and the agent lost more than it gained (docs/commands.md).
+  motion::TrajectoryLimits transit_limits = motion::TrajectoryLimits::defaults().scaled(0.5);
+  /// Planned transits while the cup grips a part (measured at the start of the command), which
+  /// includes the transit of a discard, whose part is let go on the way and flies on with the
+  /// cup's velocity: at the UR10's limits held parts were lost in transit and thrown parts
+  /// landed on the trays.
+  motion::TrajectoryLimits carry_limits = motion::TrajectoryLimits::defaults().scaled(0.5);
+  /// The reference of the Cartesian moves below (was also the transit limits).
   motion::TrajectoryLimits limits = motion::TrajectoryLimits::defaults().scaled(0.5);
   /// descend_to (the place: down to the release height) uses limits.scaled(cartesian_scale):
   /// slow, so the part is put down where it was aimed.
@@ -127,10 +137,10 @@ class CellPlatform : public acting::Platform {
   friend const std::vector<CommandSpec>& command_specs();
 
   [[nodiscard]] acting::CommandId add_failed(const acting::Command& c, std::string reason);
-  /// A planned transit (cartesian_scale 0: stop at waypoints) or a Cartesian line at those
-  /// limits' scale.
-  void start_arm_motion(Process& p, std::vector<motion::ArmConfig> path,
-                        double cartesian_scale = 0.0);
+  /// Starts `traj` (a planned transit or a Cartesian line) on the arm of `p`.
+  void start_arm_motion(Process& p, motion::Trajectory traj);
+  /// The limits of a planned transit of arm 0..1 now: carry_limits while its cup grips.
+  [[nodiscard]] const motion::TrajectoryLimits& transit_limits(int arm) const;
   [[nodiscard]] std::optional<std::string> plan_transit(Process& p,
                                                         const motion::ArmConfig& goal_or_none,
                                                         const Eigen::Isometry3d* tcp);

@@ -141,12 +141,16 @@ void register_kit(MethodLibrary& lib, const Options& o) {
                          [](Belief& b, const Context& c) {
                            bind_agv(b, task_kit(b, c), to_int(c.param(0)));
                          }),
+          // One loop for all the kit's work, so that a check after a blackout that finds a
+          // faulty part (the slot pending again) is followed by its refill and the remaining
+          // checks: with the blackout wait after this loop, the kit was delivered after that
+          // one check, its slot empty and its other parts unchecked.
           while_(
               [=](const Context& c) {
                 const Kit& k = task_kit(c);
                 if (out_of_time(belief(c), o) || paused(c)) return false;
                 return !unwanted_on_tray(belief(c), k).empty() || has_pending(k) ||
-                       (first_unchecked(k) >= 0 && !belief(c).blackout());
+                       first_unchecked(k) >= 0;
               },
               {if_([](const Context& c) {
                      return !unwanted_on_tray(belief(c), task_kit(c)).empty();
@@ -163,15 +167,10 @@ void register_kit(MethodLibrary& lib, const Options& o) {
                                                             next_pending(belief(c), k, o)}},
                                          {}};
                         })},
-                        {check_first_unchecked()})})}),
-          // Sensors blacked out with unchecked parts: wait a little for them to come back.
-          while_(
-              [=](const Context& c) {
-                const Kit& k = task_kit(c);
-                return belief(c).blackout() && first_unchecked(k) >= 0 &&
-                       !out_of_time(belief(c), o) && !paused(c);
-              },
-              {command(cmd::wait(1.0))}),
+                        // Sensors blacked out with only checks left: wait for them to
+                        // come back (until the time reserve: then it is delivered unchecked).
+                        {if_([](const Context& c) { return belief(c).blackout(); },
+                             {command(cmd::wait(1.0))}, {check_first_unchecked()})})})}),
           // Paused: leave the kit as it is (its AGV stays bound, its placed parts stay valid).
           if_([](const Context& c) { return !paused(c); }, finish_kit),
       })});
