@@ -326,6 +326,27 @@ TEST(MethodsOnFakePlatform, FaultyPartFoundAfterABlackoutIsReplacedBeforeTheDeli
   for (const auto& n : r.b.notes) EXPECT_EQ(n.find("not quality-checked"), std::string::npos) << n;
 }
 
+// A wait that ends because a part came is spent: the slot may wait again later (a belt part
+// missed, a transfer failed) instead of being given up while parts still come.
+TEST(MethodsOnFakePlatform, AWaitThatEndsWithAPartDoesNotForbidTheNext) {
+  FakeRun r;
+  r.b.announce(order("o", {product("p0", "gear_part", 0.0, 0.0)}));
+  bool added = false;
+  r.platform.on_done = [&](const acting::Command& c) {
+    if (c.name == "wait" && !added) {
+      added = true;  // the part the slot waited for shows up
+      r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+    }
+  };
+  r.run("o");
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_TRUE(added);
+  const Slot& sl = r.b.kits[0].slots[0];
+  EXPECT_EQ(sl.state, SlotState::Placed);
+  EXPECT_FALSE(sl.waited) << "the wait produced its part";
+  EXPECT_FALSE(r.trace.grep("slot.waited := false (a part came)").empty());
+}
+
 TEST(MethodsOnFakePlatform, DroppedPartIsRecoveredWithAnotherPart) {
   FakeRun r;
   r.b.announce(order("o", {product("p0", "gear_part", 0.0, 0.0)}));

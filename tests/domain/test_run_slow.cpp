@@ -142,18 +142,18 @@ TEST(DomainAriacSlow, SampleNotEnoughReachesItsBestAndSaysWhy) {
 }
 
 // One flipped pulley per shipment, placed upright: its presence point and the bonus are kept,
-// only its pose point is lost (the best without flipping is 22/24). Seed 1 reaches 15 in fast
-// physics (the default; 16 in full physics): shipment 0 (agv1) is complete with the upright
-// pulley; shipment 1 (agv2) lacks both pulleys: the bins' two went to shipment 0 and arm2's belt
-// pulleys fail at the tray (a belt grasp is off-centre; descend_to at the edge of reach ends in a
-// tracking error, issue 19's note). In full physics one of them stayed on the tray, off its
-// target (m_leave_on_tray), and kept its presence point.
+// only its pose point is lost (the best without flipping is 22/24). Seed 1 reaches 16: shipment 0
+// (agv1) is complete with the upright pulley; shipment 1 (agv2) has one pulley, off its target,
+// that could not be removed (m_leave_on_tray), and lacks the other: the bins' two went to
+// shipment 0 and arm2's belt pulleys fail at the tray (a belt grasp is off-centre; descend_to at
+// the edge of reach ends in a tracking error, issue 19's note). (15 in fast physics before a wait
+// that ended with a part stopped counting as the slot's last wait: m_fill_wait.)
 TEST(DomainAriacSlow, QualB1PlacesFlippedPulleysUprightAndSaysWhy) {
   const auto r = run(ariac("ariac2019_qual_b_1.yaml"));
   expect_runs_to_the_end(r);
   EXPECT_EQ(r.max_score, 24);
   EXPECT_EQ(r.achievable_score, 24);
-  EXPECT_EQ(r.score, 15) << describe(r);
+  EXPECT_EQ(r.score, 16) << describe(r);
   EXPECT_TRUE(lost_mentions(r, "order_0 shipment 0 part_1 (pulley_part): placed upright "
                                "(flipping not supported)"))
       << describe(r);

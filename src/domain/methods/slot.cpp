@@ -110,6 +110,14 @@ void register_slot(MethodLibrary& lib, const Options& o) {
                                            o);
                    },
                    {fail("no part arrived")}),
+               // A part came: this wait is spent, not a reason to give up later. With `waited`
+               // left set, a slot whose belt part was missed or whose transfer failed after the
+               // wait was given up at once ("no good part") while the belt still brought more
+               // (a generated trial: a belt-only gasket lost at 34 s of 500).
+               assign<Belief>("slot.waited := false (a part came)",
+                              [](Belief& b, const Context& c) {
+                                slot_of(b, slot_ref(c)).waited = false;
+                              }),
                transfer_loop}),
       })});
   lib.add(MethodTemplate{
