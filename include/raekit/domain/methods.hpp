@@ -45,9 +45,6 @@ struct MethodOptions {
   /// uncertain_faulty with good parts left); failed transfers give up after 2 (m_give_up).
   int max_attempts = 12;
   double wait_for_part = 60.0;   ///< s m_fill_wait waits for a part to appear (belt arrivals)
-  /// Unused: build_kit waits for the sensors until the time reserve (kept for the option's
-  /// validate() and callers).
-  double blackout_wait = 20.0;
   double time_reserve = 45.0;    ///< s before the time limit: stop filling and deliver
   double belt_lead = 6.0;        ///< s ahead of a belt part where the arm waits for it
   double belt_descend = 0.45;    ///< s from starting the approach to touching a belt part

@@ -96,13 +96,10 @@ void note_kit_end(Belief& b, const Kit& k) {
 
 void register_kit(MethodLibrary& lib, const Options& o) {
   using namespace acting;
-  // The end of a kit (not when paused): the last check, the delivery, the notes.
+  // The end of a kit (not when paused): the delivery, the notes. Every check is done in the
+  // loop below, which ends only with nothing left to do, out of time (then parts go unchecked)
+  // or paused.
   const std::vector<Stmt> finish_kit = {
-      if_([=](const Context& c) {
-            return first_unchecked(task_kit(c)) >= 0 && !belief(c).blackout() &&
-                   !out_of_time(belief(c), o);
-          },
-          {check_first_unchecked()}),
       if_(
           [](const Context& c) {
             const Kit& k = task_kit(c);
