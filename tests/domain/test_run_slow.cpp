@@ -146,7 +146,8 @@ TEST(DomainAriacSlow, SampleNotEnoughReachesItsBestAndSaysWhy) {
 // (agv1) is complete with the upright pulley; shipment 1 (agv2) has one pulley, off its target,
 // that could not be removed (m_leave_on_tray), and lacks the other: the bins' two went to
 // shipment 0 and arm2's belt pulleys fail at the tray (a belt grasp is off-centre; descend_to at
-// the edge of reach ends in a tracking error, issue 19's note).
+// the edge of reach ends in a tracking error, issue 19's note). (15 in fast physics before a wait
+// that ended with a part stopped counting as the slot's last wait: m_fill_wait.)
 TEST(DomainAriacSlow, QualB1PlacesFlippedPulleysUprightAndSaysWhy) {
   const auto r = run(ariac("ariac2019_qual_b_1.yaml"));
   expect_runs_to_the_end(r);
