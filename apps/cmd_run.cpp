@@ -169,6 +169,12 @@ RAEKIT_COMMAND(
                    "Integrate every part, also those at rest");
       sub.add_flag("--sleep", [a](std::int64_t) { a->opts.physics.sleep = true; },
                    "Parts at rest sleep (what --physics fast sets)");
+      sub.add_option_function<std::string>(
+             "--kits",
+             [a](const std::string& v) { a->opts.methods.kits_at_once = v == "at-once"; },
+             "at-once (default: an order's kits on both AGVs built at once, an arm each) or "
+             "one-at-a-time")
+          ->check(CLI::IsMember({"at-once", "one-at-a-time"}));
       sub.add_flag("--no-belt-prior", [a](std::int64_t) { a->opts.rollout_arrivals = false; },
                    "rae-plan: rollouts do not sample future belt arrivals (an ablation)");
       sub.add_option("--drop-prior", a->opts.drop_region_prior,

@@ -631,6 +631,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
     r.arm2_busy = arm_busy.busy(2) / r.sim_time;
   }
   r.physics = opt.physics.to_json();
+  r.kits = opt.methods.kits_at_once ? "at-once" : "one-at-a-time";
   if (world.recoveries() > 0) r.recoveries["physics re-seat"] = world.recoveries();
   r.finalize();
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

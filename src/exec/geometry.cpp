@@ -110,13 +110,28 @@ std::vector<std::array<Eigen::Vector3d, 2>> ArmGeoms::segments(int arm,
   return out;
 }
 
-double ArmGeoms::clearance(const motion::ArmConfig& q0, const motion::ArmConfig& q1) const {
-  const auto s0 = segments(0, q0), s1 = segments(1, q1);
+double ArmGeoms::clearance(const motion::ArmConfig& q0, const motion::ArmConfig& q1,
+                           const std::array<HeldSphere, 2>& held) const {
+  auto s0 = segments(0, q0), s1 = segments(1, q1);
+  std::vector<double> r0, r1;
+  r0.reserve(s0.size() + 1);
+  r1.reserve(s1.size() + 1);
+  for (const auto& c : arms_[0].capsules) r0.push_back(c.radius);
+  for (const auto& c : arms_[1].capsules) r1.push_back(c.radius);
+  // A held part: a sphere (a capsule of zero length) on the TCP's z axis.
+  auto add_held = [&](int arm, const motion::ArmConfig& q, auto& segs, auto& radii) {
+    if (held[arm].radius <= 0) return;
+    const Eigen::Vector3d c = kin_[arm].tcp_pose(q) * Eigen::Vector3d(0, 0, held[arm].offset);
+    segs.push_back({c, c});
+    radii.push_back(held[arm].radius);
+  };
+  add_held(0, q0, s0, r0);
+  add_held(1, q1, s1, r1);
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < s0.size(); ++i)
     for (std::size_t j = 0; j < s1.size(); ++j) {
-      const double dd = segment_distance(s0[i][0], s0[i][1], s1[j][0], s1[j][1]) -
-                        arms_[0].capsules[i].radius - arms_[1].capsules[j].radius;
+      const double dd =
+          segment_distance(s0[i][0], s0[i][1], s1[j][0], s1[j][1]) - r0[i] - r1[j];
       best = std::min(best, dd);
     }
   return best;

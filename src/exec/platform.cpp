@@ -139,7 +139,7 @@ CellPlatform::CellPlatform(sim::World& world, PlatformOptions options)
   collision_ = std::make_shared<const motion::CollisionModel>(world.model(), world.data(), co);
   planner_ = std::make_unique<motion::MotionPlanner>(collision_, opts_.planner);
   for (int arm = 0; arm < 2; ++arm) hold_[arm] = measured_config(world_, arm);
-  last_clearance_ = geoms_.clearance(hold_[0], hold_[1]);
+  last_clearance_ = arm_clearance(hold_[0], hold_[1]);
 }
 
 CellPlatform::~CellPlatform() = default;
@@ -194,6 +194,17 @@ motion::WorldCollisionState CellPlatform::collision_state(int arm) const {
   return w;
 }
 
+double CellPlatform::arm_clearance(const ArmConfig& q0, const ArmConfig& q1) const {
+  // The sphere bounds the held box the planner checks (collision_state): a start that this
+  // clearance lets through is never "start in collision: armN_held x armM_held" for the planner.
+  const Eigen::Vector3d h = opts_.held_half_extents;
+  const double r = h.norm();
+  std::array<HeldSphere, 2> held{};
+  for (int arm = 0; arm < 2; ++arm)
+    if (world_.gripping(arm)) held[arm] = {h.z(), r};
+  return geoms_.clearance(q0, q1, held);
+}
+
 std::vector<ArmConfig> CellPlatform::committed(int arm) const {
   std::vector<ArmConfig> out;
   if (arm_cmd_[arm] == 0) {
@@ -211,15 +222,22 @@ std::vector<ArmConfig> CellPlatform::committed(int arm) const {
 std::optional<std::string> CellPlatform::check_conflict(int arm,
                                                         const motion::Trajectory& traj) const {
   const auto other = committed(1 - arm);
-  double worst = std::numeric_limits<double>::infinity();
+  double worst = std::numeric_limits<double>::infinity(), at_start = worst;
   const double T = traj.duration();
   for (double t = 0;; t += opts_.conflict_sample) {
     const ArmConfig q = traj.sample(std::min(t, T)).q;
-    for (const auto& o : other)
-      worst = std::min(worst, arm == 0 ? geoms_.clearance(q, o) : geoms_.clearance(o, q));
+    for (const auto& o : other) {
+      const double c = arm == 0 ? arm_clearance(q, o) : arm_clearance(o, q);
+      worst = std::min(worst, c);
+      if (t == 0) at_start = std::min(at_start, c);
+    }
     if (t >= T) break;
   }
-  if (worst < opts_.arm_margin)
+  // Arms already closer than the margin (a part gripped next to the other arm adds its held
+  // part to the clearance; the proximity monitor stopped an arm) may still move apart: a motion
+  // that never comes closer than where it starts is let through, or both arms would refuse
+  // every way out, each because of the other.
+  if (worst < opts_.arm_margin && worst < at_start - 1e-9)
     return fmt::format(
         "arm conflict: the motion passes {:.3f} m from the other arm's committed "
         "motion (margin {:.3f} m)",
@@ -262,17 +280,24 @@ std::optional<std::string> CellPlatform::plan_transit(Process& p, const ArmConfi
       return fmt::format("no plan: the goal is in collision ({} - {})", rep.first, rep.second);
     goals.push_back(goal_in);
   }
-  // Goals too close to where the other arm is committed to be are refused before planning.
+  // Goals too close to where the other arm is committed to be are refused before planning
+  // (unless no closer than the start: arms within the margin may still move apart, see
+  // check_conflict).
   {
     const auto other = committed(1 - arm);
+    auto clearance_of = [&](const ArmConfig& q) {
+      double c = std::numeric_limits<double>::infinity();
+      for (const auto& o : other)
+        c = std::min(c, arm == 0 ? arm_clearance(q, o) : arm_clearance(o, q));
+      return c;
+    };
+    const double at_start = clearance_of(start);
     std::vector<ArmConfig> kept;
     double worst = std::numeric_limits<double>::infinity();
     for (const auto& g : goals) {
-      double c = std::numeric_limits<double>::infinity();
-      for (const auto& o : other)
-        c = std::min(c, arm == 0 ? geoms_.clearance(g, o) : geoms_.clearance(o, g));
+      const double c = clearance_of(g);
       worst = std::min(worst, c);
-      if (c >= opts_.arm_margin) kept.push_back(g);
+      if (c >= opts_.arm_margin || c >= at_start) kept.push_back(g);
     }
     if (kept.empty())
       return fmt::format(
@@ -685,13 +710,13 @@ void CellPlatform::update() {
   // Proximity monitor: measured clearance, and each moving arm's look-ahead reference against
   // the other arm where it is now.
   const std::array<ArmConfig, 2> q = {measured_config(world_, 0), measured_config(world_, 1)};
-  last_clearance_ = geoms_.clearance(q[0], q[1]);
+  last_clearance_ = arm_clearance(q[0], q[1]);
   min_clearance_ = std::min(min_clearance_, last_clearance_);
   for (int arm = 0; arm < 2; ++arm) {
     if (arm_cmd_[arm] == 0) continue;
     Process& p = *procs_.at(arm_cmd_[arm]);
     const ArmConfig ahead = p.traj.sample(world_.time() - p.t0 + opts_.proximity_lookahead).q;
-    const double c = arm == 0 ? geoms_.clearance(ahead, q[1]) : geoms_.clearance(q[0], ahead);
+    const double c = arm == 0 ? arm_clearance(ahead, q[1]) : arm_clearance(q[0], ahead);
     if (std::min(c, last_clearance_) < opts_.stop_margin && c < last_clearance_ + 1e-9) {
       hold(arm, q[arm]);
       finish(p, false,

@@ -111,6 +111,7 @@ void to_json(nlohmann::json& j, const RunResult& r) {
       {"arm2_busy", r.arm2_busy},
       {"threads", r.threads},
       {"physics", r.physics},
+      {"kits", r.kits},
       {"shipments", r.shipments},
       {"lost", r.lost},
       {"lost_by_cause", r.lost_by_cause},
@@ -152,6 +153,7 @@ void from_json(const nlohmann::json& j, RunResult& r) {
     x.arm2_busy = j.value("arm2_busy", -1.0);
     j.at("threads").get_to(x.threads);
     x.physics = j.value("physics", nlohmann::json::object());  // added later
+    x.kits = j.value("kits", std::string());                      // added later
     x.shipments = j.at("shipments");
     if (!x.shipments.is_array()) throw std::invalid_argument("result JSON: shipments not an array");
     j.at("lost").get_to(x.lost);

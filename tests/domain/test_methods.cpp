@@ -706,3 +706,107 @@ TEST(MethodsOnFakePlatform, AMotionRefusedForTheOtherArmWaitsAndGoesAgain) {
   EXPECT_NE(f.reason.find("motion failed: move_above(1, ...): no plan"), std::string::npos)
       << f.reason;
 }
+
+// Issue 19: an arm waits for the other arm to leave a spot next to the one it goes to, and is
+// done with its spot after the place's retreat.
+TEST(MethodsOnFakePlatform, APickNextToTheOtherArmsSpotWaitsUntilItLeaves) {
+  FakeRun r;
+  r.b.announce(order("o", {product("p0", "gear_part", 0.1, 0.1)}, {"agv1"}));
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  r.b.kits[0].agv = 1;
+  r.b.arm(2).work_y = L::kBinY[4] - 0.3;  // arm2 works 0.3 m from the gear
+  int waits = 0;  // arm2 leaves after three waits
+  std::optional<double> spot_at_place;
+  r.platform.on_done = [&](const acting::Command& c) {
+    if (c.name == "wait" && ++waits == 3) r.b.arm(2).work_y.reset();
+    if (c.name == "suction" && c.args[1].as_int() == 0) spot_at_place = r.b.arm(1).work_y;
+  };
+  r.run_task(acting::Task{"fill_slot", {std::string("o"), 0, 0}});
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_EQ(r.b.kits[0].slots[0].state, SlotState::Placed);
+  const auto& st = r.platform.started;
+  const auto move = std::find_if(st.begin(), st.end(), [](const std::string& c) {
+    return c.rfind("move_above(1", 0) == 0;
+  });
+  ASSERT_NE(move, st.end());
+  EXPECT_EQ(std::count(st.begin(), move, std::string("wait(0.5)")), 3);
+  ASSERT_TRUE(spot_at_place.has_value()) << "the tray is arm1's spot while it places";
+  EXPECT_NEAR(*spot_at_place, L::tray_origin(1).y() + 0.1, 1e-9);
+  EXPECT_FALSE(r.b.arm(1).work_y.has_value()) << "done there after the retreat";
+}
+
+// Issue 19: clear_hands of one kit claims a free arm it clears, so that the other kit cannot
+// send it elsewhere meanwhile (its commands failed "arm 1 is busy" and cost it slots).
+TEST(MethodsOnFakePlatform, ClearingAFreeArmClaimsItForTheClearing) {
+  FakeRun r;
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  r.run_task(kGetGear1);
+  ASSERT_TRUE(r.success) << r.reason;
+  ASSERT_TRUE(r.b.arm(1).gripping);
+  ASSERT_TRUE(r.b.arm(1).owner.empty());
+  std::string owner_at_release;  // (m_release_here: the arm is not over a tray)
+  r.platform.on_done = [&](const acting::Command& c) {
+    if (c.name == "suction" && c.args[0].as_int() == 1 && c.args[1].as_int() == 0)
+      owner_at_release = r.b.arm(1).owner;
+  };
+  r.run_task(acting::Task{"clear_hands", {arm_owner(2)}});
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_FALSE(r.b.arm(1).gripping);
+  EXPECT_EQ(owner_at_release, arm_owner(2) + "#clear");
+  EXPECT_TRUE(r.b.arm(1).owner.empty()) << "free again after the clearing";
+}
+
+TEST(MethodsOnFakePlatform, AnArmClaimedForClearingIsNotClearedByTheOtherKit) {
+  FakeRun r;
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  r.run_task(kGetGear1);
+  ASSERT_TRUE(r.b.arm(1).gripping);
+  r.b.arm(1).owner = arm_owner(2) + "#clear";
+  const std::size_t before = r.platform.started.size();
+  r.run_task(acting::Task{"clear_hands", {arm_owner(1)}});
+  EXPECT_TRUE(r.b.arm(1).gripping);
+  for (std::size_t i = before; i < r.platform.started.size(); ++i) {
+    EXPECT_NE(r.platform.started[i].rfind("move_above(1", 0), 0u) << r.platform.started[i];
+    EXPECT_NE(r.platform.started[i].rfind("suction(1", 0), 0u) << r.platform.started[i];
+  }
+}
+
+// A part of the wanted type on our tray but not where the slot's check looks (placed off its
+// target, or dropped there) is re-picked before a bin part: the nearest, and in the way.
+TEST(MethodsOnFakePlatform, APartLyingOnOurTrayIsTakenBeforeABinPart) {
+  FakeRun r;
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  const int stray = r.b.add_part(
+      "gear_part", at(L::tray_origin(1).x(), L::tray_origin(1).y() + 0.05, L::kTrayZ), Where::Tray,
+      1);
+  r.run_task(kGetGear1);
+  EXPECT_TRUE(r.success) << r.reason;
+  ASSERT_FALSE(r.trace.grep("m_from_tray(" + std::to_string(stray) + ")").empty())
+      << "chose the tray part";
+  EXPECT_EQ(r.b.arm(1).held, stray);
+}
+
+// Issue 18: an arm stopped with a link on a bin wall cannot plan from there ("start in
+// collision"); the motion backs out straight up and plans again instead of failing.
+TEST(MethodsOnFakePlatform, AMotionThatCannotStartInCollisionBacksOutAndGoesAgain) {
+  FakeRun r;
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  r.platform.fail_next("move_above", 1,
+                       "move_above(1, ...): no plan: invalid start: start in collision: "
+                       "bin4/geom#30 x arm1_link3/geom#114");
+  r.run_task(kGetGear1);
+  EXPECT_TRUE(r.success) << r.reason;
+  const auto& st = r.platform.started;
+  ASSERT_GE(st.size(), 3u);
+  EXPECT_EQ(st[0].rfind("move_above(1", 0), 0u) << st[0];
+  EXPECT_EQ(st[1], "retreat(1, 0.12)");
+  EXPECT_EQ(st[2].rfind("move_above(1", 0), 0u) << st[2];
+  // Any other refusal still fails the pick.
+  FakeRun other;
+  other.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  other.platform.fail_next("move_above", 1, "move_above(1, ...): unreachable: IK no solution");
+  other.run_task(kGetGear1);
+  EXPECT_EQ(std::count(other.platform.started.begin(), other.platform.started.end(),
+                       std::string("retreat(1, 0.12)")),
+            0);
+}

@@ -46,7 +46,7 @@ TEST(MethodOrder, EachTaskKeepsItsMethodsInOrder) {
       {"deliver_kit", {"m_deliver"}},
       {"fill_slot", {"m_out_of_reach", "m_fill", "m_fill_again", "m_fill_wait", "m_give_up"}},
       {"transfer", {"m_direct", "m_relay"}},
-      {"get_part", {"m_await_belt", "m_from_bin", "m_from_belt", "m_from_tray"}},
+      {"get_part", {"m_await_belt", "m_from_tray", "m_from_bin", "m_from_belt"}},
       {"pick_from", {"m_pick_bin", "m_pick_belt"}},
       {"place_part", {"m_place", "m_place_again", "m_recover"}},
       {"recover_part", {"m_repick_dropped", "m_fetch_another"}},
@@ -344,4 +344,42 @@ TEST(KitRound, KitsOnDifferentAgvsAreBuiltAtOnce) {
   b.kits[0].finished = true;
   EXPECT_EQ(kit_round(b, "o"), (Round{{1, 1}}));
   EXPECT_TRUE(kit_round(b, "nope").empty());
+}
+
+// ---- work spots (issue 19: two arms never pick or place side by side) ----
+
+TEST(WorkSpots, NearOnlyWithinTheSpacingOfTheOtherArmsSpot) {
+  Belief b;
+  MethodOptions o;
+  o.arm_spacing = 0.8;
+  EXPECT_FALSE(near_other_spot(b, 1, 0.0, o)) << "arm2 works nowhere";
+  b.arm(2).work_y = -0.4;
+  EXPECT_TRUE(near_other_spot(b, 1, 0.3, o));
+  EXPECT_FALSE(near_other_spot(b, 1, 0.41, o));
+  EXPECT_FALSE(near_other_spot(b, 2, -0.4, o)) << "an arm's own spot never blocks it";
+  b.arm(1).work_y = 0.3;
+  EXPECT_TRUE(near_other_spot(b, 2, -0.4, o));
+}
+
+TEST(WorkSpots, PartsAwayFromTheOtherArmComeFirst) {
+  Belief b;
+  MethodOptions o;
+  // Bin 4 (y 0.38, near the middle) before bin 5 (y 1.15) when nothing else is known.
+  const int middle = b.add_part("gear_part", in_bin(4), Where::Bin, 4);
+  const int side = b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  EXPECT_EQ(fetchable_at(b, 1, "gear_part", Where::Bin, o), (std::vector<int>{middle, side}));
+  // arm2 works in bin 3 (y -0.38): arm1's part in bin 4 is within the spacing, bin 5's is not.
+  b.arm(2).work_y = L::kBinY[2];
+  EXPECT_EQ(fetchable_at(b, 1, "gear_part", Where::Bin, o), (std::vector<int>{side, middle}));
+}
+
+TEST(WorkSpots, PartsWithinTheRailsSpanComeBeforePartsBeyondIt) {
+  Belief b;
+  MethodOptions o;
+  // arm2's rail spans y -2.10 .. 0.26: bin 5's near edge (y 1.10) is reached stretched sideways.
+  const int beyond = b.add_part("gear_part", in_bin(5, 0, -0.05), Where::Bin, 5);
+  const int within = b.add_part("gear_part", in_bin(3), Where::Bin, 3);
+  const auto got = fetchable_at(b, 2, "gear_part", Where::Bin, o);
+  ASSERT_EQ(got.size(), 2u) << "both reachable by arm2";
+  EXPECT_EQ(got, (std::vector<int>{within, beyond}));
 }

@@ -131,6 +131,26 @@ TEST(CellPlatform, ConflictingRailMotionsAreRefused) {
   std::printf("%s\n", s.reason.c_str());
 }
 
+TEST(CellPlatform, ArmsCloserThanTheMarginMayMoveApartButNotCloser) {
+  // A margin wider than the arms' clearance at home (about 1 m): every start is too close, as
+  // after a part gripped next to the other arm. Moving apart is the way out and is let through;
+  // coming closer is refused. (Before, both were refused: two arms stuck side by side each
+  // refused every retreat because of the other, until the kit gave up.)
+  PlatformOptions po;
+  po.arm_margin = 2.0;
+  Cell c(po);
+  const auto away1 = c.platform->start(cmd::rail(1, 0.5));  // arm1's base to +y, away
+  EXPECT_EQ(c.platform->status(away1).state, CommandState::running)
+      << c.platform->status(away1).reason;
+  const auto closer2 = c.platform->start(cmd::rail(2, 0.5));  // arm2's base to +y, closer
+  EXPECT_EQ(c.platform->status(closer2).state, CommandState::failed);
+  EXPECT_TRUE(contains(c.platform->status(closer2).reason, "arm conflict"))
+      << c.platform->status(closer2).reason;
+  const auto away2 = c.platform->start(cmd::rail(2, -0.5));
+  EXPECT_EQ(c.platform->status(away2).state, CommandState::running)
+      << c.platform->status(away2).reason;
+}
+
 TEST(CellPlatform, MotionPastItsTimeoutFails) {
   PlatformOptions po;
   po.timeout_factor = 0.2;  // timeout = 0.2 x duration: the motion cannot finish in time

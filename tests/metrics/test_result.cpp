@@ -107,6 +107,7 @@ TEST(Result, JsonRoundTrip) {
   r.arm1_busy = 0.25;
   r.arm2_busy = 0.5;
   r.recoveries = {{"physics re-seat", 2}};
+  r.kits = "at-once";
   const nlohmann::json j = to_json(r);
   const RunResult b = run_result_from_json(nlohmann::json::parse(j.dump()));
   EXPECT_EQ(b.order, r.order);
@@ -134,6 +135,7 @@ TEST(Result, JsonRoundTrip) {
   EXPECT_DOUBLE_EQ(b.peak_rss_mb, 212.5);
   EXPECT_DOUBLE_EQ(b.arm1_busy, 0.25);
   EXPECT_DOUBLE_EQ(b.arm2_busy, 0.5);
+  EXPECT_EQ(b.kits, "at-once");
   EXPECT_EQ(b.lost_by_cause, r.lost_by_cause);
   EXPECT_EQ(b.warnings, r.warnings);
   EXPECT_EQ(to_json(b), j);
@@ -146,7 +148,9 @@ TEST(Result, JsonRoundTrip) {
   old.erase("recoveries");
   old.erase("arm1_busy");
   old.erase("arm2_busy");
+  old.erase("kits");
   const RunResult o = run_result_from_json(old);
+  EXPECT_EQ(o.kits, "") << "unknown";
   EXPECT_DOUBLE_EQ(o.arm1_busy, -1.0);
   EXPECT_DOUBLE_EQ(o.arm2_busy, -1.0);
   EXPECT_TRUE(o.recoveries.empty());

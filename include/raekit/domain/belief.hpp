@@ -94,6 +94,9 @@ struct ArmBelief {
   /// Taken when a transfer or a discard starts, released when it ends, however it ends.
   std::string owner;
   int conflict_waits = 0;       ///< waits of the current motion refused for the other arm
+  /// The y of the spot the arm works at (claim_spot: a part it picks, a place it puts one);
+  /// none when it is done there (after a place's retreat, or when its transfer ended).
+  std::optional<double> work_y;
 };
 
 /// A belt part seen for the first time: when it was on the belt's start (its sighting moved back at

@@ -46,6 +46,12 @@ struct MethodOptions {
   int max_attempts = 12;
   double wait_for_part = 60.0;   ///< s m_fill_wait waits for a part to appear (belt arrivals)
   double time_reserve = 45.0;    ///< s before the time limit: stop filling and deliver
+  /// m in y kept between the spots where the two arms work at once (claim_spot): closer, the
+  /// links and the held parts of arms picking side by side in the middle bins touch.
+  double arm_spacing = 0.8;
+  /// An order's kits on both AGVs are built at once, each by the arm on its side (concurrent
+  /// build_kit stacks); false: one kit after the other.
+  bool kits_at_once = true;
   double belt_lead = 6.0;        ///< s ahead of a belt part where the arm waits for it
   double belt_descend = 0.45;    ///< s from starting the approach to touching a belt part
   double belt_hover = 0.015;     ///< m above a belt part's top where the cup waits for it

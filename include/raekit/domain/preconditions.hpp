@@ -39,6 +39,9 @@ struct SlotRef {
 [[nodiscard]] std::string arm_owner(int agv);
 /// The claim key of the kit of (order, shipment): its AGV's (arm_owner), "" when unbound.
 [[nodiscard]] std::string slot_owner(const Belief& b, const SlotRef& r);
+/// y lies within o.arm_spacing of the spot where the other arm than `arm` works
+/// (ArmBelief::work_y; never when it works nowhere).
+[[nodiscard]] bool near_other_spot(const Belief& b, int arm, double y, const MethodOptions& o);
 /// Arm 1..2 is free for `owner`: no kit claims it, or `owner` does.
 [[nodiscard]] bool arm_free_for(const Belief& b, int arm, const std::string& owner);
 /// The kits of order `order` to build now, at most one per AGV, each with its AGV (shipment,

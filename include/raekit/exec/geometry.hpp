@@ -21,6 +21,12 @@ struct ArmContacts {
   std::string link_other;  ///< "armN_linkK/geom" touching what (first link contact), for reasons
 };
 
+/// A part held under an arm's cup, as a sphere on the TCP's z axis (radius 0: none).
+struct HeldSphere {
+  double offset = 0;  ///< m from the TCP along its z (into the part) to the sphere's centre
+  double radius = 0;
+};
+
 /// Geoms of the two arms of a model, by arm body; build once per model.
 class ArmGeoms {
  public:
@@ -28,9 +34,13 @@ class ArmGeoms {
   explicit ArmGeoms(const mjModel* m);
   /// The contacts of arm `arm` (0, 1) in `d` (contacts closer than their margin count).
   [[nodiscard]] ArmContacts contacts(const mjData* d, int arm) const;
-  /// Smallest distance (m) between the arm geoms (capsule hulls) of arm 0 at q0 and arm 1 at q1;
-  /// negative when they overlap. Cylinders count as capsules, other geoms as bounding spheres.
-  [[nodiscard]] double clearance(const motion::ArmConfig& q0, const motion::ArmConfig& q1) const;
+  /// Smallest distance (m) between the arm geoms (capsule hulls) of arm 0 at q0 and arm 1 at q1,
+  /// each with its held part when `held` gives one; negative when they overlap. Cylinders count
+  /// as capsules, other geoms as bounding spheres. The held parts count because two arms that
+  /// pick side by side in the middle bins keep their links apart while the parts under their
+  /// cups touch (the planner then finds its start in collision: armN_held x armM_held).
+  [[nodiscard]] double clearance(const motion::ArmConfig& q0, const motion::ArmConfig& q1,
+                                 const std::array<HeldSphere, 2>& held = {}) const;
 
  private:
   struct Capsule {

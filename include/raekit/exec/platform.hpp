@@ -152,6 +152,10 @@ class CellPlatform : public acting::Platform {
                                                           const motion::Trajectory& traj) const;
   [[nodiscard]] motion::WorldCollisionState collision_state(int arm) const;
   [[nodiscard]] std::vector<motion::ArmConfig> committed(int arm) const;
+  /// ArmGeoms::clearance of arm 0 at q0 and arm 1 at q1 with the parts the arms grip now (the
+  /// held box of collision_state as its bounding sphere).
+  [[nodiscard]] double arm_clearance(const motion::ArmConfig& q0,
+                                     const motion::ArmConfig& q1) const;
   void finish(Process& p, bool ok, std::string reason = {});
   void hold(int arm, const motion::ArmConfig& q);
   void step_motion(Process& p);

@@ -48,6 +48,10 @@ struct RunResult {
   /// The physics that ran it ({"timestep": s, "sleep": bool}; domain::PhysicsOptions); empty:
   /// unknown (written before the field existed: timestep 0.002 s, no sleep).
   nlohmann::json physics = nlohmann::json::object();
+  /// How an order's kits on both AGVs were built: "at-once" (an arm each) or "one-at-a-time"
+  /// (domain::MethodOptions::kits_at_once); "": unknown (written before the field existed:
+  /// one at a time).
+  std::string kits;
   nlohmann::json shipments = nlohmann::json::array();  ///< to_json(ShipmentScore) of each
   std::vector<std::string> lost;      ///< what was lost and why, one line each
   /// Points short of achievable_score by cause (metrics/lost.hpp); empty when unknown or none.

@@ -103,8 +103,28 @@ acting::Finally release_arms(OwnerOf owner_of) {
     Belief& b = acting::state_as<Belief>(s);
     const std::string owner = owner_of(c);
     for (int a : {1, 2})
-      if (!owner.empty() && b.arm(a).owner == owner) b.arm(a).owner.clear();
+      if (b.arm(a).owner == owner) {  // no owner (no kit bound): the arms nobody claimed
+        b.arm(a).owner.clear();
+        b.arm(a).work_y.reset();
+      }
   };
+}
+
+Stmt claim_spot(IntOf arm_of, std::function<double(const Context&)> y_of, const Options& o) {
+  using namespace acting;
+  auto near = [=](const Context& c) { return near_other_spot(belief(c), arm_of(c), y_of(c), o); };
+  return seq({
+      while_([=](const Context& c) { return near(c) && !out_of_time(belief(c), o); },
+             {command(cmd::wait(0.5))}),
+      if_(near, {fail("the other arm works there")}),
+      assign<Belief>("work spot",
+                     [=](Belief& b, const Context& c) { b.arm(arm_of(c)).work_y = y_of(c); }),
+  });
+}
+
+Stmt leave_spot(IntOf arm_of) {
+  return acting::assign<Belief>(
+      "left the work spot", [=](Belief& b, const Context& c) { b.arm(arm_of(c)).work_y.reset(); });
 }
 
 namespace {
@@ -117,10 +137,18 @@ bool other_arm_in_the_way(const Context& c) {
          r.find("arm proximity") != std::string::npos;
 }
 
+/// The previous command was a plan refused because the arm starts in collision (a link or the
+/// held part touching a bin wall or a tray after a stopped approach or place).
+bool started_in_collision(const Context& c) {
+  return c.last && c.last->state == acting::CommandState::failed &&
+         c.last->reason.find("start in collision") != std::string::npos;
+}
+
 }  // namespace
 
 Stmt motion(IntOf arm_of, std::function<Command(const Context&)> make) {
   using namespace acting;
+  constexpr double kBackOut = 0.12;  // m straight up out of a start in collision
   constexpr int kMaxWaits = 20;
   auto try_it = acting::step([=](const Context& c) -> Step { return TryCommand{make(c)}; });
   return seq({
@@ -132,6 +160,12 @@ Stmt motion(IntOf arm_of, std::function<Command(const Context&)> make) {
           {assign<Belief>("conflict waits += 1",
                           [=](Belief& b, const Context& c) { ++b.arm(arm_of(c)).conflict_waits; }),
            command(cmd::wait(0.5)), try_it}),
+      // A plan that cannot start where the arm is: straight up first (a Cartesian line needs no
+      // plan), then once more. Without it an arm stopped with a link on a bin wall failed every
+      // later motion, and its kit every slot (ARIAC sample_not_enough_products, both arms at
+      // work: 22 -> 6).
+      if_(started_in_collision,
+          {command([=](const Context& c) { return cmd::retreat(arm_of(c), kBackOut); }), try_it}),
       // (Control structures yield no step: a motion that went through at once costs no tick.)
       if_([=](const Context& c) { return belief(c).arm(arm_of(c)).conflict_waits > 0; },
           {assign<Belief>("conflict waits := 0",
@@ -187,6 +221,15 @@ std::vector<Stmt> pick_steps(IntOf arm_of, IntOf part_of, bool belt, const Optio
                              bool recover) {
   using namespace acting;
   std::vector<Stmt> s;
+  // The part's spot first (a belt part's intercept is computed after any wait for it).
+  s.push_back(claim_spot(
+      arm_of,
+      [=](const Context& c) {
+        const Belief& b = belief(c);
+        const BeliefPart* p = b.find(part_of(c));
+        return p ? b.predicted(*p).y() : b.arm(arm_of(c)).tcp.y();
+      },
+      o));
   s.push_back(assign<Belief>("reserve part", [=](Belief& b, const Context& c) {
     b.clear_reservations(arm_of(c));
     BeliefPart* p = b.find(part_of(c));
@@ -291,6 +334,7 @@ std::vector<Stmt> release_steps(IntOf arm_of, std::function<Pose(const Context&)
     const BeliefPart* p = belief(c).find(belief(c).arm(arm_of(c)).held);
     return p ? p->type : std::string();
   };
+  s.push_back(claim_spot(arm_of, [=](const Context& c) { return target_of(c).xyz.y(); }, o));
   s.push_back(clear_other_arm(arm_of, [=](const Context& c) { return target_of(c).xyz.y(); }));
   s.push_back(motion(arm_of, [=](const Context& c) {
     const Pose t = cup_for(belief(c).arm(arm_of(c)), target_of(c));
@@ -314,6 +358,7 @@ std::vector<Stmt> release_steps(IntOf arm_of, std::function<Pose(const Context&)
     b.mark_released(arm_of(c), target_of(c));
   }));
   s.push_back(retreat_lift(arm_of, o));
+  s.push_back(leave_spot(arm_of));
   return s;
 }
 

@@ -24,9 +24,29 @@ std::string owner_arg(const Task& t) { return t.args.empty() ? std::string() : t
 /// nobody).
 bool clears(const Context& c, int arm) { return clears_arm(belief(c), arm, owner_arg(c.task)); }
 
+/// The claim on a free arm that clear_hands(owner) clears: held for the clearing only, and
+/// never the owner's own claim (a transfer that holds the arm keeps it after its clear_hands).
+std::string clearing_owner(const Context& c) { return owner_arg(c.task) + "#clear"; }
+
+/// A free arm's claim for the clearing (the check and the claim in one Progress): two kits'
+/// clear_hands, or a kit's clear_hands and the other kit's transfer, never move one arm at once
+/// (the second's commands failed "arm 1 is busy", and each failure cost its kit a slot).
+Stmt claim_for_clearing(int arm) {
+  return acting::assign<Belief>("claim arm to clear", [=](Belief& b, const Context& c) {
+    if (b.arm(arm).owner.empty()) b.arm(arm).owner = clearing_owner(c);
+  });
+}
+
+/// A finally update: the arms claimed for clearing are free again.
+void release_clearing(acting::State& s, const Context& c) {
+  Belief& b = acting::state_as<Belief>(s);
+  for (int a : {1, 2})
+    if (b.arm(a).owner == clearing_owner(c)) b.arm(a).owner.clear();
+}
+
 /// One arm's part: (back out straight up,) over the discard area, let go.
 Stmt clear_arm(int arm, bool back_out, const Options& o) {
-  std::vector<Stmt> body;
+  std::vector<Stmt> body{claim_for_clearing(arm)};
   IntOf arm_of = [=](const Context&) { return arm; };
   if (back_out) body.push_back(retreat_lift(arm_of, o));
   body.push_back(motion(arm_of, [=](const Context&) {
@@ -52,13 +72,15 @@ void register_hands(MethodLibrary& lib, const Options& o) {
             return can_release_here(b, owner_arg(t));
           }),
       .body = program({
-          if_([](const Context& c) { return clears(c, 1); }, drop_here(1)),
-          if_([](const Context& c) { return clears(c, 2); }, drop_here(2)),
-      })});
+          if_([](const Context& c) { return clears(c, 1); }, cat({claim_for_clearing(1)}, drop_here(1))),
+          if_([](const Context& c) { return clears(c, 2); }, cat({claim_for_clearing(2)}, drop_here(2))),
+      }),
+      .finally = release_clearing});
   lib.add(MethodTemplate{
       .name = "m_clear",
       .task = "clear_hands",
-      .body = program({clear_arm(1, false, o), clear_arm(2, false, o)})});
+      .body = program({clear_arm(1, false, o), clear_arm(2, false, o)}),
+      .finally = release_clearing});
   // The plan from where the arm is was refused (a failed place left the held part or the cup
   // touching a tray or a bin wall: "start in collision"): back out straight up first, a
   // Cartesian line that needs no plan, then as m_clear. Without it a failed place over a tray
@@ -69,7 +91,8 @@ void register_hands(MethodLibrary& lib, const Options& o) {
       .task = "clear_hands",
       .applicable = applicable<Belief>(
           [](const Task& t, const Values&, const Belief& b) { return can_back_out(b, owner_arg(t)); }),
-      .body = program({clear_arm(1, true, o), clear_arm(2, true, o)})});
+      .body = program({clear_arm(1, true, o), clear_arm(2, true, o)}),
+      .finally = release_clearing});
 }
 
 }  // namespace raekit::domain::methods

@@ -14,7 +14,7 @@ std::size_t kits_at_once(const Context& c) {
 
 }  // namespace
 
-void register_order(MethodLibrary& lib, const Options&) {
+void register_order(MethodLibrary& lib, const Options& o) {
   using namespace acting;
   lib.add(MethodTemplate{
       .name = "m_fulfil",
@@ -41,7 +41,9 @@ void register_order(MethodLibrary& lib, const Options&) {
                         return false;
                       },
                       {command(cmd::wait(1.0))}),
-                  if_([](const Context& c) { return !paused(c) && kits_at_once(c) < 2; },
+                  if_([=](const Context& c) {
+                        return !paused(c) && (!o.kits_at_once || kits_at_once(c) < 2);
+                      },
                       {step([](const Context& c) -> Step {
                         for (const auto& k : belief(c).kits)
                           if (k.live_for(c.arg(0).as_string()))
@@ -51,7 +53,9 @@ void register_order(MethodLibrary& lib, const Options&) {
                   // Kits on both AGVs: each arm builds the one on its side, at once (a stack
                   // per kit; docs/rae.md, concurrent subtasks). Their AGVs are bound first, so
                   // that the two stacks' build_kit choices cannot both take one AGV.
-                  if_([](const Context& c) { return !paused(c) && kits_at_once(c) >= 2; },
+                  if_([=](const Context& c) {
+                        return !paused(c) && o.kits_at_once && kits_at_once(c) >= 2;
+                      },
                       {assign<Belief>("kit.agv := its AGV in the round",
                                       [](Belief& b, const Context& c) {
                                         for (auto [s, agv] : kit_round(b, c.arg(0).as_string()))

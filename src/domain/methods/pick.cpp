@@ -62,10 +62,14 @@ void register_pick(MethodLibrary& lib, const Options& o) {
         }),
         .body = program(pick_steps(arm0, part0, where == Where::Belt, o))};
   };
+  // A part the cameras see on a tray that we did not put there (dropped, or placed off its
+  // target so that the slot's check did not find it): re-pick it first. It is the nearest part,
+  // and one left on the slot's spot is in the way of every other part placed there (ARIAC
+  // final_01 with both arms at work: a second gasket pressed onto the first until the place
+  // timed out).
+  lib.add(from("m_from_tray", Where::Tray));
   lib.add(from("m_from_bin", Where::Bin));
   lib.add(from("m_from_belt", Where::Belt));
-  // A part the cameras see on a tray that we did not put there (e.g. dropped): re-pick it.
-  lib.add(from("m_from_tray", Where::Tray));
   // pick_from(arm, part) where `pickable` says the known part is.
   auto pick_known = [=](std::string name, bool (*pickable)(const Belief&, int), bool belt) {
     return MethodTemplate{

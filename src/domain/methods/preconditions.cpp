@@ -38,6 +38,11 @@ bool any_fetchable(const Belief& b, const std::string& type, const MethodOptions
 
 // ---- arms as resources ----
 
+bool near_other_spot(const Belief& b, int arm, double y, const MethodOptions& o) {
+  const auto& other = b.arm(3 - arm).work_y;
+  return other && std::abs(*other - y) < o.arm_spacing;
+}
+
 std::string arm_owner(int agv) { return fmt::format("kit@agv{}", agv); }
 
 std::string slot_owner(const Belief& b, const SlotRef& r) {
@@ -204,6 +209,18 @@ std::vector<int> fetchable_at(const Belief& b, int arm, const std::string& type,
   std::vector<int> out;
   for (int id : fetchable(b, arm, type, o))
     if (b.find(id)->where == where) out.push_back(id);
+  // Parts within the span of the arm's rail first (a part beyond it is taken with the arm
+  // stretched sideways, its links low over the next bin's wall: ARIAC sample_not_enough_products
+  // with both arms at work, arm2 reaching into bin 5 touched bin 4), nearest the span first;
+  // then, of those, parts away from where the other arm works (a part next to it waits for it).
+  const double lo = L::kArmBaseY[arm - 1] - L::kRailTravel;
+  const double hi = L::kArmBaseY[arm - 1] + L::kRailTravel;
+  auto key = [&](int id) {  // (how far beyond, in 0.1 m steps; next to the other arm)
+    const double y = b.predicted(*b.find(id)).y();
+    const double beyond = std::max({0.0, lo - y, y - hi});
+    return std::pair<int, bool>(static_cast<int>(beyond / 0.1), near_other_spot(b, arm, y, o));
+  };
+  std::stable_sort(out.begin(), out.end(), [&](int a, int c) { return key(a) < key(c); });
   return out;
 }
 
