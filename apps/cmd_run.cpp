@@ -1,11 +1,12 @@
 // `raekit run ORDER [--engine rae|rae-plan] [--seed N] [--out result.json] [--trace trace.jsonl]
 // [--quiet] [--max-time S] [--frames DIR] [--video out.mp4] [--fps N] [--camera NAME|all]
-// [--size WxH] [--threads N --samples K --breadth B --horizon S --depth D --budget S
+// [--size WxH] [--no-ghosts] [--tray-shots DIR] [--threads N --samples K --breadth B --horizon S --depth D --budget S
 // --strict-budget --max-rollouts N --utility U --no-belt-prior --drop-prior P]`: one run of RAE
 // (or RAE-Plan) on the simulated cell; prints a short summary and writes the result JSON.
 // Exit 0 when the run completed (succeeded or not), 2 for bad input, 1 for an internal failure
 // (main() maps the exceptions). Rendering only reads the simulation: metrics are the same with
 // or without frames.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -19,10 +20,15 @@
 #include "raekit/common/params.hpp"
 #include "raekit/domain/engines.hpp"
 #include "raekit/domain/run.hpp"
+#include "raekit/metrics/achievable.hpp"
 #include "raekit/metrics/result.hpp"
+#include "raekit/render/ghosts.hpp"
+#include "raekit/render/image.hpp"
 #include "raekit/render/recorder.hpp"
 
 namespace {
+
+namespace fs = std::filesystem;
 
 struct RunArgs {
   raekit::domain::RunOptions opts;
@@ -30,7 +36,12 @@ struct RunArgs {
   raekit::render::RecorderOptions rec;
   std::string size = "640x480";
   std::vector<std::string> params;  ///< --param NAME=VALUE, set through the engine's ParamSet
+  bool no_ghosts = false;           ///< --no-ghosts: frames without target ghosts
+  std::string tray_shots;           ///< --tray-shots DIR: a PNG of each tray at each delivery
 };
+
+/// The size of a tray shot: portrait, like the tray (0.5 x 0.7 m) under its tray{N}_top camera.
+constexpr int kTrayShotWidth = 240, kTrayShotHeight = 360;
 
 /// The engine's declared parameters set from --param (InputError naming a bad one: exit 2,
 /// before the cell is built).
@@ -67,21 +78,128 @@ raekit::render::OverlayInfo overlay_of(const raekit::domain::RunStatus& st) {
   return info;
 }
 
+/// The agent's kits as a viewer's shipments (render::target_ghosts' input).
+std::vector<raekit::render::ShipmentView> shipments_of(const raekit::domain::RunStatus& st) {
+  std::vector<raekit::render::ShipmentView> v;
+  v.reserve(st.kits.size());
+  for (const auto& k : st.kits)
+    v.push_back({k.order, k.shipment, k.destination, k.agv, k.delivered, k.cancelled});
+  return v;
+}
+
+/// "ariac2019_final_01" of "../shared/ariac/ariac2019_final_01.yaml".
+std::string stem_of(const std::string& path) { return fs::path(path).stem().string(); }
+
+/// Takes a PNG of each tray at each delivery (--tray-shots DIR), ghosts included: what was
+/// scored, next to where the parts should have been. Names are unique per run within a
+/// directory (a sweep's runs may share one): <order>_<engine>_s<seed>_<n>_agv<N>.png.
+class TrayShots {
+ public:
+  TrayShots(const RunArgs& a) : a_(a) {}
+
+  void on_tick(const raekit::sim::World& w, const raekit::domain::RunStatus& st) {
+    const auto deliveries = w.delivery_count();
+    if (deliveries <= seen_) return;
+    const raekit::sim::GroundTruth truth = w.ground_truth();
+    for (; seen_ < deliveries; ++seen_) {
+      const int agv = truth.deliveries[seen_].agv;
+      if (!renderer_) {
+        raekit::render::RenderOptions ro = raekit::render::fast_render_options();
+        ro.width = kTrayShotWidth;
+        ro.height = kTrayShotHeight;
+        renderer_ = std::make_unique<raekit::render::Renderer>(w.model(), ro);
+      }
+      const auto ghosts = ghosts_of(w, st);
+      std::vector<raekit::render::Ghost> drawn;
+      for (const auto& g : ghosts)
+        if (g.agv == agv) drawn.push_back(g.drawn);
+      // The shipment delivered: the one the tray showed (its kit is still undelivered while
+      // the AGV drives off).
+      std::string order;
+      int shipment = -1;
+      for (const auto& k : st.kits)
+        if (!k.cancelled && k.agv == agv && !k.delivered) {
+          order = k.order;
+          shipment = k.shipment;
+          break;
+        }
+      const raekit::render::Image img = renderer_->render(
+          w.data(), fmt::format("tray{}_top", agv), nullptr, a_.no_ghosts ? nullptr : &drawn);
+      const fs::path path =
+          fs::path(a_.tray_shots) / fmt::format("{}_{}_s{}_{}_agv{}.png", stem_of(a_.opts.order),
+                                                a_.opts.engine, a_.opts.seed, seen_ + 1, agv);
+      raekit::render::write_png(path.string(), img);
+      shots_.push_back({{"agv", agv},
+                        {"order", order},
+                        {"shipment", shipment},
+                        {"time", truth.deliveries[seen_].time},
+                        {"path", path.string()}});
+    }
+  }
+  [[nodiscard]] const nlohmann::json& shots() const { return shots_; }
+
+ private:
+  std::vector<raekit::render::TargetGhost> ghosts_of(const raekit::sim::World& w,
+                                                     const raekit::domain::RunStatus& st) const {
+    raekit::metrics::ScoreOptions so;
+    so.rules = raekit::metrics::rules_of_year(st.year);
+    return raekit::render::target_ghosts(w, shipments_of(st), so);
+  }
+
+  const RunArgs& a_;
+  std::unique_ptr<raekit::render::Renderer> renderer_;
+  std::size_t seen_ = 0;
+  nlohmann::json shots_ = nlohmann::json::array();
+};
+
+/// --tray-shots DIR: created now (InputError naming the option if it cannot be).
+void prepare_tray_shots(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw raekit::InputError("--tray-shots", 0,
+                             fmt::format("cannot create the directory '{}'{}", dir,
+                                         ec ? ": " + ec.message() : std::string()));
+}
+
 int run(RunArgs& a) {
   raekit::domain::RunHooks hooks;
   std::unique_ptr<raekit::render::RunRecorder> recorder;
+  std::unique_ptr<TrayShots> trays;
   if (a.rec.enabled()) {
     std::tie(a.rec.width, a.rec.height) = raekit::render::parse_size(a.size);
     raekit::render::preflight(a.rec);  // options, video dir, ffmpeg: before the cell is built
+  }
+  if (!a.tray_shots.empty()) {
+    prepare_tray_shots(a.tray_shots);
+    trays = std::make_unique<TrayShots>(a);
+  }
+  if (a.rec.enabled() || trays) {
     hooks.on_tick = [&](const raekit::sim::World& w, const raekit::domain::RunStatus& st) {
-      if (!recorder)  // camera and size checks need the model: first tick, before any frame
-        recorder = std::make_unique<raekit::render::RunRecorder>(w.model(), a.rec);
-      (void)recorder->on_tick(w, overlay_of(st));
+      if (a.rec.enabled()) {
+        if (!recorder)  // camera and size checks need the model: first tick, before any frame
+          recorder = std::make_unique<raekit::render::RunRecorder>(w.model(), a.rec);
+        if (recorder->due(w.time())) {
+          std::vector<raekit::render::Ghost> ghosts;
+          if (!a.no_ghosts) {
+            raekit::metrics::ScoreOptions so;
+            so.rules = raekit::metrics::rules_of_year(st.year);
+            ghosts = raekit::render::drawn(raekit::render::target_ghosts(w, shipments_of(st), so));
+          }
+          (void)recorder->on_tick(w, overlay_of(st), &ghosts);
+        }
+      }
+      if (trays) trays->on_tick(w, st);
     };
   }
   apply_params(a);
-  const raekit::metrics::RunResult r = raekit::domain::run_order(a.opts, hooks);
+  raekit::metrics::RunResult r = raekit::domain::run_order(a.opts, hooks);
   if (recorder) std::cerr << recorder->finish().describe() << "\n";
+  // The files written besides the result (a new field: runs without any have none).
+  if (!a.opts.trace.empty()) r.artifacts["trace"] = a.opts.trace;
+  if (!a.rec.video_path.empty()) r.artifacts["video"] = a.rec.video_path;
+  if (!a.rec.frames_dir.empty()) r.artifacts["frames"] = a.rec.frames_dir;
+  if (trays) r.artifacts["tray_shots"] = trays->shots();
   if (!a.out.empty()) raekit::metrics::write_result_atomic(a.out, r);
   std::cout << fmt::format(
       "{}: score {}/{} {} | sim {:.1f} s, wall {:.1f} s | cost {:.1f} | retries {}, "
@@ -121,6 +239,13 @@ RAEKIT_COMMAND(
                      "free:overview, ...) or 'all'")
           ->capture_default_str();
       sub.add_option("--size", a->size, "Frame size WxH")->capture_default_str();
+      sub.add_flag("--no-ghosts", a->no_ghosts,
+                   "Frames and tray shots without the target ghosts (each wanted product drawn "
+                   "translucent at its target pose: green when a right part lies there within "
+                   "ARIAC's tolerance, red a wrong or faulty one, amber misaligned)");
+      sub.add_option("--tray-shots", a->tray_shots,
+                     "Write a PNG of each tray at each delivery to this directory (its paths go "
+                     "to the result's artifacts.tray_shots)");
       // Look-ahead options of planning engines (rae-plan); other engines ignore them.
       auto& p = a->opts.plan;
       sub.add_option("--threads", p.threads, "rae-plan: rollout worker threads (default: cores)")

@@ -55,7 +55,8 @@
     <material name="belt" texture="belt_tex" texrepeat="2 24" specular="0.1"/>
     <material name="belt_frame" rgba="0.6 0.6 0.62 1" specular="0.5" shininess="0.5"/>
     <material name="agv" rgba="0.9 0.5 0.1 1" specular="0.4" shininess="0.4"/>
-    <material name="tray" rgba="0.2 0.55 0.3 1" specular="0.3"/>
+    <!-- Slate, not green: the target ghosts drawn on it are green (right part), red, amber. -->
+    <material name="tray" rgba="0.34 0.37 0.42 1" specular="0.3"/>
     <material name="rail" rgba="0.5 0.5 0.52 1" specular="0.6" shininess="0.6"/>
     <material name="sensor" rgba="0.15 0.15 0.2 1" specular="0.5"/>
     <material name="gear" rgba="0.25 0.7 0.3 1" specular="0.5" shininess="0.6"/>
@@ -74,7 +75,9 @@
            castshadow="false"/>
     <geom name="floor" class="cell" type="plane" size="30 30 0.1" material="floor"/>
 
-    <camera name="overview" pos="5.2 0 4.2" xyaxes="0 1 0 -0.5843 0 0.8115" fovy="55"/>
+    <!-- overview: from above and in front of the belt, 60 deg down onto (0.45, 0, 0.8): the six
+         bins, both arms on their rails and both trays (y = +-3.35) fill a 4:3 frame. -->
+    <camera name="overview" pos="3.05 0 5.3" xyaxes="0 1 0 -0.866 0 0.5" fovy="55"/>
     <camera name="bins" pos="2.6 0 3.4" xyaxes="0 1 0 -0.6787 0 0.7344" fovy="55"/>
     <camera name="bins_1_3" pos="1.3 -1.15 2.7" xyaxes="0 1 0 -0.7778 0 0.6285" fovy="55"/>
     <camera name="bins_4_6" pos="1.3 1.15 2.7" xyaxes="0 1 0 -0.7778 0 0.6285" fovy="55"/>
@@ -82,6 +85,12 @@
             fovy="50"/>
     <camera name="tray1" pos="1.3 3.0 2" xyaxes="0 1 0 -0.7809 0 0.6247" fovy="45"/>
     <camera name="tray2" pos="1.3 -3.0 2" xyaxes="0 1 0 -0.7809 0 0.6247" fovy="45"/>
+    <!-- Straight down onto each tray at its station (0.5 x 0.7 m, long side up the picture,
+         the belt side on the right), just below the AGV's logical camera (z 1.72-1.78): 0.93 m
+         above the tray, a 52 deg fovy frames 0.9 m, so a portrait viewport (2:3) shows the
+         whole tray. The split view "trays" puts them side by side. -->
+    <camera name="tray1_top" pos="0.3 3.0 1.68" xyaxes="1 0 0 0 1 0" fovy="52"/>
+    <camera name="tray2_top" pos="0.3 -3.0 1.68" xyaxes="1 0 0 0 1 0" fovy="52"/>
     <camera name="arm1" pos="2.2 2.6 2.3" xyaxes="-0.6624 0.7491 0 -0.3417 -0.3022 0.8899"
             fovy="50"/>
     <camera name="arm2" pos="2.2 -2.6 2.3" xyaxes="0.6624 0.7491 0 -0.3417 0.3022 0.8899"

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <set>
 
 #include <fmt/format.h>
 #include <sys/resource.h>
@@ -139,20 +140,6 @@ double peak_rss_mb() {
   rusage u{};
   if (getrusage(RUSAGE_SELF, &u) != 0) return 0.0;
   return static_cast<double>(u.ru_maxrss) / 1024.0;
-}
-
-/// Per-arm activity from the agenda: the top element of each stack running an arm command.
-std::array<ArmActivity, 2> arm_activity(const acting::Engine& engine) {
-  std::array<ArmActivity, 2> out;
-  for (const auto& st : engine.agenda()) {
-    if (st.elements.empty()) continue;
-    const acting::StackElement& top = st.elements.back();
-    if (!top.command) continue;
-    const int a = exec::command_arm(*top.command);
-    if (a == 0) continue;
-    out[a - 1] = {top.task.to_string(), top.method.to_string(), top.command->to_string()};
-  }
-  return out;
 }
 
 /// Where an order paused by `by` resumes in the queue: right after `by` (the front when `by`
@@ -384,7 +371,7 @@ class Publisher {
     std::string s = current.empty() ? "idle" : current;
     if (!engine.agenda().empty()) s = acting::describe(engine.agenda().front());
     rs.summary = fmt::format("t={:.1f} {}", world_.time(), s);
-    rs.arms = arm_activity(engine);
+    rs.arms = arms_.update(engine.agenda());
     if (world_.announcements().size() != status_announced_ ||
         world_.delivery_count() != status_deliveries_) {  // re-score only when it can change
       status_announced_ = world_.announcements().size();
@@ -397,6 +384,10 @@ class Publisher {
     rs.score = status_score_[0];
     rs.max_score = status_score_[1];
     rs.deliveries = static_cast<int>(world_.delivery_count());
+    rs.year = trial_.year;
+    rs.kits.reserve(belief.kits.size());
+    for (const auto& k : belief.kits)
+      rs.kits.push_back({k.order, k.shipment, k.destination, k.agv, k.delivered, k.cancelled});
     return rs;
   }
 
@@ -408,9 +399,73 @@ class Publisher {
   std::size_t completed_seen_ = 0, deliveries_seen_ = 0;
   std::size_t status_announced_ = 0, status_deliveries_ = 0;  // the overlay's score cache
   std::array<int, 2> status_score_{0, 0};
+  ArmActivityTracker arms_;  // the overlay's arm lines
 };
 
 }  // namespace
+
+namespace {
+
+/// The arm a refinement element works with, from its task or method (the domain's signatures,
+/// docs/domain.md): get_part / pick_from / place_part / recover_part / let_go (arm, ...), and the
+/// methods m_direct(arm) and m_throw_away(arm). 0 when it names none.
+int element_arm(const acting::StackElement& e) {
+  static const std::set<std::string> arm_tasks{"get_part", "pick_from", "place_part",
+                                                "recover_part", "let_go"};
+  static const std::set<std::string> arm_methods{"m_direct", "m_throw_away"};
+  const auto arm_of = [](const acting::Values& v) {
+    if (v.empty() || !v[0].is_int()) return 0;
+    const auto a = v[0].as_int();
+    return a == 1 || a == 2 ? static_cast<int>(a) : 0;
+  };
+  if (arm_tasks.count(e.task.name)) return arm_of(e.task.args);
+  if (arm_methods.count(e.method.method)) return arm_of(e.method.params);
+  return 0;
+}
+
+}  // namespace
+
+std::array<ArmActivity, 2> ArmActivityTracker::update(
+    const std::vector<acting::RefinementStack>& agenda) {
+  std::array<ArmActivity, 2> out;
+  std::map<acting::StackId, int> seen;
+  // Arm commands first: they name their arm.
+  for (const auto& st : agenda) {
+    if (st.elements.empty()) continue;
+    const acting::StackElement& top = st.elements.back();
+    const int a = top.command ? exec::command_arm(*top.command) : 0;
+    if (a == 0) continue;
+    seen[st.id] = a;
+    out[a - 1] = {top.task.to_string(), top.method.to_string(), top.command->to_string()};
+  }
+  // Commands without an arm (sense, wait) run for the arm of their refinement: the nearest
+  // element that names one, or else, for a sense (a QC check over the tray, a part shown to a
+  // camera), the arm this stack commanded last. deliver(agv) drives no arm.
+  for (const auto& st : agenda) {
+    if (st.elements.empty()) continue;
+    const acting::StackElement& top = st.elements.back();
+    if (!top.command || exec::command_arm(*top.command) != 0 || top.command->name == "deliver")
+      continue;
+    int a = 0;
+    for (auto e = st.elements.rbegin(); e != st.elements.rend() && a == 0; ++e) a = element_arm(*e);
+    if (a == 0 && top.command->name == "sense") {
+      const auto it = last_arm_.find(st.id);
+      if (it != last_arm_.end()) a = it->second;
+    }
+    if (a == 0 || !out[a - 1].task.empty()) continue;
+    out[a - 1] = {top.task.to_string(), top.method.to_string(), top.command->to_string()};
+  }
+  // Remember each live stack's last arm command.
+  for (const auto& st : agenda) {
+    if (const auto it = seen.find(st.id); it != seen.end()) last_arm_[st.id] = it->second;
+  }
+  for (auto it = last_arm_.begin(); it != last_arm_.end();) {
+    const bool live = std::any_of(agenda.begin(), agenda.end(),
+                                  [&](const acting::RefinementStack& s) { return s.id == it->first; });
+    it = live ? std::next(it) : last_arm_.erase(it);
+  }
+  return out;
+}
 
 std::vector<const DeliveryRecord*> match_deliveries(
     const std::vector<DeliveryRecord>& records,

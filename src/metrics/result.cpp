@@ -115,6 +115,7 @@ void to_json(nlohmann::json& j, const RunResult& r) {
       {"recoveries", r.recoveries},
       {"warnings", r.warnings},
   };
+  if (!r.artifacts.empty()) j["artifacts"] = r.artifacts;  // added later, only when there are any
 }
 
 void from_json(const nlohmann::json& j, RunResult& r) {
@@ -154,6 +155,8 @@ void from_json(const nlohmann::json& j, RunResult& r) {
     if (const auto it = j.find("lost_by_cause"); it != j.end()) it->get_to(x.lost_by_cause);
     if (const auto it = j.find("recoveries"); it != j.end()) it->get_to(x.recoveries);
     j.at("warnings").get_to(x.warnings);
+    x.artifacts = j.value("artifacts", nlohmann::json::object());  // added later
+    if (!x.artifacts.is_object()) throw std::invalid_argument("result JSON: artifacts not an object");
     r = std::move(x);
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(fmt::format("result JSON: {}", e.what()));

@@ -380,7 +380,8 @@ std::vector<RunSpec> plan_runs(const SweepOptions& opts) {
 
 bool same_outcome(const RunResult& a, const RunResult& b) {
   auto ja = to_json(a), jb = to_json(b);
-  for (const char* k : {"wall_time", "planning_time", "peak_rss_mb"}) {  // machine-dependent
+  // Machine-dependent, or not an outcome (the files a run wrote besides its result).
+  for (const char* k : {"wall_time", "planning_time", "peak_rss_mb", "artifacts"}) {
     ja.erase(k);
     jb.erase(k);
   }

@@ -200,28 +200,42 @@ double RunRecorder::next_frame_time() const {
   return opt_.start_time + static_cast<double>(next_k_) / opt_.fps;
 }
 
-int RunRecorder::on_tick(const sim::World& world, const OverlayInfo& info) {
-  return on_tick(world.data(), world.time(), info);
+int RunRecorder::on_tick(const sim::World& world, const OverlayInfo& info,
+                         const std::vector<Ghost>* ghosts) {
+  return on_tick(world.data(), world.time(), info, ghosts);
 }
 
-int RunRecorder::on_tick(const mjData* d, double sim_time, const OverlayInfo& info) {
+namespace {
+/// The last boundary start + k/fps reached by sim_time (a tiny tolerance absorbs the rounding
+/// of accumulated time steps: 200 * 0.01 may be 1.9999999999).
+long boundary(double sim_time, double start, double fps) {
+  return static_cast<long>(std::floor((sim_time - start) * fps + 1e-6));
+}
+}  // namespace
+
+bool RunRecorder::due(double sim_time) const {
+  return !finished_ && sim_time + 1e-9 >= opt_.start_time &&
+         boundary(sim_time, opt_.start_time, opt_.fps) >= next_k_;
+}
+
+int RunRecorder::on_tick(const mjData* d, double sim_time, const OverlayInfo& info,
+                         const std::vector<Ghost>* ghosts) {
   if (finished_) throw std::logic_error("RunRecorder::on_tick after finish()");
   if (sim_time + 1e-9 < opt_.start_time) return 0;
-  // The last boundary start + k/fps reached by sim_time (a tiny tolerance absorbs the rounding
-  // of accumulated time steps: 200 * 0.01 may be 1.9999999999).
-  const long k = static_cast<long>(std::floor((sim_time - opt_.start_time) * opt_.fps + 1e-6));
+  const long k = boundary(sim_time, opt_.start_time, opt_.fps);
   if (k < next_k_) return 0;
   const int repeat = static_cast<int>(k - next_k_ + 1);
   next_k_ = k + 1;
-  emit(d, sim_time, info, repeat);
+  emit(d, sim_time, info, repeat, ghosts);
   return repeat;
 }
 
-void RunRecorder::emit(const mjData* d, double sim_time, const OverlayInfo& info, int repeat) {
+void RunRecorder::emit(const mjData* d, double sim_time, const OverlayInfo& info, int repeat,
+                       const std::vector<Ghost>* ghosts) {
   const auto t0 = std::chrono::steady_clock::now();
   const Overlay ov = make_overlay(sim_time, info);
   for (size_t c = 0; c < cameras_.size(); ++c) {
-    const Image img = renderer_->render(d, cameras_[c], opt_.overlay ? &ov : nullptr);
+    const Image img = renderer_->render(d, cameras_[c], opt_.overlay ? &ov : nullptr, ghosts);
     ++renders_;
     if (!frame_dirs_[c].empty()) {
       // A tick that crossed several boundaries repeats its frame under the next numbers.

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include <Eigen/Geometry>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -93,12 +94,34 @@ const std::vector<FreeCameraPreset>& free_camera_presets() {
   return presets;
 }
 
+const std::vector<SplitView>& split_views() {
+  static const std::vector<SplitView> views{{"trays", {"tray2_top", "tray1_top"}}};
+  return views;
+}
+
+namespace {
+
+/// The split view named `camera` whose cameras `m` has, or nullptr.
+const SplitView* find_split(const mjModel* m, const std::string& camera) {
+  for (const auto& v : split_views()) {
+    if (camera != v.name) continue;
+    for (const char* c : v.cameras)
+      if (mj_name2id(m, mjOBJ_CAMERA, c) < 0) return nullptr;
+    return &v;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 std::vector<std::string> camera_names(const mjModel* m) {
   std::vector<std::string> names;
   for (int i = 0; i < m->ncam; ++i) {
     const char* n = mj_id2name(m, mjOBJ_CAMERA, i);
     if (n && *n) names.emplace_back(n);
   }
+  for (const auto& v : split_views())
+    if (find_split(m, v.name)) names.emplace_back(v.name);
   for (const auto& p : free_camera_presets()) names.emplace_back(p.name);
   return names;
 }
@@ -259,29 +282,96 @@ std::pair<std::string, std::string> join_columns(
 
 }  // namespace
 
-Image Renderer::render(const mjData* d, const std::string& camera, const Overlay* overlay) {
-  gl_->check_thread("Renderer::render");
-  if (!d) throw std::invalid_argument("Renderer::render: null mjData");
-  set_camera(camera);
-  gl_->make_current();
-  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
-
+void Renderer::update_scene(mjData* dd, const std::vector<Ghost>* ghosts) {
   // mjv_updateScene takes mjData* but only reads the state; it may use the scratch stack and
   // raise the VGEOMFULL warning. Restore those so rendering leaves mjData exactly as it was.
-  auto* dd = const_cast<mjData*>(d);
   const int pstack = dd->pstack;
   const int maxuse_stack = dd->maxuse_stack;
   std::array<mjWarningStat, mjNWARNING> warnings;
   std::memcpy(warnings.data(), dd->warning, sizeof(dd->warning));
   mjv_updateScene(m_, dd, &opt_, nullptr, &cam_, mjCAT_ALL, &scn_);
-  last_scene_full_ = scn_.ngeom >= scn_.maxgeom ||
+  last_scene_full_ = last_scene_full_ || scn_.ngeom >= scn_.maxgeom ||
                      dd->warning[mjWARN_VGEOMFULL].number != warnings[mjWARN_VGEOMFULL].number;
   dd->pstack = pstack;
   dd->maxuse_stack = maxuse_stack;
   std::memcpy(dd->warning, warnings.data(), sizeof(dd->warning));
+  if (!ghosts) return;
+
+  // Ghosts: decor geoms in the abstract scene only (never in the model, nothing collides).
+  for (const Ghost& g : *ghosts) {
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(g.mat);
+    const Eigen::Map<const Eigen::Vector3d> p(g.pos);
+    auto add = [&](int type, const mjtNum size[3], const Eigen::Vector3d& pos,
+                   const Eigen::Matrix3d& rot) {
+      if (scn_.ngeom >= scn_.maxgeom) {
+        last_scene_full_ = true;
+        return;
+      }
+      mjvGeom* vg = scn_.geoms + scn_.ngeom++;
+      const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> rm = rot;
+      mjv_initGeom(vg, type, size, pos.data(), rm.data(), g.rgba.data());
+      vg->category = mjCAT_DECOR;
+      vg->emission = 0.2f;
+      vg->transparent = g.rgba[3] < 1.0f ? 1 : 0;
+    };
+    if (g.body < 0 || g.body >= m_->nbody) {
+      const mjtNum size[3] = {0.03, 0.03, 0.01};
+      add(mjGEOM_BOX, size, p + Eigen::Vector3d(0, 0, 0.01), R);
+      continue;
+    }
+    for (int k = 0; k < m_->body_geomnum[g.body]; ++k) {
+      const int geom = m_->body_geomadr[g.body] + k;
+      if (m_->geom_type[geom] == mjGEOM_MESH || m_->geom_type[geom] == mjGEOM_HFIELD ||
+          m_->geom_type[geom] == mjGEOM_PLANE)
+        continue;
+      // A ghost is 4 % larger than its part, so that a part lying exactly there stays visible
+      // through it and the ghost's rim shows around it.
+      mjtNum size[3];
+      for (int i = 0; i < 3; ++i) size[i] = 1.04 * m_->geom_size[3 * geom + i];
+      const mjtNum* q = m_->geom_quat + 4 * geom;
+      const Eigen::Quaterniond gq(q[0], q[1], q[2], q[3]);
+      const Eigen::Vector3d gp(m_->geom_pos[3 * geom], m_->geom_pos[3 * geom + 1],
+                               m_->geom_pos[3 * geom + 2]);
+      add(m_->geom_type[geom], size, p + R * gp, R * gq.toRotationMatrix());
+    }
+  }
+}
+
+Image Renderer::render(const mjData* d, const std::string& camera, const Overlay* overlay,
+                       const std::vector<Ghost>* ghosts) {
+  gl_->check_thread("Renderer::render");
+  if (!d) throw std::invalid_argument("Renderer::render: null mjData");
+  const SplitView* split = find_split(m_, camera);
+  if (!split) set_camera(camera);  // throws for an unknown name before any GL work
+  gl_->make_current();
+  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+  auto* dd = const_cast<mjData*>(d);
+  last_scene_full_ = false;
+  // MuJoCo's shadow pass draws every geom of the scene, translucent ones included: a ghost would
+  // cast a shadow as if a part were there. With ghosts, no shadows.
+  const bool with_ghosts = ghosts && !ghosts->empty();
+  scn_.flags[mjRND_SHADOW] = options_.shadows && !with_ghosts ? 1 : 0;
 
   const mjrRect viewport{0, 0, options_.width, options_.height};
-  mjr_render(viewport, &scn_, &con_);
+  if (split) {
+    // Equal viewports left to right; the last one takes the rounding remainder.
+    const int n = static_cast<int>(split->cameras.size());
+    const int w = options_.width / n;
+    for (int i = 0; i < n; ++i) {
+      set_camera(split->cameras[static_cast<std::size_t>(i)]);
+      update_scene(dd, ghosts);
+      const mjrRect vp{i * w, 0, i == n - 1 ? options_.width - i * w : w, options_.height};
+      mjr_render(vp, &scn_, &con_);
+    }
+    // A thin dark line between the views.
+    for (int i = 1; i < n; ++i) {
+      const mjrRect line{i * w - 1, 0, 2, options_.height};
+      mjr_rectangle(line, 0.1f, 0.1f, 0.1f, 1.0f);
+    }
+  } else {
+    update_scene(dd, ghosts);
+    mjr_render(viewport, &scn_, &con_);
+  }
   if (overlay) {
     const std::array<std::pair<int, const std::vector<std::pair<std::string, std::string>>*>, 4>
         corners{{{mjGRID_TOPLEFT, &overlay->top_left},

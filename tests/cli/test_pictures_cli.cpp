@@ -117,3 +117,88 @@ TEST(CliRunSlow, MissingFfmpegOrBadCameraFailBeforeTheRun) {
   EXPECT_EQ(o.rc, 2) << o.output;
   EXPECT_FALSE(fs::exists(d / "r.json"));
 }
+
+namespace {
+
+/// Pixels clearly green (a ghost whose part lies right there).
+std::size_t green_pixels(const raekit::render::Image& img) {
+  std::size_t n = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const auto p = img.pixel(x, y);
+      if (p[1] > p[0] + 60 && p[1] > p[2] + 60) ++n;
+    }
+  return n;
+}
+
+/// The result without the wall-clock measurements and the files written (not outcomes).
+nlohmann::json outcome(nlohmann::json j) {
+  for (const char* k : {"wall_time", "planning_time", "peak_rss_mb", "artifacts"}) j.erase(k);
+  return j;
+}
+
+}  // namespace
+
+// ARIAC final_01 at 0 s: the ghosts of order_0's two shipments (3 products each), one per tray,
+// nothing placed yet; --no-ghosts draws none.
+TEST(CliSnapshotSlow, Final01AtZeroShowsEveryTargetGhost) {
+  const fs::path d = scratch("snapshot_ghosts");
+  auto o = sh(kBin + " snapshot " + kFinal01 + " -o " + (d / "trays.png").string() +
+              " --camera trays --size 480x360");
+  ASSERT_EQ(o.rc, 0) << o.output;
+  EXPECT_NE(o.output.find("ghosts on tray 1: order_0 shipment 0 (3 pending)"), std::string::npos)
+      << o.output;
+  EXPECT_NE(o.output.find("ghosts on tray 2: order_0 shipment 1 (3 pending)"), std::string::npos)
+      << o.output;
+  o = sh(kBin + " snapshot " + kFinal01 + " -o " + (d / "plain.png").string() +
+         " --camera trays --size 480x360 --no-ghosts");
+  ASSERT_EQ(o.rc, 0) << o.output;
+  EXPECT_EQ(o.output.find("ghosts on tray"), std::string::npos) << o.output;
+  const auto with = raekit::render::read_png((d / "trays.png").string());
+  const auto without = raekit::render::read_png((d / "plain.png").string());
+  // Pale blue (pending) ghosts: bluish pixels only in the frame with them, on both halves.
+  auto bluish = [](const raekit::render::Image& img, int x0, int x1) {
+    int n = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = x0; x < x1; ++x) {
+        const auto p = img.pixel(x, y);
+        if (p[2] > p[0] + 40 && p[2] > 150) ++n;
+      }
+    return n;
+  };
+  EXPECT_GT(bluish(with, 0, 240), 100);
+  EXPECT_GT(bluish(with, 240, 480), 100);
+  EXPECT_LT(bluish(without, 0, 480), 20);
+}
+
+// A run with a video: ghosts or not, the same result; --tray-shots takes a picture of the tray
+// at the delivery, where every ghost is green (the default order, fully delivered), and lists it
+// in the result's artifacts.
+TEST(CliRunRenderSlow, GhostsDoNotChangeTheResultAndTrayShotsAreGreen) {
+  const fs::path d = scratch("run_ghosts");
+  const std::string common = kBin + " run " + kOrder + " --seed 1 -q --fps 1 --size 160x120";
+  auto o = sh(common + " --out " + (d / "ghosts.json").string() + " --video " +
+              (d / "ghosts.mp4").string() + " --tray-shots " + (d / "trays").string());
+  ASSERT_EQ(o.rc, 0) << o.output;
+  o = sh(common + " --out " + (d / "plain.json").string() + " --video " +
+         (d / "plain.mp4").string() + " --no-ghosts");
+  ASSERT_EQ(o.rc, 0) << o.output;
+  const auto g = read_json(d / "ghosts.json"), p = read_json(d / "plain.json");
+  EXPECT_EQ(outcome(g), outcome(p));
+  EXPECT_EQ(p["artifacts"], nlohmann::json({{"video", (d / "plain.mp4").string()}}));
+  ASSERT_TRUE(g["success"].get<bool>()) << g.dump();
+  const auto shots = g["artifacts"]["tray_shots"];
+  ASSERT_EQ(shots.size(), 1u) << g.dump();
+  EXPECT_EQ(shots[0]["order"], "order_0");
+  EXPECT_EQ(shots[0]["shipment"], 0);
+  EXPECT_DOUBLE_EQ(shots[0]["time"].get<double>(),
+                   g["shipments"][0]["delivery_time"].get<double>());
+  const int agv = shots[0]["agv"].get<int>();
+  EXPECT_EQ(agv, g["shipments"][0]["agv"].get<int>());
+  EXPECT_EQ(shots[0]["path"], (d / "trays" / ("default_rae_s1_1_agv" + std::to_string(agv) +
+                                              ".png")).string());
+  const auto img = raekit::render::read_png(shots[0]["path"].get<std::string>());
+  EXPECT_EQ(img.width, 240);
+  EXPECT_EQ(img.height, 360);
+  EXPECT_GT(green_pixels(img), 200u) << "the delivered parts' ghosts are green";
+}

@@ -16,6 +16,7 @@ TEST(DomainRunStatusSlow, ArmActivityAndScoreSoFarFollowTheRun) {
   o.quiet = true;
   std::set<std::string> commands[2];
   std::set<std::string> tasks[2];
+  long waits[2] = {0, 0};  // ticks an arm was shown sensing or waiting
   int ticks = 0, score_before_delivery = -1, last_score = -1, last_max = -1, deliveries = 0;
   double last_time = -1.0;
   bool time_monotonic = true;
@@ -31,8 +32,13 @@ TEST(DomainRunStatusSlow, ArmActivityAndScoreSoFarFollowTheRun) {
         continue;
       }
       EXPECT_FALSE(act.method.empty()) << act.task;
-      // The command drives this arm: its first argument is the arm number.
-      EXPECT_NE(act.command.find("(" + std::to_string(a + 1)), std::string::npos) << act.command;
+      // The command drives this arm (its first argument is the arm number), or it is a sense or
+      // a wait run for it (ArmActivityTracker): the QC check of a part just placed.
+      const std::string name = act.command.substr(0, act.command.find('('));
+      if (name == "sense" || name == "wait")
+        ++waits[a];
+      else
+        EXPECT_NE(act.command.find("(" + std::to_string(a + 1)), std::string::npos) << act.command;
       commands[a].insert(act.command.substr(0, act.command.find('(')));
       tasks[a].insert(act.task.substr(0, act.task.find('(')));
     }
@@ -50,6 +56,8 @@ TEST(DomainRunStatusSlow, ArmActivityAndScoreSoFarFollowTheRun) {
   EXPECT_TRUE(all.count("move_above")) << all.size();
   EXPECT_TRUE(all.count("suction"));
   EXPECT_TRUE(all.count("approach"));
+  // The QC checks after each place show on an arm: it is not "idle" while it waits over the tray.
+  EXPECT_GT(waits[0] + waits[1], 0);
   // Nothing scores before the first delivery; after the last tick the score so far is the run's.
   EXPECT_EQ(score_before_delivery, 0);
   EXPECT_EQ(deliveries, 1);

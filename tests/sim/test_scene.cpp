@@ -17,7 +17,7 @@ TEST(Scene, StaticCellCompilesAlone) {
   auto m = load_mjcf_file(RAEKIT_SOURCE_DIR "/scenes/cell.xml");
   EXPECT_EQ(m->opt.timestep, 0.002);
   for (const char* cam : {"overview", "bins", "bins_1_3", "bins_4_6", "belt", "tray1", "tray2",
-                          "arm1", "arm2"})
+                          "tray1_top", "tray2_top", "arm1", "arm2"})
     EXPECT_GE(mj_name2id(m.get(), mjOBJ_CAMERA, cam), 0) << cam;
   EXPECT_EQ(m->vis.global.offwidth, 1920);
   EXPECT_EQ(m->vis.global.offheight, 1080);

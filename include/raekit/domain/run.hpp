@@ -4,12 +4,14 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "raekit/acting/engine.hpp"
 #include "raekit/common/params.hpp"
 #include "raekit/domain/methods.hpp"
 #include "raekit/metrics/result.hpp"
@@ -72,6 +74,31 @@ struct ArmActivity {
   std::string command;  ///< the running command, "move_above(1, ...)"
 };
 
+/// A kit (one shipment) as the agent holds it, for viewers (render::ShipmentView).
+struct KitStatus {
+  std::string order;        ///< the order id (an update's id once it replaced the original)
+  int shipment = 0;
+  std::string destination;  ///< "agv1", "agv2", "any"
+  int agv = 0;              ///< the tray it is built on; 0 = not chosen yet
+  bool delivered = false;   ///< its AGV is back from the delivery
+  bool cancelled = false;   ///< replaced by an update
+};
+
+/// What each arm is doing, from the agenda, tick after tick (the overlay's arm lines). An arm
+/// command (move_above(1, ...)) names its arm. A command without one (sense, wait) runs for the
+/// arm of its refinement: the nearest element whose task or method names an arm (get_part(2, ..),
+/// m_direct(1), ...), or, for a sense, the arm its stack commanded last (the QC check of a part
+/// just placed: the arm waits over the tray). deliver(agv) drives no arm. An arm is idle ("")
+/// only when nothing in the agenda runs for it.
+class ArmActivityTracker {
+ public:
+  /// Call once per tick with the engine's agenda.
+  std::array<ArmActivity, 2> update(const std::vector<acting::RefinementStack>& agenda);
+
+ private:
+  std::map<acting::StackId, int> last_arm_;  ///< per live stack: the arm it commanded last
+};
+
 /// The run as a viewer sees it after a tick (for overlays; never fed back to the agent).
 struct RunStatus {
   double time = 0.0;                ///< sim time (s)
@@ -81,6 +108,8 @@ struct RunStatus {
   int score = 0;       ///< score of the shipments delivered so far (scorer, ground truth)
   int max_score = 0;   ///< the announced orders' maximum score so far
   int deliveries = 0;  ///< shipments delivered so far
+  std::vector<KitStatus> kits;  ///< the belief's kits, in its order
+  int year = 2019;              ///< the trial's ARIAC year (its scorer's rules)
 };
 
 /// Callbacks for renderers and tools (they must not change results).

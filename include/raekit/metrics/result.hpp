@@ -51,6 +51,11 @@ struct RunResult {
   /// Recoveries by kind ("physics re-seat": a part re-seated after a bad acceleration); empty: none.
   std::map<std::string, int> recoveries;
   std::vector<std::string> warnings;
+  /// Files the run wrote besides the result, for reports (`raekit report`); empty: none, and then
+  /// not written. Keys: "trace", "video", "frames" (paths as given to `raekit run`) and
+  /// "tray_shots": [{"agv", "order", "shipment", "time", "path"}], one PNG of each tray at each
+  /// delivery (`--tray-shots DIR`). Not an outcome: sweeps' same-result test ignores it.
+  nlohmann::json artifacts = nlohmann::json::object();
 
   /// efficiency = success && cost > 0 ? 1 / cost : 0.
   void finalize();

@@ -155,7 +155,7 @@ struct SweepReport {
                                                bool repair = false);
 
 /// Whether two results of the same key agree on everything but the wall-clock measurements
-/// (wall_time, planning_time).
+/// (wall_time, planning_time, peak_rss_mb) and the files the runs wrote (artifacts).
 [[nodiscard]] bool same_outcome(const RunResult& a, const RunResult& b);
 
 /// Run the sweep: skip the runs already in out/runs.jsonl, execute the others `jobs` at a time

@@ -128,9 +128,15 @@ class RunRecorder {
   /// next 1/fps boundary (see the file comment). Returns the number of frames emitted (0 when
   /// none was due). Throws std::runtime_error if a PNG cannot be written or ffmpeg died,
   /// std::logic_error after finish() or from another thread.
-  int on_tick(const mjData* d, double sim_time, const OverlayInfo& info = {});
-  /// Convenience: on_tick(world.data(), world.time(), info).
-  int on_tick(const sim::World& world, const OverlayInfo& info = {});
+  /// `ghosts` (optional): target ghosts drawn in the frame (ghosts.hpp); compute them only when
+  /// due() says a frame is due.
+  int on_tick(const mjData* d, double sim_time, const OverlayInfo& info = {},
+              const std::vector<Ghost>* ghosts = nullptr);
+  /// Convenience: on_tick(world.data(), world.time(), info, ghosts).
+  int on_tick(const sim::World& world, const OverlayInfo& info = {},
+              const std::vector<Ghost>* ghosts = nullptr);
+  /// Whether on_tick at `sim_time` would render a frame (cheap: to skip computing its inputs).
+  [[nodiscard]] bool due(double sim_time) const;
   /// Closes the video(s) (renamed into place on success; std::runtime_error with ffmpeg's
   /// output otherwise) and reports what was written. Idempotent: later calls return the same.
   RecordingSummary finish();
@@ -142,7 +148,8 @@ class RunRecorder {
   [[nodiscard]] double next_frame_time() const;
 
  private:
-  void emit(const mjData* d, double sim_time, const OverlayInfo& info, int repeat);
+  void emit(const mjData* d, double sim_time, const OverlayInfo& info, int repeat,
+            const std::vector<Ghost>* ghosts);
 
   const mjModel* m_;
   RecorderOptions opt_;

@@ -23,6 +23,7 @@
 /// non-const pointer; the scratch stack and the warning counters it may touch are restored).
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <thread>
@@ -90,6 +91,16 @@ struct Overlay {
   [[nodiscard]] bool empty() const;
 };
 
+/// A translucent copy of a model body's geoms drawn at another pose: rendering only (added to the
+/// abstract scene after mjv_updateScene; the model and mjData are untouched, nothing collides).
+/// Used for target ghosts (ghosts.hpp).
+struct Ghost {
+  int body = -1;                 ///< the model body whose geoms are drawn; -1: a small marker box
+  double pos[3] = {0, 0, 0};     ///< the body frame's world position
+  double mat[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  ///< its world orientation (row-major)
+  std::array<float, 4> rgba{0.25f, 0.6f, 1.0f, 0.5f};  ///< colour; alpha < 1: translucent
+};
+
 /// The extent of a model's visible geometry at qpos0 (planes, height fields and geoms hidden by
 /// default excluded): a bounding sphere. Falls back to m->stat when there is no such geom.
 struct SceneBounds {
@@ -111,8 +122,17 @@ struct FreeCameraPreset {
 /// "free:front" (camera on -y looking along +y), "free:side" (camera on -x looking along +x).
 [[nodiscard]] const std::vector<FreeCameraPreset>& free_camera_presets();
 
-/// Every camera name render() accepts: the model's named cameras (in id order), then the
-/// free-camera presets.
+/// Split views: one camera name for several model cameras drawn side by side, left to right, in
+/// equal viewports. "trays" = tray2_top + tray1_top (both kit trays seen from straight above,
+/// tray 2 on the left as in the overview), offered when the model has those cameras.
+struct SplitView {
+  const char* name;
+  std::vector<const char*> cameras;
+};
+[[nodiscard]] const std::vector<SplitView>& split_views();
+
+/// Every camera name render() accepts: the model's named cameras (in id order), the split views
+/// whose cameras the model has, then the free-camera presets.
 [[nodiscard]] std::vector<std::string> camera_names(const mjModel* m);
 
 /// Renders frames of one model off-screen. Owns a GlContext, an mjvScene and an mjrContext.
@@ -131,8 +151,11 @@ class Renderer {
   /// camera_names()), with an optional text overlay. Returns options().width x height RGB,
   /// rows top-down. Throws std::invalid_argument for an unknown camera (listing the available
   /// names), std::logic_error when called from another thread than the constructor's.
+  /// `ghosts` (optional) are drawn over the scene in every view (see Ghost); a frame with ghosts
+  /// has no shadows (MuJoCo's shadow pass would give them one).
   [[nodiscard]] Image render(const mjData* d, const std::string& camera,
-                             const Overlay* overlay = nullptr);
+                             const Overlay* overlay = nullptr,
+                             const std::vector<Ghost>* ghosts = nullptr);
 
   [[nodiscard]] const RenderOptions& options() const { return options_; }
   [[nodiscard]] const mjModel* model() const { return m_; }
@@ -142,6 +165,8 @@ class Renderer {
 
  private:
   void set_camera(const std::string& camera);
+  /// mjv_updateScene for cam_ (mjData restored as it was), then the ghosts.
+  void update_scene(mjData* d, const std::vector<Ghost>* ghosts);
 
   const mjModel* m_;
   RenderOptions options_;
