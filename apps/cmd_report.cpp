@@ -131,8 +131,11 @@ int report(const ReportArgs& a) {
   const fs::path scratch =
       out_dir / fmt::format(".{}.runs-{}.jsonl", fs::path(a.out).filename().string(), getpid());
   raekit::write_file_atomic(scratch, lines);
-  std::vector<std::string> argv{"python3", script.string(), a.dir, "-o", a.out,
+  // Through its #! line (/usr/bin/python3, Debian's python3-matplotlib), as scripts/plot_sweep:
+  // another python3 first on PATH may lack matplotlib.
+  std::vector<std::string> argv{script.string(), a.dir, "-o", a.out,
                                 "--runs", scratch.string(), "--runs-name", jsonl.string()};
+  if (::access(script.c_str(), X_OK) != 0) argv.insert(argv.begin(), "/usr/bin/python3");
   if (!a.title.empty()) {
     argv.emplace_back("--title");
     argv.push_back(a.title);

@@ -60,9 +60,10 @@ void apply_params(RunArgs& a) {
 /// The name of "name(args...)".
 std::string head(const std::string& call) { return call.substr(0, call.find('(')); }
 
-/// "get_part(1, gear_part) > m_from_bin > move_above", or "idle": short enough for a 640 px frame.
+/// "get_part(1, gear_part) > m_from_bin > move_above", "waits for deliver(2)" (its stack runs a
+/// command for no arm) or "idle": short enough for a 640 px frame.
 std::string arm_line(const raekit::domain::ArmActivity& act) {
-  if (act.task.empty()) return "idle";
+  if (act.task.empty()) return act.waits_for.empty() ? "idle" : "waits for " + act.waits_for;
   std::string s = fmt::format("{} > {} > {}", act.task, head(act.method), head(act.command));
   if (s.size() > 60) s = s.substr(0, 57) + "...";
   return s;
@@ -108,11 +109,21 @@ class TrayShots {
         ro.width = kTrayShotWidth;
         ro.height = kTrayShotHeight;
         renderer_ = std::make_unique<raekit::render::Renderer>(w.model(), ro);
+        // The arms are not drawn: one often still stands over the tray it just filled.
+        std::vector<int> arms;
+        for (const char* b : {"arm1_base", "arm2_base"})
+          arms.push_back(mj_name2id(w.model(), mjOBJ_BODY, b));
+        renderer_->set_hidden_bodies(arms);
       }
       const auto ghosts = ghosts_of(w, st);
       std::vector<raekit::render::Ghost> drawn;
-      for (const auto& g : ghosts)
-        if (g.agv == agv) drawn.push_back(g.drawn);
+      nlohmann::json states = nlohmann::json::object();  // what the ghosts say: {"right": 3, ...}
+      for (const auto& g : ghosts) {
+        if (g.agv != agv) continue;
+        drawn.push_back(g.drawn);
+        const char* k = raekit::render::to_string(g.state);
+        states[k] = states.value(k, 0) + 1;
+      }
       // The shipment delivered: the one the tray showed (its kit is still undelivered while
       // the AGV drives off).
       std::string order;
@@ -133,7 +144,8 @@ class TrayShots {
                         {"order", order},
                         {"shipment", shipment},
                         {"time", truth.deliveries[seen_].time},
-                        {"path", path.string()}});
+                        {"path", path.string()},
+                        {"ghosts", states}});
     }
   }
   [[nodiscard]] const nlohmann::json& shots() const { return shots_; }

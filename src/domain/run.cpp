@@ -455,14 +455,30 @@ std::array<ArmActivity, 2> ArmActivityTracker::update(
     if (a == 0 || !out[a - 1].task.empty()) continue;
     out[a - 1] = {top.task.to_string(), top.method.to_string(), top.command->to_string()};
   }
-  // Remember each live stack's last arm command.
-  for (const auto& st : agenda) {
-    if (const auto it = seen.find(st.id); it != seen.end()) last_arm_[st.id] = it->second;
+  // Remember each live stack's arm commands.
+  for (const auto& [id, a] : seen) {
+    last_arm_[id] = a;
+    commanded_[id][static_cast<std::size_t>(a - 1)] = true;
   }
-  for (auto it = last_arm_.begin(); it != last_arm_.end();) {
-    const bool live = std::any_of(agenda.begin(), agenda.end(),
-                                  [&](const acting::RefinementStack& s) { return s.id == it->first; });
-    it = live ? std::next(it) : last_arm_.erase(it);
+  const auto live = [&](acting::StackId id) {
+    return std::any_of(agenda.begin(), agenda.end(),
+                       [&](const acting::RefinementStack& s) { return s.id == id; });
+  };
+  std::erase_if(last_arm_, [&](const auto& kv) { return !live(kv.first); });
+  std::erase_if(commanded_, [&](const auto& kv) { return !live(kv.first); });
+  // An arm with nothing to run waits for what a stack that drove it runs now for no arm (its
+  // deliver, a wait for a part): not idle.
+  for (const auto& st : agenda) {
+    if (st.elements.empty() || !st.elements.back().command ||
+        exec::command_arm(*st.elements.back().command) != 0)
+      continue;
+    const auto it = commanded_.find(st.id);
+    if (it == commanded_.end()) continue;
+    const std::string cmd = st.elements.back().command->to_string();
+    for (int a = 1; a <= 2; ++a)
+      if (it->second[static_cast<std::size_t>(a - 1)] && out[a - 1].task.empty() &&
+          out[a - 1].waits_for.empty())
+        out[a - 1].waits_for = cmd;
   }
   return out;
 }

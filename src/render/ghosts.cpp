@@ -72,12 +72,12 @@ const char* to_string(GhostState s) {
 
 std::array<float, 4> ghost_rgba(GhostState s) {
   switch (s) {
-    case GhostState::Right: return {0.1f, 0.95f, 0.2f, 0.5f};
-    case GhostState::Misaligned: return {1.0f, 0.7f, 0.05f, 0.5f};
-    case GhostState::Wrong: return {1.0f, 0.08f, 0.08f, 0.55f};
+    case GhostState::Right: return {0.1f, 0.95f, 0.2f, 0.4f};
+    case GhostState::Misaligned: return {1.0f, 0.7f, 0.05f, 0.45f};
+    case GhostState::Wrong: return {1.0f, 0.08f, 0.08f, 0.5f};
     case GhostState::Pending: break;
   }
-  return {0.25f, 0.6f, 1.0f, 0.5f};
+  return {0.25f, 0.6f, 1.0f, 0.4f};
 }
 
 std::vector<ShipmentView> announced_shipments(const std::vector<sim::Announcement>& announced) {

@@ -282,6 +282,17 @@ std::pair<std::string, std::string> join_columns(
 
 }  // namespace
 
+void Renderer::set_hidden_bodies(const std::vector<int>& roots) {
+  hidden_.assign(static_cast<std::size_t>(m_->nbody), 0);
+  bool any = false;
+  for (int b : roots)
+    if (b > 0 && b < m_->nbody) hidden_[static_cast<std::size_t>(b)] = any = true;
+  // Bodies come after their parents: one pass marks every descendant.
+  for (int b = 1; b < m_->nbody; ++b)
+    if (hidden_[static_cast<std::size_t>(m_->body_parentid[b])]) hidden_[static_cast<std::size_t>(b)] = 1;
+  if (!any) hidden_.clear();
+}
+
 void Renderer::update_scene(mjData* dd, const std::vector<Ghost>* ghosts) {
   // mjv_updateScene takes mjData* but only reads the state; it may use the scratch stack and
   // raise the VGEOMFULL warning. Restore those so rendering leaves mjData exactly as it was.
@@ -295,6 +306,20 @@ void Renderer::update_scene(mjData* dd, const std::vector<Ghost>* ghosts) {
   dd->pstack = pstack;
   dd->maxuse_stack = maxuse_stack;
   std::memcpy(dd->warning, warnings.data(), sizeof(dd->warning));
+  if (!hidden_.empty()) {  // drop the hidden bodies' geoms, keeping the order of the others
+    int kept = 0;
+    for (int i = 0; i < scn_.ngeom; ++i) {
+      const mjvGeom& g = scn_.geoms[i];
+      int body = -1;
+      if (g.objtype == mjOBJ_GEOM && g.objid >= 0 && g.objid < m_->ngeom)
+        body = m_->geom_bodyid[g.objid];
+      else if (g.objtype == mjOBJ_SITE && g.objid >= 0 && g.objid < m_->nsite)
+        body = m_->site_bodyid[g.objid];
+      if (body >= 0 && hidden_[static_cast<std::size_t>(body)]) continue;
+      scn_.geoms[kept++] = g;
+    }
+    scn_.ngeom = kept;
+  }
   if (!ghosts) return;
 
   // Ghosts: decor geoms in the abstract scene only (never in the model, nothing collides).
@@ -311,7 +336,7 @@ void Renderer::update_scene(mjData* dd, const std::vector<Ghost>* ghosts) {
       const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> rm = rot;
       mjv_initGeom(vg, type, size, pos.data(), rm.data(), g.rgba.data());
       vg->category = mjCAT_DECOR;
-      vg->emission = 0.2f;
+      vg->emission = 0.15f;
       vg->transparent = g.rgba[3] < 1.0f ? 1 : 0;
     };
     if (g.body < 0 || g.body >= m_->nbody) {

@@ -4,6 +4,9 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace raekit::test {
@@ -30,5 +33,13 @@ inline Outcome run(const std::string& cmd) {
 inline std::string q(const std::string& s) { return "'" + s + "'"; }
 
 inline const std::string kBin = RAEKIT_BINARY;
+
+/// A whole file's bytes ("" when it cannot be read).
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 }  // namespace raekit::test

@@ -33,12 +33,7 @@ struct TempDir {
   }
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using raekit::test::slurp;
 
 std::vector<std::string> lines(const std::string& s) {
   std::vector<std::string> v;

@@ -9,6 +9,7 @@
 
 #include "cli/shell.hpp"
 #include "raekit/render/image.hpp"
+#include "render/pixels.hpp"
 
 namespace fs = std::filesystem;
 
@@ -120,16 +121,7 @@ TEST(CliRunSlow, MissingFfmpegOrBadCameraFailBeforeTheRun) {
 
 namespace {
 
-/// Pixels clearly green (a ghost whose part lies right there).
-std::size_t green_pixels(const raekit::render::Image& img) {
-  std::size_t n = 0;
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) {
-      const auto p = img.pixel(x, y);
-      if (p[1] > p[0] + 60 && p[1] > p[2] + 60) ++n;
-    }
-  return n;
-}
+using raekit::render::test::green_pixels;
 
 /// The result without the wall-clock measurements and the files written (not outcomes).
 nlohmann::json outcome(nlohmann::json j) {
@@ -197,6 +189,8 @@ TEST(CliRunRenderSlow, GhostsDoNotChangeTheResultAndTrayShotsAreGreen) {
   EXPECT_EQ(agv, g["shipments"][0]["agv"].get<int>());
   EXPECT_EQ(shots[0]["path"], (d / "trays" / ("default_rae_s1_1_agv" + std::to_string(agv) +
                                               ".png")).string());
+  // Every target of the delivered shipment had its part within tolerance: 4 green ghosts.
+  EXPECT_EQ(shots[0]["ghosts"], nlohmann::json({{"right", 4}})) << shots.dump();
   const auto img = raekit::render::read_png(shots[0]["path"].get<std::string>());
   EXPECT_EQ(img.width, 240);
   EXPECT_EQ(img.height, 360);

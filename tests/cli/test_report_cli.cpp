@@ -27,12 +27,7 @@ using raekit::test::Outcome;
 using raekit::test::q;
 using raekit::test::run;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using raekit::test::slurp;
 
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
@@ -133,7 +128,9 @@ TEST(CliReport, ShowsTheTablesPlotsAndEveryRunWithItsFiles) {
   EXPECT_EQ(page.find("src=\"http"), std::string::npos);
   EXPECT_EQ(page.find("<link"), std::string::npos);
   EXPECT_EQ(page.find("<script"), std::string::npos);
-  EXPECT_EQ(page.find("url("), std::string::npos);
+  EXPECT_EQ(page.find("url(http"), std::string::npos);
+  EXPECT_EQ(page.find("href=\"http"), std::string::npos);
+  EXPECT_EQ(page.find("@import"), std::string::npos);
   // Summary: one row per (order, engine); plots inline (score / achievable, success, losses).
   EXPECT_NE(page.find("<th>success [95% CI]</th>"), std::string::npos);
   for (const char* row : {"<tr><td>a</td><td>rae</td><td class=\"n\">3</td>",
@@ -146,8 +143,9 @@ TEST(CliReport, ShowsTheTablesPlotsAndEveryRunWithItsFiles) {
   // Lost by cause: the 2 flipping points of run (a, rae, 1).
   EXPECT_NE(page.find("<tr><td>flipping</td><td class=\"n\">2</td><td class=\"n\">0</td></tr>"),
             std::string::npos);
-  // Paired: one row per order, as scripts/sweep_stats.py computes it.
-  EXPECT_EQ(count(page, "→"), 2u);
+  // Paired: its header and one row per order, as scripts/sweep_stats.py computes it.
+  EXPECT_EQ(count(page, "→"), 1u + 2u);
+  EXPECT_NE(page.find("<th>success rae → rae-plan</th>"), std::string::npos);
   // Per run: 12 rows; the edited one with its lost lines, tray shot (inline) and links.
   EXPECT_EQ(count(page, "<tr class=\"pass\">") + count(page, "<tr class=\"fail\">"), 12u);
   EXPECT_NE(page.find("<li>order_0 shipment 0 part_1 (pulley_part): flipping not supported</li>"),
@@ -194,8 +192,7 @@ TEST(CliReport, BadInputIsFileLineAndExit2AndWritesNothing) {
   const std::string first_line = lines.substr(0, second);
   std::ofstream(sb.dir / "out" / "runs.jsonl", std::ios::trunc)
       << first_line << "{\"order\": \"a.yaml\"}\n" << "{\"x\": 1}\n";
-  o = sb.sh("python3 " + q(std::string(RAEKIT_SOURCE_DIR) + "/scripts/report_sweep") +
-            " out -o out/direct.html");
+  o = sb.sh(q(std::string(RAEKIT_SOURCE_DIR) + "/scripts/report_sweep") + " out -o out/direct.html");
   EXPECT_EQ(o.rc, 2) << o.output;
   EXPECT_NE(o.output.find("out/runs.jsonl:2: not a run result: no 'engine'"), std::string::npos)
       << o.output;

@@ -32,12 +32,7 @@ using raekit::test::q;
 using raekit::test::run;
 const std::string kScripts = std::string(RAEKIT_SOURCE_DIR) + "/scripts";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using raekit::test::slurp;
 
 using Key = std::tuple<std::string, std::string, std::uint64_t>;
 

@@ -99,6 +99,8 @@ TEST(ArmActivity, ADeliveryDrivesNoArmAndAnArmCommandWins) {
   auto a = t.update({deliver});
   EXPECT_TRUE(a[0].task.empty());
   EXPECT_TRUE(a[1].task.empty()) << "the AGV drives, no arm does";
+  EXPECT_EQ(a[1].waits_for, "deliver(2)") << "arm2 served this stack";
+  EXPECT_TRUE(a[0].waits_for.empty()) << "arm1 never did";
   // Two stacks: the let_go event's suction(1, 0) and the kit's wait under m_throw_away(1): the
   // arm command is shown.
   RefinementStack let_go;
@@ -110,4 +112,24 @@ TEST(ArmActivity, ADeliveryDrivesNoArmAndAnArmCommandWins) {
                                    Command{"wait", {0.1}})});
   a = t.update({kit, let_go});
   EXPECT_EQ(a[0].command, "suction(1, 0)");
+}
+
+TEST(ArmActivity, ArmsWaitForTheirStacksDeliveryAndAreIdleOnlyWithoutOne) {
+  domain::ArmActivityTracker t;
+  (void)t.update({kit_stack(4, {element(Task{"place_part", {1, "order_0", 0, 0}}, "m_place", {},
+                                        Command{"suction", {1, 0}})})});
+  (void)t.update({kit_stack(4, {element(Task{"place_part", {2, "order_0", 1, 0}}, "m_place", {},
+                                        Command{"retreat", {2, 0.1}})})});
+  auto deliver = kit_stack(4, {});
+  deliver.elements.push_back(element(Task{"deliver_kit", {"order_0", 1}}, "m_deliver", {},
+                                     Command{"deliver", {2}}));
+  auto a = t.update({deliver});
+  // Both arms served this stack, which now waits 18 s for the AGV: neither is "idle".
+  EXPECT_TRUE(a[0].task.empty());
+  EXPECT_EQ(a[0].waits_for, "deliver(2)");
+  EXPECT_EQ(a[1].waits_for, "deliver(2)");
+  // Its stack gone (the order done): idle.
+  a = t.update({});
+  EXPECT_TRUE(a[0].waits_for.empty());
+  EXPECT_TRUE(a[1].waits_for.empty());
 }

@@ -3,6 +3,7 @@
 // reads the simulation only.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -13,6 +14,7 @@
 #include "raekit/render/renderer.hpp"
 #include "raekit/sim/scene.hpp"
 #include "raekit/sim/world.hpp"
+#include "render/pixels.hpp"
 
 using namespace raekit;
 using render::GhostState;
@@ -32,15 +34,7 @@ struct Cell {
   [[nodiscard]] const orders::Product& product(int k) const { return trial.orders[0].products[k]; }
 };
 
-std::size_t green_pixels(const render::Image& img) {
-  std::size_t n = 0;
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) {
-      const auto p = img.pixel(x, y);
-      if (p[1] > p[0] + 60 && p[1] > p[2] + 60) ++n;
-    }
-  return n;
-}
+using render::test::green_pixels;
 
 }  // namespace
 
@@ -113,7 +107,8 @@ TEST(Ghosts, StatesFollowTheScorersTolerances) {
 
 TEST(Ghosts, DrawnInTheFrameOnlyTheStateIsUntouched) {
   Cell c;
-  c.world.debug_place_part("gear_part_0", c.on_tray(1, c.product(0).pose));
+  // A (silver) piston rod at its target: its ghost is green (gears are green themselves).
+  c.world.debug_place_part("piston_rod_part_0", c.on_tray(1, c.product(2).pose));
   const auto ghosts =
       render::drawn(render::target_ghosts(c.world, render::announced_shipments(c.world.announcements())));
   ASSERT_EQ(ghosts.size(), 4u);
@@ -133,7 +128,7 @@ TEST(Ghosts, DrawnInTheFrameOnlyTheStateIsUntouched) {
   EXPECT_EQ(std::memcmp(qvel.data(), d->qvel, qvel.size() * sizeof(double)), 0);
   EXPECT_EQ(d->ncon, ncon);
   EXPECT_EQ(m->ngeom, ngeom) << "nothing added to the model";
-  // The green ghost of part_0 shows over its gear; the frame without ghosts has no such green.
+  // The green ghost shows over the rod; the frame without ghosts has no such green.
   EXPECT_EQ(green_pixels(plain), 0u);
   EXPECT_GT(green_pixels(with), 50u);
   EXPECT_NE(plain.rgb, with.rgb);

@@ -72,6 +72,9 @@ struct ArmActivity {
   std::string task;     ///< "get_part(1, gear_part)" ("" = idle)
   std::string method;   ///< the method instance refining it
   std::string command;  ///< the running command, "move_above(1, ...)"
+  /// When nothing runs for the arm (task ""): the command its stack (one that commanded this arm
+  /// before) runs now for no arm, e.g. "deliver(2)": the arm waits for it. "" = truly idle.
+  std::string waits_for = {};
 };
 
 /// A kit (one shipment) as the agent holds it, for viewers (render::ShipmentView).
@@ -88,8 +91,9 @@ struct KitStatus {
 /// command (move_above(1, ...)) names its arm. A command without one (sense, wait) runs for the
 /// arm of its refinement: the nearest element whose task or method names an arm (get_part(2, ..),
 /// m_direct(1), ...), or, for a sense, the arm its stack commanded last (the QC check of a part
-/// just placed: the arm waits over the tray). deliver(agv) drives no arm. An arm is idle ("")
-/// only when nothing in the agenda runs for it.
+/// just placed: the arm waits over the tray). deliver(agv) drives no arm: an arm that its stack
+/// commanded before waits for it (ArmActivity::waits_for). An arm is idle only when nothing in the
+/// agenda runs for it.
 class ArmActivityTracker {
  public:
   /// Call once per tick with the engine's agenda.
@@ -97,6 +101,7 @@ class ArmActivityTracker {
 
  private:
   std::map<acting::StackId, int> last_arm_;  ///< per live stack: the arm it commanded last
+  std::map<acting::StackId, std::array<bool, 2>> commanded_;  ///< per live stack: arms it drove
 };
 
 /// The run as a viewer sees it after a tick (for overlays; never fed back to the agent).

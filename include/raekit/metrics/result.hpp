@@ -53,8 +53,10 @@ struct RunResult {
   std::vector<std::string> warnings;
   /// Files the run wrote besides the result, for reports (`raekit report`); empty: none, and then
   /// not written. Keys: "trace", "video", "frames" (paths as given to `raekit run`) and
-  /// "tray_shots": [{"agv", "order", "shipment", "time", "path"}], one PNG of each tray at each
-  /// delivery (`--tray-shots DIR`). Not an outcome: sweeps' same-result test ignores it.
+  /// "tray_shots": [{"agv", "order", "shipment", "time", "path", "ghosts"}], one PNG of each tray
+  /// at each delivery (`--tray-shots DIR`; "ghosts": how many target ghosts were in each state,
+  /// {"right": 3, "wrong": 1}, render/ghosts.hpp). Not an outcome: sweeps' same-result test
+  /// ignores it.
   nlohmann::json artifacts = nlohmann::json::object();
 
   /// efficiency = success && cost > 0 ? 1 / cost : 0.

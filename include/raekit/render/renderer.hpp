@@ -98,7 +98,7 @@ struct Ghost {
   int body = -1;                 ///< the model body whose geoms are drawn; -1: a small marker box
   double pos[3] = {0, 0, 0};     ///< the body frame's world position
   double mat[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  ///< its world orientation (row-major)
-  std::array<float, 4> rgba{0.25f, 0.6f, 1.0f, 0.5f};  ///< colour; alpha < 1: translucent
+  std::array<float, 4> rgba{0.25f, 0.6f, 1.0f, 0.4f};  ///< colour; alpha < 1: translucent
 };
 
 /// The extent of a model's visible geometry at qpos0 (planes, height fields and geoms hidden by
@@ -157,6 +157,10 @@ class Renderer {
                              const Overlay* overlay = nullptr,
                              const std::vector<Ghost>* ghosts = nullptr);
 
+  /// Bodies not drawn from now on, with every body below them (e.g. the arms, for a picture of
+  /// a tray they would hide); ids outside the model are ignored. Rendering only.
+  void set_hidden_bodies(const std::vector<int>& roots);
+
   [[nodiscard]] const RenderOptions& options() const { return options_; }
   [[nodiscard]] const mjModel* model() const { return m_; }
   /// True if the last render() ran out of scene capacity (some geoms were not drawn):
@@ -180,6 +184,7 @@ class Renderer {
   bool context_made_ = false;
   bool last_scene_full_ = false;
   std::vector<unsigned char> flipped_;  ///< GL's bottom-up read buffer, reused between frames
+  std::vector<char> hidden_;  ///< per body: not drawn (set_hidden_bodies); empty: none
 };
 
 }  // namespace raekit::render
