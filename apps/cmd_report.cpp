@@ -3,13 +3,15 @@
 // seed, one row per run with its lost lines, tray shots and links to its trace and video).
 //
 // The runs are read here (metrics::read_runs: a bad line is `runs.jsonl:LINE: ...`, exit 2) and
-// completed where older results lack a field: the achievable score of a run written before
-// results carried it is computed as `raekit run` does (metrics::achievable_score of the trial's
-// parts for that seed). The page itself is drawn by scripts/report_sweep (Python, matplotlib:
-// the plots), as scripts/plot_sweep draws a sweep's plots; it writes the page atomically.
+// completed where older results lack a field, as `raekit run` computes it: the achievable score
+// (metrics::achievable_score of the trial's parts for that seed) and the points lost by cause
+// (metrics::lost_by_cause, from the result's shipments and lost lines). The page itself is drawn
+// by scripts/report_sweep (Python, matplotlib: the plots), as scripts/plot_sweep draws a sweep's
+// plots; it writes the page atomically.
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -27,6 +29,7 @@
 #include "raekit/common/atomic_file.hpp"
 #include "raekit/common/error.hpp"
 #include "raekit/metrics/achievable.hpp"
+#include "raekit/metrics/lost.hpp"
 #include "raekit/metrics/result.hpp"
 #include "raekit/metrics/sweep_runner.hpp"
 #include "raekit/orders/instances.hpp"
@@ -87,12 +90,17 @@ int run_process(const std::vector<std::string>& argv) {
   return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
-/// The runs with the achievable score filled in where the result predates it (per order and
-/// seed, as raekit run computes it); orders that cannot be read keep -1 (a warning).
-std::vector<raekit::metrics::RunResult> completed_runs(const fs::path& jsonl) {
+/// The runs with what older results lack filled in, as `raekit run` computes it: the achievable
+/// score (per order and seed: the trial's parts for that seed) and the points lost by cause
+/// (metrics::lost_by_cause_of_result). Orders that cannot be read are left as they are (a warning).
+/// `derived`: per run, whether it got its causes here.
+std::vector<raekit::metrics::RunResult> completed_runs(const fs::path& jsonl,
+                                                       std::vector<bool>* derived) {
   auto runs = raekit::metrics::read_runs(jsonl);
   std::map<std::string, std::shared_ptr<const raekit::orders::Trial>> trials;  // null: unreadable
-  for (auto& r : runs) {
+  derived->assign(runs.size(), false);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    auto& r = runs[i];
     if (r.achievable_score >= 0) continue;
     auto [it, fresh] = trials.try_emplace(r.order);
     if (fresh) {
@@ -104,9 +112,14 @@ std::vector<raekit::metrics::RunResult> completed_runs(const fs::path& jsonl) {
       }
     }
     if (!it->second) continue;
-    r.achievable_score = raekit::metrics::achievable_score(
-                             *it->second, raekit::orders::plan_parts(*it->second, r.seed))
-                             .score;
+    const raekit::metrics::Achievable perfect = raekit::metrics::achievable_score(
+        *it->second, raekit::orders::plan_parts(*it->second, r.seed));
+    r.achievable_score = perfect.score;
+    if (!r.lost_by_cause.empty() || r.score >= perfect.score) continue;
+    if (auto causes = raekit::metrics::lost_by_cause_of_result(r, perfect.game)) {
+      r.lost_by_cause = std::move(*causes);
+      (*derived)[i] = true;
+    }
   }
   return runs;
 }
@@ -123,11 +136,21 @@ int report(const ReportArgs& a) {
                              fmt::format("the directory {} does not exist", out_dir.string()));
   const fs::path script = find_script(a.script);
 
-  const auto runs = completed_runs(jsonl);
+  std::vector<bool> derived;
+  const auto runs = completed_runs(jsonl, &derived);
   if (runs.empty()) throw raekit::InputError(jsonl.string(), 1, "no runs");
+  if (const auto n = std::count(derived.begin(), derived.end(), true); n > 0)
+    std::cerr << fmt::format("raekit report: {} run(s) written before results carried "
+                             "lost_by_cause: their causes derived from their shipments and lost "
+                             "lines\n",
+                             n);
   // The completed runs go to the script in a scratch file beside the output (removed after).
   std::string lines;
-  for (const auto& r : runs) lines += raekit::metrics::to_json(r).dump() + "\n";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    nlohmann::json j = raekit::metrics::to_json(runs[i]);
+    if (derived[i]) j["lost_by_cause_derived"] = true;  // for the page's note only
+    lines += j.dump() + "\n";
+  }
   const fs::path scratch =
       out_dir / fmt::format(".{}.runs-{}.jsonl", fs::path(a.out).filename().string(), getpid());
   raekit::write_file_atomic(scratch, lines);

@@ -158,4 +158,36 @@ std::map<std::string, int> lost_by_cause(const TrialScore& actual, const TrialSc
   return out;
 }
 
+std::optional<std::map<std::string, int>> lost_by_cause_of_result(const RunResult& r,
+                                                                   const TrialScore& perfect) {
+  TrialScore actual;
+  actual.rules = perfect.rules;
+  actual.arm_collision = r.arm_collision;
+  for (const auto& j : r.shipments) {
+    ShipmentScore s = shipment_score_from_json(j);
+    auto it = std::find_if(actual.orders.begin(), actual.orders.end(),
+                           [&](const OrderScore& o) { return o.id == s.order_id; });
+    if (it == actual.orders.end()) {
+      const auto po = std::find_if(
+          perfect.orders.begin(), perfect.orders.end(),
+          [&](const OrderScore& p) { return base_order_id(p.id) == base_order_id(s.order_id); });
+      if (po == perfect.orders.end()) return std::nullopt;
+      OrderScore o;
+      o.id = s.order_id;
+      o.weight = po->weight;
+      actual.orders.push_back(std::move(o));
+      it = std::prev(actual.orders.end());
+    }
+    it->shipments.push_back(std::move(s));
+  }
+  int total = 0;
+  for (const auto& o : actual.orders) total += o.weighted();
+  if (actual.arm_collision) total = 0;
+  if (total != r.score) return std::nullopt;
+  actual.total = total;
+  bool unstable = false;
+  for (const auto& l : r.lost) unstable = unstable || l.find("became unstable") != std::string::npos;
+  return lost_by_cause(actual, perfect, r.lost, unstable);
+}
+
 }  // namespace raekit::metrics

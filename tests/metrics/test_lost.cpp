@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
+#include <nlohmann/json.hpp>
+
 #include "raekit/metrics/lost.hpp"
+#include "raekit/metrics/result.hpp"
 
 using namespace raekit;
 using namespace raekit::metrics;
@@ -117,4 +120,37 @@ TEST(LostByCause, WhatThePerfectAgentCouldNotPlaceIsNotLost) {
                                                       "no good part of this type available"},
                             false)
                   .empty());
+}
+
+// A result written before lost_by_cause existed: the causes come back from its shipments' JSON
+// and its lost lines, the same as lost_by_cause on the scored game.
+TEST(LostByCause, OfAnOlderResultFromItsShipmentsAndLostLines) {
+  const auto o = three_part_order("order_0", 2);
+  Delivery d = perfect_delivery(o);
+  d.parts.pop_back();
+  const TrialScore run = game(2, {d});
+  const TrialScore perfect = game(2, {perfect_delivery(o), perfect_delivery(o, 1, 11.0)});
+  const std::vector<std::string> notes{
+      "order_0 shipment 0 part_2 (gasket_part): out of time",
+      "order_0 shipment 1 part_0 (gear_part): no good part of this type available"};
+  RunResult r;
+  apply_score(r, run);  // the scorer's lines; raekit run puts the agent's notes before them
+  ASSERT_FALSE(r.lost.empty());
+  r.lost.insert(r.lost.begin(), notes.begin(), notes.end());
+  // Through the JSON the sweep keeps (lost_by_cause empty, as in older results).
+  const RunResult old = run_result_from_json(nlohmann::json::parse(to_json(r).dump()));
+  const auto derived = lost_by_cause_of_result(old, perfect);
+  ASSERT_TRUE(derived.has_value());
+  EXPECT_EQ(*derived, lost_by_cause(run, perfect, notes, false));
+  EXPECT_EQ(derived->at("out of time"), 5);
+  EXPECT_EQ(derived->at("not delivered"), 6);
+  // A score the shipments do not add up to (another weighting): nothing is derived.
+  RunResult odd = old;
+  odd.score += 1;
+  EXPECT_FALSE(lost_by_cause_of_result(odd, perfect).has_value());
+  // The shipment scores read back.
+  const ShipmentScore s = shipment_score_from_json(old.shipments[0]);
+  EXPECT_EQ(s.total(), run.orders[0].shipments[0].total());
+  EXPECT_EQ(s.missing_by_type, run.orders[0].shipments[0].missing_by_type);
+  EXPECT_TRUE(s.delivered);
 }

@@ -12,9 +12,11 @@
 /// the run was stopped, else "not delivered" / "missing (no reason noted)". The parts are
 /// rounded to whole points (largest remainder) so that they sum to the shortfall exactly.
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "raekit/metrics/result.hpp"
 #include "raekit/metrics/scorer.hpp"
 
 namespace raekit::metrics {
@@ -41,5 +43,14 @@ bool parse_product_note(const std::string& note, ProductNote& out);
                                                        const TrialScore& perfect,
                                                        const std::vector<std::string>& notes,
                                                        bool unstable);
+
+/// lost_by_cause of a result written before results carried it, from what the result keeps: its
+/// shipments' scores (shipment_score_from_json), its `lost` lines (the agent's notes are among
+/// them; the scorer's lines are no product notes) and whether it says the run was stopped
+/// unstable. `perfect`: achievable_score(...).game of its trial and seed. The order weights are
+/// the perfect game's (the priorities of the same orders): when the shipments so weighted do not
+/// add up to the result's score, nothing is derived (nullopt).
+[[nodiscard]] std::optional<std::map<std::string, int>> lost_by_cause_of_result(
+    const RunResult& r, const TrialScore& perfect);
 
 }  // namespace raekit::metrics

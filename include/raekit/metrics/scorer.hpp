@@ -228,6 +228,11 @@ struct OrderEvent {
 
 /// JSON of the scores (every field above, plus total/max/complete).
 [[nodiscard]] nlohmann::json to_json(const ShipmentScore& s);
+/// The inverse of to_json(ShipmentScore) for what the points need (ids, the point fields,
+/// delivered, agv, wrong_agv, faulty_removed, missing, unwanted, misplaced and the by-type maps;
+/// pose_misses are not read back). Missing keys keep their defaults (older results lack
+/// type_presence); throws std::invalid_argument on a mistyped value.
+[[nodiscard]] ShipmentScore shipment_score_from_json(const nlohmann::json& j);
 [[nodiscard]] nlohmann::json to_json(const OrderScore& s);
 [[nodiscard]] nlohmann::json to_json(const TrialScore& s);
 
