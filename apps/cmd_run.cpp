@@ -88,6 +88,14 @@ std::vector<raekit::render::ShipmentView> shipments_of(const raekit::domain::Run
   return v;
 }
 
+/// The target ghosts now: the agent's kits on the trays, judged by the trial year's scorer.
+std::vector<raekit::render::TargetGhost> ghosts_now(const raekit::sim::World& w,
+                                                    const raekit::domain::RunStatus& st) {
+  raekit::metrics::ScoreOptions so;
+  so.rules = raekit::metrics::rules_of_year(st.year);
+  return raekit::render::target_ghosts(w, shipments_of(st), so);
+}
+
 /// "ariac2019_final_01" of "../shared/ariac/ariac2019_final_01.yaml".
 std::string stem_of(const std::string& path) { return fs::path(path).stem().string(); }
 
@@ -96,7 +104,7 @@ std::string stem_of(const std::string& path) { return fs::path(path).stem().stri
 /// directory (a sweep's runs may share one): <order>_<engine>_s<seed>_<n>_agv<N>.png.
 class TrayShots {
  public:
-  TrayShots(const RunArgs& a) : a_(a) {}
+  explicit TrayShots(const RunArgs& a) : a_(a) {}
 
   void on_tick(const raekit::sim::World& w, const raekit::domain::RunStatus& st) {
     const auto deliveries = w.delivery_count();
@@ -115,7 +123,7 @@ class TrayShots {
           arms.push_back(mj_name2id(w.model(), mjOBJ_BODY, b));
         renderer_->set_hidden_bodies(arms);
       }
-      const auto ghosts = ghosts_of(w, st);
+      const auto ghosts = ghosts_now(w, st);
       std::vector<raekit::render::Ghost> drawn;
       nlohmann::json states = nlohmann::json::object();  // what the ghosts say: {"right": 3, ...}
       for (const auto& g : ghosts) {
@@ -151,13 +159,6 @@ class TrayShots {
   [[nodiscard]] const nlohmann::json& shots() const { return shots_; }
 
  private:
-  std::vector<raekit::render::TargetGhost> ghosts_of(const raekit::sim::World& w,
-                                                     const raekit::domain::RunStatus& st) const {
-    raekit::metrics::ScoreOptions so;
-    so.rules = raekit::metrics::rules_of_year(st.year);
-    return raekit::render::target_ghosts(w, shipments_of(st), so);
-  }
-
   const RunArgs& a_;
   std::unique_ptr<raekit::render::Renderer> renderer_;
   std::size_t seen_ = 0;
@@ -193,11 +194,7 @@ int run(RunArgs& a) {
           recorder = std::make_unique<raekit::render::RunRecorder>(w.model(), a.rec);
         if (recorder->due(w.time())) {
           std::vector<raekit::render::Ghost> ghosts;
-          if (!a.no_ghosts) {
-            raekit::metrics::ScoreOptions so;
-            so.rules = raekit::metrics::rules_of_year(st.year);
-            ghosts = raekit::render::drawn(raekit::render::target_ghosts(w, shipments_of(st), so));
-          }
+          if (!a.no_ghosts) ghosts = raekit::render::drawn(ghosts_now(w, st));
           (void)recorder->on_tick(w, overlay_of(st), &ghosts);
         }
       }
