@@ -383,3 +383,40 @@ TEST(WorkSpots, PartsWithinTheRailsSpanComeBeforePartsBeyondIt) {
   ASSERT_EQ(got.size(), 2u) << "both reachable by arm2";
   EXPECT_EQ(got, (std::vector<int>{within, beyond}));
 }
+
+// ---- a scarce type with both kits built at once (issue 19) ----
+
+TEST(ScarceParts, TheEarlierShipmentGetsAScarceTypeFirst) {
+  Belief b;
+  MethodOptions o;
+  b.announce(two_kits("o", "agv1", "agv2"));
+  b.kits[0].agv = 1;
+  b.kits[1].agv = 2;
+  const SlotRef first{"o", 0, 0}, second{"o", 1, 0};
+  b.add_part("gear_part", in_bin(3), Where::Bin, 3);  // one gear, both arms reach it
+  EXPECT_EQ(demand_of_earlier_kits(b, first), 0);
+  EXPECT_EQ(demand_of_earlier_kits(b, second), 1);
+  EXPECT_TRUE(part_left_for(b, first, o));
+  EXPECT_FALSE(part_left_for(b, second, o)) << "the one gear is shipment 0's";
+  EXPECT_TRUE(can_fill(b, first, false, o));
+  EXPECT_FALSE(can_fill(b, second, false, o));
+  EXPECT_TRUE(should_wait_for_part(b, second, o));
+  // A second gear: enough for both.
+  const int g2 = b.add_part("gear_part", in_bin(4), Where::Bin, 4);
+  EXPECT_TRUE(part_left_for(b, second, o));
+  // Shipment 0's transfer has reserved one: still one for shipment 1.
+  b.find(g2)->reserved = true;
+  EXPECT_TRUE(part_left_for(b, second, o)) << "the reserved gear is on its way to shipment 0";
+  b.find(g2)->reserved = false;
+  b.remove_part(g2);
+  // Shipment 0 placed its gear (or ended): nothing earlier to wait for.
+  b.kits[0].slots[0].state = SlotState::Placed;
+  EXPECT_TRUE(part_left_for(b, second, o));
+  b.kits[0].slots[0].state = SlotState::Pending;
+  b.kits[0].finished = true;
+  EXPECT_TRUE(part_left_for(b, second, o));
+  // One kit at a time (shipment 0 not bound to an AGV yet): no demand either.
+  b.kits[0].finished = false;
+  b.kits[0].agv = 0;
+  EXPECT_EQ(demand_of_earlier_kits(b, second), 0);
+}

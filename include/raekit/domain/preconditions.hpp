@@ -70,6 +70,14 @@ struct SlotRef {
 /// m_fill (`again` false) and m_fill_again (`again` true, right after a failed transfer): the
 /// slot is reachable, fewer than 2 transfers failed, attempts are left, some arm can fetch a
 /// part of its type, and there is time.
+/// Pending slots of the slot's type in the kits of its order with a lower shipment number that
+/// are built now (bound to an AGV, not ended): with both kits built at once, a scarce type goes
+/// to the earlier shipment first, as it would one kit after the other (a complete shipment
+/// scores its bonus; two short ones score none).
+[[nodiscard]] int demand_of_earlier_kits(const Belief& b, const SlotRef& r);
+/// A part of the slot's type is fetchable (any_fetchable) and more of them, counting those on
+/// their way to a slot, than demand_of_earlier_kits.
+[[nodiscard]] bool part_left_for(const Belief& b, const SlotRef& r, const MethodOptions& o);
 [[nodiscard]] bool can_fill(const Belief& b, const SlotRef& r, bool again, const MethodOptions& o);
 /// m_fill_wait: as m_fill, but no arm can fetch a part of the type now and the slot has not
 /// waited yet.

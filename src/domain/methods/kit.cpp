@@ -37,7 +37,8 @@ int next_pending(const Belief& b, const Kit& k, const Options& o) {
     const std::string& type = k.slots[i].product.type;
     if (!belt_fetchable(b, 1, type, o).empty() || !belt_fetchable(b, 2, type, o).empty())
       return static_cast<int>(i);
-    if (fetchable_slot < 0 && any_fetchable(b, type, o)) fetchable_slot = static_cast<int>(i);
+    if (fetchable_slot < 0 && part_left_for(b, SlotRef{k.order, k.shipment, static_cast<int>(i)}, o))
+      fetchable_slot = static_cast<int>(i);
   }
   return fetchable_slot >= 0 ? fetchable_slot : first_pending(k);
 }

@@ -132,26 +132,50 @@ bool slot_out_of_reach(const Belief& b, const SlotRef& r) {
 
 int failed_transfers(const Slot& sl) { return sl.failures + (sl.attempts - sl.transfers); }
 
+int demand_of_earlier_kits(const Belief& b, const SlotRef& r) {
+  const std::string& type = slot_of(b, r).product.type;
+  int n = 0;
+  for (const Kit& k : b.kits) {
+    if (!k.live_for(r.order) || k.shipment >= r.shipment || !k.agv) continue;
+    for (const Slot& s : k.slots) n += s.state == SlotState::Pending && s.product.type == type;
+  }
+  return n;
+}
+
+bool part_left_for(const Belief& b, const SlotRef& r, const MethodOptions& o) {
+  const std::string& type = slot_of(b, r).product.type;
+  if (!any_fetchable(b, type, o)) return false;
+  const int demand = demand_of_earlier_kits(b, r);
+  if (demand == 0) return true;
+  // Parts to fetch, and parts on their way to a slot (reserved or held: an earlier kit's
+  // transfer, its slot still pending).
+  std::vector<int> ids = fetchable(b, 1, type, o);
+  for (int id : fetchable(b, 2, type, o))
+    if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+  int available = static_cast<int>(ids.size());
+  for (const auto& p : b.parts())
+    if (p.type == type && !p.faulty && (p.reserved || p.where == Where::Held)) ++available;
+  return available > demand;
+}
+
 bool can_fill(const Belief& b, const SlotRef& r, bool again, const MethodOptions& o) {
   const Slot& sl = slot_of(b, r);
   const bool after_failure = sl.attempts > sl.transfers;
   return !slot_out_of_reach(b, r) && after_failure == again && failed_transfers(sl) < 2 &&
-         sl.attempts < o.max_attempts && any_fetchable(b, sl.product.type, o) &&
-         !out_of_time(b, o);
+         sl.attempts < o.max_attempts && part_left_for(b, r, o) && !out_of_time(b, o);
 }
 
 bool should_wait_for_part(const Belief& b, const SlotRef& r, const MethodOptions& o) {
   const Slot& sl = slot_of(b, r);
   return !slot_out_of_reach(b, r) && !sl.waited && failed_transfers(sl) < 2 &&
-         sl.attempts < o.max_attempts && !any_fetchable(b, sl.product.type, o) &&
-         !out_of_time(b, o);
+         sl.attempts < o.max_attempts && !part_left_for(b, r, o) && !out_of_time(b, o);
 }
 
 bool must_give_up(const Belief& b, const SlotRef& r, const MethodOptions& o) {
   const Slot& sl = slot_of(b, r);
   if (slot_out_of_reach(b, r)) return false;
   return sl.attempts >= o.max_attempts || failed_transfers(sl) >= 2 ||
-         (sl.waited && !any_fetchable(b, sl.product.type, o)) || out_of_time(b, o);
+         (sl.waited && !part_left_for(b, r, o)) || out_of_time(b, o);
 }
 
 // ---- transfer ----

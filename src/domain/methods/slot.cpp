@@ -54,7 +54,7 @@ void register_slot(MethodLibrary& lib, const Options& o) {
       [=](const Context& c) {
         const Slot& sl = slot_of(belief(c), slot_ref(c));
         return sl.state == SlotState::Pending && sl.attempts < o.max_attempts &&
-               any_fetchable(belief(c), sl.product.type, o) && !out_of_time(belief(c), o) &&
+               part_left_for(belief(c), slot_ref(c), o) && !out_of_time(belief(c), o) &&
                !paused(c);
       },
       {// The arm(s) the transfer needs are another kit's for now: wait, without an attempt.
@@ -102,7 +102,7 @@ void register_slot(MethodLibrary& lib, const Options& o) {
                 // Past wait_for_part, on while the belt prior expects one of the type soon.
                 const Belief& b = belief(c);
                 const Slot& sl = slot_of(b, slot_ref(c));
-                return !any_fetchable(b, sl.product.type, o) &&
+                return !part_left_for(b, slot_ref(c), o) &&
                        (b.time() - sl.wait_since < o.wait_for_part ||
                         belt_expects(b, sl.product.type, o)) &&
                        !out_of_time(b, o) && !paused(c);
@@ -116,8 +116,7 @@ void register_slot(MethodLibrary& lib, const Options& o) {
                               })},
               {if_(
                    [=](const Context& c) {
-                     return !any_fetchable(belief(c), slot_of(belief(c), slot_ref(c)).product.type,
-                                           o);
+                     return !part_left_for(belief(c), slot_ref(c), o);
                    },
                    {fail("no part arrived")}),
                // A part came: this wait is spent, not a reason to give up later. With `waited`
