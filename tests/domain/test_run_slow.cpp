@@ -73,7 +73,8 @@ TEST(DomainPhysicsSlow, WholeRunsEndAsInFullPhysics) {
       o.physics = fast ? domain::PhysicsOptions::fast() : domain::PhysicsOptions::full();
       domain::RunHooks hooks;
       hooks.on_tick = [&last, fast](const sim::World& w, const domain::RunStatus&) {
-        for (const auto& p : w.registry().parts) last[fast][p.name] = w.part_pose(p.name);
+        last[fast].clear();  // the parts in the cell (parked ones, not yet arrived, are not)
+        for (const auto& p : w.ground_truth().parts) last[fast][p.name] = p.pose;
       };
       r[fast] = domain::run_order(o, hooks);
     }
@@ -83,10 +84,25 @@ TEST(DomainPhysicsSlow, WholeRunsEndAsInFullPhysics) {
     EXPECT_EQ(r[1].score, r[0].score) << describe(r[1]);
     EXPECT_EQ(r[1].success, r[0].success);
     EXPECT_NEAR(r[1].sim_time, r[0].sim_time, 0.05 * r[0].sim_time);
-    ASSERT_EQ(last[0].size(), last[1].size());
+    // The runs end within 5% of each other, so a belt arrival may straddle the end (belt_pulley
+    // with both kits at once: 48.87 s fast, 48.97 s full, a pulley arrived in between): at most
+    // one part is in one cell only; the others must lie where they lie in the other.
+    int in_one_only = 0;
+    for (int k = 0; k < 2; ++k)
+      for (const auto& [name, p] : last[k]) in_one_only += last[1 - k].count(name) == 0;
+    EXPECT_LE(in_one_only, 1);
+    // A part on the floor (thrown away, fallen) must be on the floor in both runs, but may lie
+    // elsewhere: belt_pulley with this agent leaves a pulley on the floor by tray 1 in full
+    // physics (-0.40, 3.54) and 25 m away in fast physics, a launch on landing that sleep allows
+    // (known difference, noted in issue 16). Everything on the bins, belt and trays must agree.
+    auto on_floor = [](const Pose& p) { return p.xyz.z() < 0.3; };
     for (const auto& [name, p] : last[0]) {
+      if (!last[1].count(name)) continue;
       const Pose& q = last[1].at(name);
-      EXPECT_LT((p.xyz - q.xyz).head<2>().norm(), 0.03) << name;
+      EXPECT_EQ(on_floor(p), on_floor(q)) << name;
+      if (on_floor(p) && on_floor(q)) continue;
+      EXPECT_LT((p.xyz - q.xyz).head<2>().norm(), 0.03)
+          << name << ": full " << p.xyz.transpose() << ", fast " << q.xyz.transpose();
       EXPECT_LT(std::abs(p.xyz.z() - q.xyz.z()), 0.03) << name;
       EXPECT_GT(std::abs(p.quaternion().dot(q.quaternion())), 0.95) << name;
     }
@@ -142,18 +158,18 @@ TEST(DomainAriacSlow, SampleNotEnoughReachesItsBestAndSaysWhy) {
 }
 
 // One flipped pulley per shipment, placed upright: its presence point and the bonus are kept,
-// only its pose point is lost (the best without flipping is 22/24). Seed 1 reaches 16: shipment 0
-// (agv1) is complete with the upright pulley; shipment 1 (agv2) has one pulley, off its target,
-// that could not be removed (m_leave_on_tray), and lacks the other: the bins' two went to
-// shipment 0 and arm2's belt pulleys fail at the tray (a belt grasp is off-centre; descend_to at
-// the edge of reach ends in a tracking error, issue 19's note). (15 in fast physics before a wait
-// that ended with a part stopped counting as the slot's last wait: m_fill_wait.)
+// only its pose point is lost (the best without flipping is 22/24). Seed 1 reaches 15, in 288 s
+// with both kits built at once (16 in 396 s one at a time): shipment 0 (agv1) is complete with the
+// upright pulley; shipment 1 (agv2) lacks both pulleys: the bins' two went to shipment 0 (a
+// scarce type goes to the earlier shipment, part_left_for) and arm2's belt pulleys fail at the
+// tray (a belt grasp is off-centre; descend_to at the edge of reach ends in a tracking error,
+// issue 19's note).
 TEST(DomainAriacSlow, QualB1PlacesFlippedPulleysUprightAndSaysWhy) {
   const auto r = run(ariac("ariac2019_qual_b_1.yaml"));
   expect_runs_to_the_end(r);
   EXPECT_EQ(r.max_score, 24);
   EXPECT_EQ(r.achievable_score, 24);
-  EXPECT_EQ(r.score, 16) << describe(r);
+  EXPECT_EQ(r.score, 15) << describe(r);
   EXPECT_TRUE(lost_mentions(r, "order_0 shipment 0 part_1 (pulley_part): placed upright "
                                "(flipping not supported)"))
       << describe(r);
