@@ -205,6 +205,13 @@ double CellPlatform::arm_clearance(const ArmConfig& q0, const ArmConfig& q1) con
   return geoms_.clearance(q0, q1, held);
 }
 
+double CellPlatform::clearance_to(int arm, const ArmConfig& q,
+                                  const std::vector<ArmConfig>& other) const {
+  double c = std::numeric_limits<double>::infinity();
+  for (const auto& o : other) c = std::min(c, arm == 0 ? arm_clearance(q, o) : arm_clearance(o, q));
+  return c;
+}
+
 std::vector<ArmConfig> CellPlatform::committed(int arm) const {
   std::vector<ArmConfig> out;
   if (arm_cmd_[arm] == 0) {
@@ -225,12 +232,9 @@ std::optional<std::string> CellPlatform::check_conflict(int arm,
   double worst = std::numeric_limits<double>::infinity(), at_start = worst;
   const double T = traj.duration();
   for (double t = 0;; t += opts_.conflict_sample) {
-    const ArmConfig q = traj.sample(std::min(t, T)).q;
-    for (const auto& o : other) {
-      const double c = arm == 0 ? arm_clearance(q, o) : arm_clearance(o, q);
-      worst = std::min(worst, c);
-      if (t == 0) at_start = std::min(at_start, c);
-    }
+    const double c = clearance_to(arm, traj.sample(std::min(t, T)).q, other);
+    worst = std::min(worst, c);
+    if (t == 0) at_start = c;
     if (t >= T) break;
   }
   // Arms already closer than the margin (a part gripped next to the other arm adds its held
@@ -285,17 +289,11 @@ std::optional<std::string> CellPlatform::plan_transit(Process& p, const ArmConfi
   // check_conflict).
   {
     const auto other = committed(1 - arm);
-    auto clearance_of = [&](const ArmConfig& q) {
-      double c = std::numeric_limits<double>::infinity();
-      for (const auto& o : other)
-        c = std::min(c, arm == 0 ? arm_clearance(q, o) : arm_clearance(o, q));
-      return c;
-    };
-    const double at_start = clearance_of(start);
+    const double at_start = clearance_to(arm, start, other);
     std::vector<ArmConfig> kept;
     double worst = std::numeric_limits<double>::infinity();
     for (const auto& g : goals) {
-      const double c = clearance_of(g);
+      const double c = clearance_to(arm, g, other);
       worst = std::min(worst, c);
       if (c >= opts_.arm_margin || c >= at_start) kept.push_back(g);
     }

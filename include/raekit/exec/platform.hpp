@@ -156,6 +156,9 @@ class CellPlatform : public acting::Platform {
   /// held box of collision_state as its bounding sphere).
   [[nodiscard]] double arm_clearance(const motion::ArmConfig& q0,
                                      const motion::ArmConfig& q1) const;
+  /// The smallest arm_clearance of arm 0..1 at q to any of the other arm's configurations.
+  [[nodiscard]] double clearance_to(int arm, const motion::ArmConfig& q,
+                                    const std::vector<motion::ArmConfig>& other) const;
   void finish(Process& p, bool ok, std::string reason = {});
   void hold(int arm, const motion::ArmConfig& q);
   void step_motion(Process& p);

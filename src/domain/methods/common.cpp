@@ -79,6 +79,21 @@ std::string kit_owner(const Context& c) {
   return k && k->agv ? arm_owner(k->agv) : std::string();
 }
 
+namespace {
+
+/// Wait (0.5 s at a time, while there is time) while `blocked(c)`; fail with `why` if it still is.
+Stmt wait_while_blocked(std::function<bool(const Context&)> blocked, std::string why,
+                        const Options& o) {
+  using namespace acting;
+  return seq({
+      while_([=](const Context& c) { return blocked(c) && !out_of_time(belief(c), o); },
+             {command(cmd::wait(0.5))}),
+      if_(blocked, {fail(std::move(why))}),
+  });
+}
+
+}  // namespace
+
 Stmt claim_arms(std::function<std::vector<int>(const Context&)> arms_of, OwnerOf owner_of,
                 const Options& o) {
   using namespace acting;
@@ -88,9 +103,8 @@ Stmt claim_arms(std::function<std::vector<int>(const Context&)> arms_of, OwnerOf
     return true;
   };
   return seq({
-      while_([=](const Context& c) { return !all_free(c) && !out_of_time(belief(c), o); },
-             {command(cmd::wait(0.5))}),
-      if_([=](const Context& c) { return !all_free(c); }, {fail("arm claimed by another kit")}),
+      wait_while_blocked([=](const Context& c) { return !all_free(c); },
+                         "arm claimed by another kit", o),
       assign<Belief>("claim arms",
                      [=](Belief& b, const Context& c) {
                        for (int a : arms_of(c)) b.arm(a).owner = owner_of(c);
@@ -114,9 +128,7 @@ Stmt claim_spot(IntOf arm_of, std::function<double(const Context&)> y_of, const 
   using namespace acting;
   auto near = [=](const Context& c) { return near_other_spot(belief(c), arm_of(c), y_of(c), o); };
   return seq({
-      while_([=](const Context& c) { return near(c) && !out_of_time(belief(c), o); },
-             {command(cmd::wait(0.5))}),
-      if_(near, {fail("the other arm works there")}),
+      wait_while_blocked(near, "the other arm works there", o),
       assign<Belief>("work spot",
                      [=](Belief& b, const Context& c) { b.arm(arm_of(c)).work_y = y_of(c); }),
   });

@@ -144,14 +144,14 @@ int demand_of_earlier_kits(const Belief& b, const SlotRef& r) {
 
 bool part_left_for(const Belief& b, const SlotRef& r, const MethodOptions& o) {
   const std::string& type = slot_of(b, r).product.type;
-  if (!any_fetchable(b, type, o)) return false;
-  const int demand = demand_of_earlier_kits(b, r);
-  if (demand == 0) return true;
-  // Parts to fetch, and parts on their way to a slot (reserved or held: an earlier kit's
-  // transfer, its slot still pending).
+  // Parts to fetch (any_fetchable's, counted once), and parts on their way to a slot (reserved
+  // or held: an earlier kit's transfer, its slot still pending).
   std::vector<int> ids = fetchable(b, 1, type, o);
   for (int id : fetchable(b, 2, type, o))
     if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+  if (ids.empty()) return false;
+  const int demand = demand_of_earlier_kits(b, r);
+  if (demand == 0) return true;
   int available = static_cast<int>(ids.size());
   for (const auto& p : b.parts())
     if (p.type == type && !p.faulty && (p.reserved || p.where == Where::Held)) ++available;
