@@ -18,6 +18,8 @@ void MethodOptions::validate() const {
       throw std::invalid_argument("MethodOptions: every distance and time must be > 0");
   }
   if (max_attempts < 1) throw std::invalid_argument("MethodOptions: max_attempts must be >= 1");
+  if (stock_spare < 0 || !(stock_idle >= 0.0) || !std::isfinite(stock_idle))
+    throw std::invalid_argument("MethodOptions: stock_spare and stock_idle must be >= 0");
 }
 
 void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
@@ -33,6 +35,7 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
   methods::register_qc(lib, o);
   methods::register_discard(lib, o);
   methods::register_hands(lib, o);
+  methods::register_stock(lib, o);
 }
 
 acting::MethodLibrary make_library(const MethodOptions& options) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -15,6 +16,7 @@
 #include "raekit/acting/engine.hpp"
 #include "raekit/common/error.hpp"
 #include "raekit/domain/engines.hpp"
+#include "raekit/domain/preconditions.hpp"
 #include "raekit/domain/sync.hpp"
 #include "raekit/domain/trace.hpp"
 #include "raekit/exec/commands.hpp"
@@ -405,6 +407,50 @@ void post_let_go_events(Belief& belief, acting::Engine& engine, acting::Platform
   }
 }
 
+/// The conveyor as a source (issue 19): an arm free and empty-handed for o.stock_idle s stores
+/// a passing belt part that the bins need (part_to_stock) in a bin, an event on its own stack;
+/// one at a time. Idle is judged over time, not at one tick: between two transfers of a kit its
+/// arm is free for a tick, and taking it then would delay the kit.
+class StockPoster {
+ public:
+  explicit StockPoster(const MethodOptions& o) : o_(o) {}
+
+  void post(const Belief& belief, acting::Engine& engine, JsonlTrace& trace) {
+    const double now = belief.time();
+    for (int a = 1; a <= 2; ++a) {
+      const ArmBelief& ab = belief.arm(a);
+      if (!ab.owner.empty() || ab.gripping || ab.held) busy_at_[a - 1] = now;
+    }
+    if (stack_ && !engine.outcome(*stack_)) return;
+    stack_.reset();
+    // Looked at five times a second, not at every 10 ms tick: the bins' free spots are a grid
+    // search (part_to_stock), and a belt part moves 4 cm in that time.
+    if (now < next_look_) return;
+    next_look_ = now + 0.2;
+    for (int a = 1; a <= 2; ++a) {
+      if (now - busy_at_[a - 1] < o_.stock_idle) continue;
+      const int part = part_to_stock(belief, a, o_);
+      if (!part) continue;
+      stack_ = engine.post_event(acting::Task{"stock_part", {a, part}});
+      trace.event("stock", {{"arm", a}, {"part", part}, {"type", belief.find(part)->type}});
+      return;
+    }
+  }
+
+  /// Whether the agenda holds nothing but stock_part stacks: once the orders are done they are
+  /// not waited for (ARIAC ends the trial when the last order is submitted).
+  [[nodiscard]] static bool only_stocking(const acting::Engine& engine) {
+    return std::all_of(engine.agenda().begin(), engine.agenda().end(),
+                       [](const acting::RefinementStack& st) { return st.task.name == "stock_part"; });
+  }
+
+ private:
+  const MethodOptions& o_;
+  std::array<double, 2> busy_at_{0.0, 0.0};
+  std::optional<acting::StackId> stack_;
+  double next_look_ = 0.0;
+};
+
 /// What the run tells the outside after each engine step: completed orders to the World (its
 /// announcer), completions and deliveries to the trace, the status to the on_tick hook.
 class Publisher {
@@ -625,6 +671,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
       opt.max_time > 0 ? opt.max_time : (trial.time_limit > 0 ? trial.time_limit + 5.0 : 1500.0);
 
   OrderScheduler scheduler(engine, belief, trace, opt.order_retries);
+  StockPoster stocker(opt.methods);
   BeliefEvents belief_events;
   Publisher publisher(world, trial, colour_of, trace, hooks);
   std::vector<std::string> warnings;
@@ -642,6 +689,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
     belief_events.note(belief, trace);
     scheduler.step(world);
     post_let_go_events(belief, engine, platform, trace);
+    stocker.post(belief, engine, trace);
     engine.step();
     publisher.publish(belief, engine, scheduler.current());
     // The end.
@@ -654,7 +702,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
       warnings.push_back(fmt::format("stopped at the maximum sim time {:.0f} s", max_time));
       break;
     }
-    if (scheduler.done(trial) && engine.idle()) break;
+    if (scheduler.done(trial) && (engine.idle() || StockPoster::only_stocking(engine))) break;
     if (!opt.quiet && std::fmod(world.time() + 1e-9, 30.0) < 0.0099)
       std::cerr << fmt::format("t={:.0f} s: {}\n", world.time(),
                                scheduler.current().empty() ? std::string("idle")

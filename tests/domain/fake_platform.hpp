@@ -2,6 +2,7 @@
 // A fake execution platform for the domain's method tests: every command of exec/commands.hpp
 // finishes after a few polls; the arms "hold" a part after an approach with suction on (the
 // proprioception is written into the Belief as the run loop would); sense re-reports nothing.
+// As sim::World's vacuum, an arm that lost its part grips again only after suction was off.
 #include <functional>
 #include <map>
 #include <optional>
@@ -47,13 +48,14 @@ class FakeCellPlatform : public acting::Platform {
     } else if (c.name == "suction") {
       const int arm = static_cast<int>(c.args[0].as_int());
       if (c.args[1].as_int() == 1) {
-        if (touched_.count(arm) && no_grip_ == 0) gripping_[arm] = true;
+        if (touched_.count(arm) && no_grip_ == 0 && !blocked_[arm]) gripping_[arm] = true;
         if (touched_.count(arm) && no_grip_ > 0) {
           --no_grip_;
           touched_.erase(arm);
         }
       } else {
         gripping_[arm] = false;
+        blocked_[arm] = false;
       }
       s.result = {gripping_[arm] ? 1 : 0};
       sync(arm);
@@ -69,6 +71,7 @@ class FakeCellPlatform : public acting::Platform {
       if (drop_ && gripping_[arm] && c.name == "move_above") {
         drop_ = false;
         gripping_[arm] = false;
+        blocked_[arm] = true;
       }
       sync(arm);
     } else if (c.name == "deliver") {
@@ -98,6 +101,7 @@ class FakeCellPlatform : public acting::Platform {
   std::vector<Run> runs_;
   std::map<std::string, int> fail_;
   std::map<int, bool> gripping_;
+  std::map<int, bool> blocked_;  ///< lost a part with suction on: no grip until suction off
   std::map<int, Eigen::Vector3d> tcp_;
   std::set<int> touched_;
   int no_grip_ = 0;

@@ -365,6 +365,34 @@ TEST(MethodsOnFakePlatform, DroppedPartIsRecoveredWithAnotherPart) {
   EXPECT_FALSE(r.trace.grep("dropped in transit").empty());
 }
 
+// Issue 18: a part lost in transit lies where it fell (here on the tray) and is the only one of
+// its type; the recovery re-picks it. The vacuum grips again only after suction was switched off,
+// so the failed place must switch it off (it did not: every re-pick touched the part and got
+// "no grip", and the slot was lost).
+TEST(MethodsOnFakePlatform, APartDroppedInTransitIsRepickedWhereItFell) {
+  FakeRun r;
+  r.b.announce(order("o", {product("p0", "gear_part", 0.0, 0.0)}));
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  r.platform.drop_next_move();
+  int fallen = 0;
+  r.platform.on_done = [&](const acting::Command& c) {
+    if (c.name == "wait" && !fallen) {  // m_recover lets it land; the cameras see it
+      const Eigen::Vector3d at_drop = r.b.arm(1).drop_at;
+      fallen = r.b.add_part("gear_part", at(at_drop.x(), at_drop.y() + 0.04, L::kTrayZ),
+                            Where::Tray, 1);
+    }
+  };
+  r.run("o");
+  EXPECT_TRUE(r.success) << r.reason;
+  ASSERT_NE(fallen, 0) << "the recovery waited for the part to land";
+  EXPECT_EQ(r.b.arm(1).drops, 1);
+  EXPECT_TRUE(r.trace.grep("no grip").empty()) << "the re-pick gripped at once";
+  ASSERT_FALSE(r.trace.grep("m_repick_dropped(" + std::to_string(fallen) + ")").empty());
+  const Slot& sl = r.b.kits[0].slots[0];
+  EXPECT_EQ(sl.state, SlotState::Placed);
+  EXPECT_EQ(sl.part, fallen);
+}
+
 TEST(MethodsOnFakePlatform, NotEnoughPartsDeliversWhatItHas) {
   FakeRun r;
   MethodOptions o;
@@ -809,4 +837,33 @@ TEST(MethodsOnFakePlatform, AMotionThatCannotStartInCollisionBacksOutAndGoesAgai
   EXPECT_EQ(std::count(other.platform.started.begin(), other.platform.started.end(),
                        std::string("retreat(1, 0.12)")),
             0);
+}
+
+// Issue 19, the conveyor as a source: m_stock catches the belt part and puts it down in a bin on
+// the arm's side, where the bins' methods find it; the arm is free again afterwards.
+TEST(MethodsOnFakePlatform, AStoredBeltPartEndsInABinAndTheArmIsFreeAgain) {
+  FakeRun r;
+  const int pulley =
+      r.b.add_part("pulley_part", at(L::kBeltX, 3.0, L::kBeltTopZ), Where::Belt);
+  r.run_task(acting::Task{"stock_part", {1, pulley}});
+  if (::testing::Test::HasFatalFailure()) return;
+  EXPECT_TRUE(r.success) << r.reason;
+  const BeliefPart* p = r.b.find(pulley);
+  ASSERT_NE(p, nullptr);
+  EXPECT_EQ(p->where, Where::Bin);
+  EXPECT_TRUE(p->bin >= 3 && p->bin <= 6) << "arm1's side: bin " << p->bin;
+  EXPECT_FALSE(p->reserved);
+  EXPECT_TRUE(r.b.arm(1).owner.empty()) << r.b.arm(1).owner;
+  EXPECT_EQ(r.b.arm(1).held, 0);
+  // An arm a kit holds is not taken.
+  FakeRun busy;
+  const int other =
+      busy.b.add_part("pulley_part", at(L::kBeltX, 3.0, L::kBeltTopZ), Where::Belt);
+  busy.b.arm(1).owner = arm_owner(1);
+  busy.run_task(acting::Task{"stock_part", {1, other}});
+  if (::testing::Test::HasFatalFailure()) return;
+  EXPECT_FALSE(busy.success);
+  EXPECT_NE(busy.reason.find("arm taken"), std::string::npos) << busy.reason;
+  EXPECT_EQ(busy.b.arm(1).owner, arm_owner(1)) << "the kit's claim stays";
+  EXPECT_TRUE(busy.platform.started.empty());
 }

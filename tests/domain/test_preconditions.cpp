@@ -54,6 +54,7 @@ TEST(MethodOrder, EachTaskKeepsItsMethodsInOrder) {
       {"discard", {std::string(kThrowAwayMethod), "m_leave_on_tray"}},
       {"let_go", {"m_let_go"}},
       {"clear_hands", {"m_release_here", "m_clear", "m_back_out"}},
+      {"stock_part", {"m_stock"}},
   };
   for (const auto& [task, names] : expected) {
     std::vector<std::string> got;
@@ -419,4 +420,110 @@ TEST(ScarceParts, TheEarlierShipmentGetsAScarceTypeFirst) {
   b.kits[0].finished = false;
   b.kits[0].agv = 0;
   EXPECT_EQ(demand_of_earlier_kits(b, second), 0);
+}
+
+// ---- stock_part: the conveyor as a source (issue 19) ----
+
+namespace {
+
+/// A belief with one live kit wanting `want` parts of `type` (order "o", unbound to an AGV).
+Belief wanting(const std::string& type, int want) {
+  Belief b;
+  orders::Order o = one_product("o", type);
+  o.products.assign(static_cast<std::size_t>(want), o.products[0]);
+  b.announce(o);
+  return b;
+}
+
+/// A pulley on the belt at y (the belt's top), seen now.
+int belt_pulley(Belief& b, double y) {
+  return b.add_part("pulley_part", at(L::kBeltX, y, L::kBeltTopZ), Where::Belt);
+}
+
+}  // namespace
+
+TEST(Stock, TheNeedIsThePendingDemandAndTheSpareLessWhatTheBinsHold) {
+  MethodOptions o;
+  o.stock_spare = 2;
+  Belief b = wanting("pulley_part", 2);
+  EXPECT_EQ(stock_need(b, "pulley_part", o), 4);
+  EXPECT_EQ(stock_need(b, "gear_part", o), 2) << "no kit wants gears: the spare only";
+  b.add_part("pulley_part", in_bin(4), Where::Bin, 4);
+  const int faulty = b.add_part("pulley_part", in_bin(3), Where::Bin, 3);
+  b.find(faulty)->faulty = true;
+  EXPECT_EQ(stock_need(b, "pulley_part", o), 3) << "a faulty part is no stock";
+  const int coming = belt_pulley(b, 2.0);
+  EXPECT_EQ(stock_need(b, "pulley_part", o), 3) << "a belt part nobody fetches is not stock";
+  b.find(coming)->reserved = true;
+  EXPECT_EQ(stock_need(b, "pulley_part", o), 2) << "one reserved on the belt is on its way";
+  o.stock_spare = 0;
+  EXPECT_EQ(stock_need(b, "pulley_part", o), 0);
+}
+
+TEST(Stock, TheSpotIsOnTheArmsSideNearestTheCupAndClearOfPartsAndWalls) {
+  Belief b;
+  b.set_arm(1, false, {}, Eigen::Vector3d(0.3, 1.1, 1.2));  // arm1's cup above bin 5
+  Eigen::Vector3d spot;
+  ASSERT_TRUE(stock_spot(b, 1, "pulley_part", &spot));
+  EXPECT_NEAR(spot.y(), L::kBinY[4], L::kBinSize / 2) << "bin 5, the nearest to the cup";
+  // A pulley (radius 0.1125) keeps the walls 7 cm clear (2 cm, and the cup radius for a grasp
+  // off-centre): only spots within 0.1175 m of the bin's centre.
+  EXPECT_LE(std::abs(spot.x() - L::kBinX), 0.1175 + 1e-9);
+  EXPECT_LE(std::abs(spot.y() - L::kBinY[4]), 0.1175 + 1e-9);
+  // A gasket 0.1 m off bin 5's centre leaves no room for a pulley there.
+  b.add_part("gasket_part", in_bin(5, 0.1, 0.0), Where::Bin, 5);
+  ASSERT_TRUE(stock_spot(b, 1, "pulley_part", &spot));
+  EXPECT_GT(std::abs(spot.y() - L::kBinY[4]), L::kBinSize / 2) << "another bin";
+  for (const auto& p : b.parts()) {
+    EXPECT_GE((p.pose.xyz - spot).head<2>().norm(), 0.1125 + 0.105 + 0.07 - 1e-9);
+  }
+  // A gear fits beside the gasket in bin 5 (in a far corner).
+  ASSERT_TRUE(stock_spot(b, 1, "gear_part", &spot));
+  EXPECT_NEAR(spot.y(), L::kBinY[4], L::kBinSize / 2);
+  // Arm 2 stores on its own side (bins 1-4).
+  b.set_arm(2, false, {}, Eigen::Vector3d(0.3, -1.9, 1.2));
+  ASSERT_TRUE(stock_spot(b, 2, "gear_part", &spot));
+  EXPECT_NEAR(spot.y(), L::kBinY[0], L::kBinSize / 2) << "bin 1, the nearest to arm2's cup";
+  // Every bin of arm 1's side full: none.
+  for (int bin : {3, 4, 6}) b.add_part("gasket_part", in_bin(bin), Where::Bin, bin);
+  EXPECT_FALSE(stock_spot(b, 1, "pulley_part", nullptr));
+}
+
+TEST(Stock, AnIdleArmStoresABeltPartOfATypeTheBinsLack) {
+  MethodOptions o;
+  Belief b = wanting("gear_part", 1);
+  b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  b.add_part("gear_part", in_bin(4), Where::Bin, 4);
+  b.add_part("gear_part", in_bin(6), Where::Bin, 6);
+  const int pulley = belt_pulley(b, 3.5);
+  const int gear = b.add_part("gear_part", at(L::kBeltX, 3.6, L::kBeltTopZ), Where::Belt);
+  EXPECT_EQ(part_to_stock(b, 1, o), pulley) << "gears are plentiful (3 for a demand of 1 + 2)";
+  (void)gear;
+  b.arm(1).owner = arm_owner(1);
+  EXPECT_EQ(part_to_stock(b, 1, o), 0) << "a kit holds the arm";
+  b.arm(1).owner.clear();
+  b.set_arm(1, true, {}, Eigen::Vector3d(0.3, 1.0, 1.2));
+  EXPECT_EQ(part_to_stock(b, 1, o), 0) << "the arm grips something";
+  b.set_arm(1, false, {}, Eigen::Vector3d(0.3, 1.0, 1.2));
+  EXPECT_EQ(part_to_stock(b, 1, o), pulley);
+  b.time_limit = 100.0;
+  b.set_time(100.0 - o.time_reserve + 1.0);
+  EXPECT_EQ(part_to_stock(b, 1, o), 0) << "no time left";
+  o.stock_spare = 0;
+  b.time_limit = -1.0;
+  EXPECT_EQ(part_to_stock(b, 1, o), 0) << "stocking off";
+}
+
+TEST(Stock, APartCaughtOnlyBeyondTheRailSpanIsNotStored) {
+  MethodOptions o;
+  Belief b;
+  // Arm 1's rail spans y in [0.92 - 1.18, 0.92 + 1.18]; a pulley 0.5 m below that span's low
+  // end would be caught farther down still.
+  const double lo = L::kArmBaseY[0] - L::kRailTravel;
+  const int passed = belt_pulley(b, lo - 0.5);
+  EXPECT_EQ(part_to_stock(b, 1, o), 0);
+  EXPECT_LT(belt_intercept_y(b, 1, *b.find(passed), o), lo);
+  const int coming = belt_pulley(b, 3.0);
+  EXPECT_EQ(part_to_stock(b, 1, o), coming);
+  EXPECT_GE(belt_intercept_y(b, 1, *b.find(coming), o), lo);
 }

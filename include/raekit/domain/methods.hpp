@@ -59,7 +59,12 @@ struct MethodOptions {
   /// this soon and none on the belt is in the arm's reach.
   double await_belt_within = 30.0;
   double await_belt_max = 45.0;  ///< s m_await_belt waits at most for a belt part in reach
-  /// Throws std::invalid_argument for non-positive values.
+  /// The conveyor as a source (m_stock): an arm free for stock_idle s stores a passing belt part
+  /// in a bin when the bins hold fewer good parts of its type than the live kits want plus
+  /// stock_spare (a belt part passes once; a later order may want it). 0: never.
+  int stock_spare = 2;
+  double stock_idle = 1.0;
+  /// Throws std::invalid_argument for non-positive values (stock_spare and stock_idle: negative).
   void validate() const;
 };
 
@@ -86,6 +91,11 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& options =
 /// The fetchable parts (fetchable()) that are on the belt.
 [[nodiscard]] std::vector<int> belt_fetchable(const Belief& b, int arm, const std::string& type,
                                               const MethodOptions& o = {});
+/// The y where arm 1..2 catches belt part `p` (pick_steps waits there): o.belt_lead s ahead of
+/// it, at most 0.1 m inside the far end of the arm's belt reach (there the arm reaches forward,
+/// its links downstream of the cup and clear of the parts coming).
+[[nodiscard]] double belt_intercept_y(const Belief& b, int arm, const BeliefPart& p,
+                                      const MethodOptions& o = {});
 /// Whether the belt prior expects a part of `type` within `o.await_belt_within`.
 [[nodiscard]] bool belt_expects(const Belief& b, const std::string& type,
                                 const MethodOptions& o = {});

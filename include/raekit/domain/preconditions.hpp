@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "raekit/domain/belief.hpp"
 #include "raekit/domain/methods.hpp"
 
@@ -154,5 +156,25 @@ struct SlotRef {
 [[nodiscard]] bool can_release_here(const Belief& b, const std::string& owner = "");
 /// m_back_out: some arm to clear (clears_arm).
 [[nodiscard]] bool can_back_out(const Belief& b, const std::string& owner = "");
+
+// ---- stock_part (the conveyor as a source) ----
+
+/// The claim key (ArmBelief::owner) of an arm storing a belt part in a bin.
+inline constexpr const char* kStockOwner = "stock";
+/// How many more good parts of `type` the bins should hold: the pending slots of the live kits
+/// wanting it plus o.stock_spare (for orders still to come: a belt part passes once), less the
+/// good parts of it already in a bin or on its way to a slot (held, or reserved on the belt).
+[[nodiscard]] int stock_need(const Belief& b, const std::string& type, const MethodOptions& o);
+/// A spot in a bin that arm 1..2 reaches where a part of `type` fits: no believed part within
+/// the two footprints plus 2 cm, the bin's walls 2 cm clear; of the bins on the arm's side
+/// (with the middle two), the one nearest the cup first. False when there is none.
+[[nodiscard]] bool stock_spot(const Belief& b, int arm, const std::string& type,
+                              Eigen::Vector3d* spot);
+/// The belt part arm 1..2 should store in a bin now (m_stock), 0 for none: the arm is free and
+/// empty-handed, the part is one it can catch (arm_reaches_part) of a type the bins need
+/// (stock_need), where the pick would wait for it lies within the arm's rail span, a spot for
+/// it exists (stock_spot), and there is time left (out_of_time); of several, the one farthest
+/// along the belt (it comes into reach first).
+[[nodiscard]] int part_to_stock(const Belief& b, int arm, const MethodOptions& o);
 
 }  // namespace raekit::domain

@@ -230,16 +230,19 @@ Stmt clear_other_arm(IntOf arm_of, std::function<double(const Context&)> y_of) {
 }
 
 std::vector<Stmt> pick_steps(IntOf arm_of, IntOf part_of, bool belt, const Options& o,
-                             bool recover) {
+                             bool recover, std::function<double(const Context&)> belt_min_y) {
   using namespace acting;
   std::vector<Stmt> s;
-  // The part's spot first (a belt part's intercept is computed after any wait for it).
+  // The part's spot first: where it lies, or where a belt part will be caught (the intercept
+  // itself is fixed after any wait for the spot). The belt part's own y was claimed before:
+  // upstream, near the other arm's spot, the claim waited until the part had passed.
   s.push_back(claim_spot(
       arm_of,
       [=](const Context& c) {
         const Belief& b = belief(c);
         const BeliefPart* p = b.find(part_of(c));
-        return p ? b.predicted(*p).y() : b.arm(arm_of(c)).tcp.y();
+        if (!p) return b.arm(arm_of(c)).tcp.y();
+        return belt ? belt_intercept_y(b, arm_of(c), *p, o) : b.predicted(*p).y();
       },
       o));
   s.push_back(assign<Belief>("reserve part", [=](Belief& b, const Context& c) {
@@ -249,14 +252,23 @@ std::vector<Stmt> pick_steps(IntOf arm_of, IntOf part_of, bool belt, const Optio
     p->reserved = true;
     p->reserved_by = arm_of(c);
     if (belt) {
-      const BeltReach r = belt_reach(arm_of(c));
       const Eigen::Vector3d x = b.predicted(*p);
-      const double y = std::min(x.y() - b.options().belt_speed * o.belt_lead, r.hi - 0.1);
-      b.arm(arm_of(c)).belt_target = Eigen::Vector3d(x.x(), y, x.z());
+      b.arm(arm_of(c)).belt_target =
+          Eigen::Vector3d(x.x(), belt_intercept_y(b, arm_of(c), *p, o), x.z());
     }
   }));
   s.push_back(if_([=](const Context& c) { return belief(c).find(part_of(c)) == nullptr; },
                   {fail("part no longer believed")}));
+  if (belt) {
+    // Waited too long for the work spot: the part went by (the motion to an intercept out of
+    // reach would only spend the planner's budget and fail).
+    s.push_back(if_(
+        [=](const Context& c) {
+          const double y = belief(c).arm(arm_of(c)).belt_target.y();
+          return y < belt_reach(arm_of(c)).lo || (belt_min_y && y < belt_min_y(c));
+        },
+        {fail("belt part passed")}));
+  }
   s.push_back(clear_other_arm(arm_of, [=](const Context& c) {
     return belief(c).predicted(*belief(c).find(part_of(c))).y();
   }));
@@ -355,8 +367,12 @@ std::vector<Stmt> release_steps(IntOf arm_of, std::function<Pose(const Context&)
         Eigen::Vector3d(t.xyz.x(), t.xyz.y(), t.xyz.z() + top_of(held_type(c)) + o.place_above),
         wrap_angle(t.rpy.z()));
   }));
+  // Suction off before failing: after a lost grip the vacuum grips again only once it was
+  // switched off (sim::World), so the recovery's re-pick would touch the part and not hold it
+  // (a generated trial's drop onto the tray: every re-pick "no grip", the next part pressed
+  // onto the dropped one until the place timed out).
   s.push_back(if_([=](const Context& c) { return !belief(c).arm(arm_of(c)).gripping; },
-                  {fail("dropped in transit")}));
+                  {suction_off(arm_of), fail("dropped in transit")}));
   s.push_back(motion(arm_of, [=](const Context& c) {
     const Pose t = target_of(c);
     return cmd::descend_to(arm_of(c),

@@ -117,9 +117,11 @@ using OwnerOf = std::function<std::string(const Context&)>;
 /// The steps of a pick from above of believed part `part_of(c)` by `arm_of(c)`: pre-grasp,
 /// suction on, approach until contact, check the vacuum, lift. Belt parts: the arm waits at the
 /// intercept point until the part is due. A drop while lifting: the dropped-part recovery
-/// (`recover`), else the pick fails.
-[[nodiscard]] std::vector<Stmt> pick_steps(IntOf arm_of, IntOf part_of, bool belt, const Options& o,
-                                           bool recover = true);
+/// (`recover`), else the pick fails. A belt part whose intercept lies beyond the arm's reach
+/// (or below `belt_min_y(c)` when given) fails it before the arm moves: "belt part passed".
+[[nodiscard]] std::vector<Stmt> pick_steps(
+    IntOf arm_of, IntOf part_of, bool belt, const Options& o, bool recover = true,
+    std::function<double(const Context&)> belt_min_y = {});
 /// Release the held part of `arm_of(c)` at `target_of(c)` (the world origin of the part, with
 /// its yaw), then retreat.
 [[nodiscard]] std::vector<Stmt> release_steps(IntOf arm_of,

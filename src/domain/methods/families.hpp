@@ -27,5 +27,7 @@ void register_qc(acting::MethodLibrary& lib, const MethodOptions& o);
 void register_discard(acting::MethodLibrary& lib, const MethodOptions& o);
 /// clear_hands: m_release_here, m_clear, m_back_out (hands.cpp).
 void register_hands(acting::MethodLibrary& lib, const MethodOptions& o);
+/// stock_part: m_stock (stock.cpp).
+void register_stock(acting::MethodLibrary& lib, const MethodOptions& o);
 
 }  // namespace raekit::domain::methods

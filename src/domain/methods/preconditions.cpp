@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "common.hpp"
+#include "raekit/domain/reach.hpp"
 
 namespace raekit::domain {
 
@@ -329,6 +330,92 @@ bool can_release_here(const Belief& b, const std::string& owner) {
 
 bool can_back_out(const Belief& b, const std::string& owner) {
   return clears_arm(b, 1, owner) || clears_arm(b, 2, owner);
+}
+
+// ---- stock_part ----
+
+namespace {
+
+/// Radius of a part's footprint seen from above (the circle around its outline).
+double footprint(const std::string& type) {
+  if (type == "gear_part") return L::kGearRadius;
+  if (type == "pulley_part") return L::kPulleyRadius;
+  if (type == "disk_part") return L::kDiskRadius;
+  if (type == "piston_rod_part") return std::hypot(L::kPistonRodX, L::kPistonRodY) / 2;
+  if (type == "gasket_part") return std::hypot(L::kGasketX, L::kGasketY) / 2;
+  return 0.1;
+}
+
+}  // namespace
+
+int stock_need(const Belief& b, const std::string& type, const MethodOptions& o) {
+  int need = o.stock_spare;
+  for (const Kit& k : b.kits) {
+    if (k.cancelled || k.finished) continue;
+    for (const Slot& sl : k.slots)
+      if (sl.state == SlotState::Pending && sl.product.type == type) ++need;
+  }
+  for (const auto& p : b.parts()) {
+    if (p.type != type || p.faulty || p.left) continue;
+    const bool on_its_way = p.where == Where::Held || (p.where == Where::Belt && p.reserved);
+    if (p.where == Where::Bin || on_its_way) --need;
+  }
+  return need;
+}
+
+bool stock_spot(const Belief& b, int arm, const std::string& type, Eigen::Vector3d* spot) {
+  // The bins on the arm's side of the cell (the far ones only at a stretch, and a long way),
+  // nearest the cup first: the shortest carry.
+  std::array<int, 4> bins = arm == 1 ? std::array<int, 4>{3, 4, 5, 6} : std::array<int, 4>{1, 2, 3, 4};
+  const double y = b.arm(arm).tcp.y();
+  std::stable_sort(bins.begin(), bins.end(), [&](int i, int j) {
+    return std::abs(L::kBinY[i - 1] - y) < std::abs(L::kBinY[j - 1] - y);
+  });
+  // A belt grasp that no camera saw may hold the part off the cup's centre by up to the cup's
+  // radius: walls and neighbours are kept clear by that much more (a disk placed 0.15 m off a
+  // bin's centre met the wall on the way down and the place stopped).
+  const double margin = 0.02 + L::kCupRadius;
+  const double r = footprint(type);
+  const double room = L::kBinSize / 2 - r - margin;
+  for (int bin : bins) {
+    // On a 5 cm grid, the side nearest the rail first (the shortest reach), then the middle.
+    for (double dx = std::floor(room / 0.05) * 0.05; dx >= -room; dx -= 0.05) {
+      for (double dy0 = 0.0; dy0 <= room; dy0 += 0.05) {
+        for (double dy : {dy0, -dy0}) {
+          const Eigen::Vector3d p(L::kBinX + dx, L::kBinY[bin - 1] + dy, L::kBinFloorZ);
+          bool free = true;
+          for (const auto& q : b.parts()) {
+            if (q.where == Where::Held || q.where == Where::Belt) continue;
+            if ((b.predicted(q) - p).head<2>().norm() < r + footprint(q.type) + margin)
+              free = false;
+          }
+          if (free && can_reach(arm, p + Eigen::Vector3d(0, 0, 0.08), 0.12)) {
+            if (spot) *spot = p;
+            return true;
+          }
+        }
+      }
+    }
+  }
+  return false;
+}
+
+int part_to_stock(const Belief& b, int arm, const MethodOptions& o) {
+  const ArmBelief& a = b.arm(arm);
+  if (o.stock_spare <= 0 || !a.owner.empty() || a.gripping || a.held || out_of_time(b, o))
+    return 0;
+  int best = 0;
+  for (const auto& p : b.parts()) {
+    if (p.where != Where::Belt || p.reserved || p.faulty) continue;
+    if (stock_need(b, p.type, o) <= 0 || !arm_reaches_part(b, arm, p, o)) continue;
+    // Caught where pick_steps would wait for it, which must lie within the arm's rail span: at
+    // the far end of its belt reach the arm is stretched sideways (plans there took the
+    // planner's whole budget and failed) with a long carry back to the bins.
+    if (belt_intercept_y(b, arm, p, o) < L::kArmBaseY[arm - 1] - L::kRailTravel) continue;
+    if (!stock_spot(b, arm, p.type, nullptr)) continue;
+    if (!best || b.predicted(p).y() < b.predicted(*b.find(best)).y()) best = p.id;
+  }
+  return best;
 }
 
 }  // namespace raekit::domain

@@ -84,6 +84,11 @@ std::vector<int> belt_fetchable(const Belief& b, int arm, const std::string& typ
   return out;
 }
 
+double belt_intercept_y(const Belief& b, int arm, const BeliefPart& p, const MethodOptions& o) {
+  return std::min(b.predicted(p).y() - b.options().belt_speed * o.belt_lead,
+                  belt_reach(arm).hi - 0.1);
+}
+
 bool belt_expects(const Belief& b, const std::string& type, const MethodOptions& o) {
   for (const ExpectedArrival& a : b.belt_prior(b.time(), b.time() + o.await_belt_within))
     if (a.type == type) return true;

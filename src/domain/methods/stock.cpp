@@ -1,0 +1,79 @@
+// stock_part(arm, part): an idle arm stores a passing belt part in a bin (the conveyor as a
+// source, issue 19). A belt part passes once: a type that only the belt brings is gone when an
+// order announced later wants it (ARIAC 2019's example_custom_config: the pulleys pass in the
+// first minute, the order wanting two of them comes at 115 s). The run loop posts the event
+// (post_stock_events, run.cpp) when part_to_stock names a part; kits then take it from the bin
+// like any bin part.
+#include <string>
+#include <utility>
+
+#include "common.hpp"
+#include "families.hpp"
+
+namespace raekit::domain::methods {
+
+namespace {
+
+/// The type of the part arm `arm` holds ("" when none is believed).
+std::string held_type(const Belief& b, int arm) {
+  const BeliefPart* p = b.find(b.arm(arm).held);
+  return p ? p->type : std::string();
+}
+
+}  // namespace
+
+void register_stock(MethodLibrary& lib, const Options& o) {
+  using namespace acting;
+  IntOf arm0 = [](const Context& c) { return to_int(c.arg(0)); };
+  IntOf part1 = [](const Context& c) { return to_int(c.arg(1)); };
+  std::vector<Stmt> body{
+      // The check and the claim in one Progress. A kit that took the arm since the event was
+      // posted keeps it (waiting for it, the part would pass).
+      assign<Belief>("claim arm to stock",
+                     [](Belief& b, const Context& c) {
+                       ArmBelief& a = b.arm(to_int(c.arg(0)));
+                       if (a.owner.empty()) a.owner = kStockOwner;
+                     }),
+      if_([](const Context& c) { return belief(c).arm(to_int(c.arg(0))).owner != kStockOwner; },
+          {fail("arm taken")}),
+  };
+  body = cat(std::move(body), pick_steps(arm0, part1, true, o, /*recover=*/false, [](const Context& c) {
+               // Within the arm's rail span (part_to_stock's condition, checked again after
+               // any wait for the work spot).
+               return L::kArmBaseY[to_int(c.arg(0)) - 1] - L::kRailTravel;
+             }));
+  // The spot, chosen with the part in hand (the bins as the cameras see them now); the belt
+  // intercept's scratch field holds it for the release, as the relay's hand-off does.
+  body.push_back(assign<Belief>("stock spot", [](Belief& b, const Context& c) {
+    const int arm = to_int(c.arg(0));
+    Eigen::Vector3d spot;
+    b.arm(arm).belt_target =
+        stock_spot(b, arm, held_type(b, arm), &spot) ? spot : Eigen::Vector3d::Zero();
+  }));
+  body.push_back(if_(
+      [](const Context& c) { return belief(c).arm(to_int(c.arg(0))).belt_target.isZero(); },
+      {fail("no free spot in a bin")}));
+  body = cat(std::move(body),
+             release_steps(
+                 arm0,
+                 [](const Context& c) {
+                   // The part keeps its yaw (the wrist does not turn): the held part's yaw as
+                   // last seen, else the cup's at the grip.
+                   const ArmBelief& a = belief(c).arm(to_int(c.arg(0)));
+                   Pose p;
+                   p.xyz = a.belt_target;
+                   p.rpy = Eigen::Vector3d(0, 0, a.offset_seen ? a.held_yaw : a.grip_yaw);
+                   return p;
+                 },
+                 o));
+  lib.add(MethodTemplate{
+      .name = "m_stock",
+      .task = "stock_part",
+      .applicable = applicable<Belief>([](const Task& t, const Values&, const Belief& b) {
+        return pickable_from_belt(b, int_arg(t, 1));
+      }),
+      .body = program(std::move(body)),
+      .finally = release_arms([](const Context&) { return std::string(kStockOwner); })});
+}
+
+}  // namespace raekit::domain::methods
