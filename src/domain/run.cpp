@@ -17,6 +17,7 @@
 #include "raekit/common/error.hpp"
 #include "raekit/domain/engines.hpp"
 #include "raekit/domain/preconditions.hpp"
+#include "raekit/domain/recoveries.hpp"
 #include "raekit/domain/sync.hpp"
 #include "raekit/domain/trace.hpp"
 #include "raekit/exec/commands.hpp"
@@ -664,6 +665,8 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   engine.add_listener(trace);
   engine.add_listener(costs);
   engine.add_listener(arm_busy);
+  RecoveryCounter recoveries(trace);
+  engine.add_listener(recoveries);
   if (selector.attach) selector.attach(engine);  // e.g. rae-plan's decision outcomes
   loop.subscribe([&belief](const std::vector<sim::SensorReport>& r) { belief.observe(r); });
 
@@ -750,6 +753,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   }
   r.physics = opt.physics.to_json();
   r.kits = opt.methods.kits_at_once ? "at-once" : "one-at-a-time";
+  r.recoveries = recoveries.counts();
   if (world.recoveries() > 0) r.recoveries["physics re-seat"] = world.recoveries();
   r.finalize();
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

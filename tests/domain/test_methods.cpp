@@ -12,7 +12,9 @@
 #include "raekit/domain/methods.hpp"
 #include "raekit/domain/preconditions.hpp"
 #include "raekit/domain/reach.hpp"
+#include "raekit/domain/recoveries.hpp"
 #include "raekit/domain/run.hpp"
+#include "raekit/domain/trace.hpp"
 
 using namespace raekit;
 using namespace raekit::domain;
@@ -219,9 +221,12 @@ struct FakeRun {
   FakeCellPlatform platform{b};
   acting::FirstSelector first;
   acting::TraceRecorder trace;
+  JsonlTrace jsonl{"", [] { return 0.0; }};  // disabled: the counter's events go nowhere
+  RecoveryCounter recoveries{jsonl};
   void run(const std::string& id, std::size_t max_steps = 5000) {
     acting::Engine engine(lib, platform, first, b);
     engine.add_listener(trace);
+    engine.add_listener(recoveries);
     const acting::StackId root = engine.post_task(acting::Task{"fulfil_order", {id}});
     for (std::size_t i = 0; i < max_steps && engine.step(); ++i) b.set_time(b.time() + 0.1);
     ASSERT_TRUE(engine.idle()) << "did not finish";
@@ -237,6 +242,7 @@ struct FakeRun {
   void run_task(const acting::Task& task, std::size_t max_steps = 500) {
     acting::Engine engine(lib, platform, first, b);
     engine.add_listener(trace);
+    engine.add_listener(recoveries);
     engine.post_task(task);
     for (std::size_t i = 0; i < max_steps && engine.step(); ++i) b.set_time(b.time() + 0.1);
     ASSERT_TRUE(engine.idle()) << "did not finish";
@@ -363,6 +369,9 @@ TEST(MethodsOnFakePlatform, DroppedPartIsRecoveredWithAnotherPart) {
   EXPECT_EQ(r.b.arm(1).drops, 1);
   EXPECT_EQ(r.b.kits[0].slots[0].state, SlotState::Placed);
   EXPECT_FALSE(r.trace.grep("dropped in transit").empty());
+  // The recoveries by kind (the result JSON's): place_part's drop recovery, chosen in Retry
+  // (recover_part's m_fetch_another then is a first choice: the dropped part is not seen).
+  EXPECT_EQ(r.recoveries.counts(), (std::map<std::string, int>{{"retry m_recover", 1}}));
 }
 
 // Issue 18: a part lost in transit lies where it fell (here on the tray) and is the only one of
@@ -829,6 +838,8 @@ TEST(MethodsOnFakePlatform, AMotionThatCannotStartInCollisionBacksOutAndGoesAgai
   EXPECT_EQ(st[0].rfind("move_above(1", 0), 0u) << st[0];
   EXPECT_EQ(st[1], "retreat(1, 0.12)");
   EXPECT_EQ(st[2].rfind("move_above(1", 0), 0u) << st[2];
+  EXPECT_EQ(r.recoveries.counts(),
+            (std::map<std::string, int>{{"back out of a start in collision", 1}}));
   // Any other refusal still fails the pick.
   FakeRun other;
   other.b.add_part("gear_part", in_bin(5), Where::Bin, 5);

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "raekit/domain/reach.hpp"
+#include "raekit/domain/recoveries.hpp"
 
 namespace raekit::domain::methods {
 
@@ -177,7 +178,9 @@ Stmt motion(IntOf arm_of, std::function<Command(const Context&)> make) {
       // later motion, and its kit every slot (ARIAC sample_not_enough_products, both arms at
       // work: 22 -> 6).
       if_(started_in_collision,
-          {command([=](const Context& c) { return cmd::retreat(arm_of(c), kBackOut); }), try_it}),
+          {assign<Belief>(std::string(kRecoveryLabel) + "back out of a start in collision",
+                          [](Belief&, const Context&) {}),
+           command([=](const Context& c) { return cmd::retreat(arm_of(c), kBackOut); }), try_it}),
       // (Control structures yield no step: a motion that went through at once costs no tick.)
       if_([=](const Context& c) { return belief(c).arm(arm_of(c)).conflict_waits > 0; },
           {assign<Belief>("conflict waits := 0",
