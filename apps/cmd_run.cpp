@@ -309,6 +309,11 @@ RAEKIT_COMMAND(
              "at-once (default: an order's kits on both AGVs built at once, an arm each) or "
              "one-at-a-time")
           ->check(CLI::IsMember({"at-once", "one-at-a-time"}));
+      sub.add_option("--stock-spare", a->opts.methods.stock_spare,
+                     "Belt parts of a type an idle arm stores in a bin beyond what the live kits "
+                     "want (a belt part passes once; a later order may want it); 0: never")
+          ->capture_default_str()
+          ->check(CLI::NonNegativeNumber);
       sub.add_flag("--no-belt-prior", [a](std::int64_t) { a->opts.rollout_arrivals = false; },
                    "rae-plan: rollouts do not sample future belt arrivals (an ablation)");
       sub.add_option("--drop-prior", a->opts.drop_region_prior,

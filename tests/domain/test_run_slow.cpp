@@ -206,6 +206,32 @@ TEST(DomainChallengesSlow, BeltPulley) {
   EXPECT_EQ(r.failed_commands, 0) << describe(r);
 }
 
+// Issue 19, the conveyor as a source: the only pulleys pass in the first 20 s, the order that
+// wants one comes at 90 s. The idle arm stores one in a bin (a "stock" event), and the late
+// order is filled from there; without stocking it finds none.
+TEST(DomainChallengesSlow, BeltPartsStoredForALaterOrder) {
+  const auto trace = std::filesystem::temp_directory_path() / "raekit_domain_belt_later.jsonl";
+  const auto r = run(order_path("belt_later.yaml"), 1, trace.string());
+  EXPECT_TRUE(r.success) << describe(r);
+  EXPECT_EQ(r.score, 15) << describe(r);
+  EXPECT_EQ(r.stock_spare, 2);
+  int stocked = 0;
+  std::ifstream in(trace);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto e = nlohmann::json::parse(line);
+    if (e.value("event", "") == "stock" && e.value("type", "") == "pulley_part") ++stocked;
+  }
+  EXPECT_GE(stocked, 1) << "no pulley was stored";
+  RunOptions o;
+  o.order = order_path("belt_later.yaml");
+  o.quiet = true;
+  o.methods.stock_spare = 0;
+  const auto off = domain::run_order(o);
+  EXPECT_EQ(off.score, 6) << describe(off);
+  EXPECT_TRUE(lost_mentions(off, "pulley_part): no good part")) << describe(off);
+}
+
 // The region drops the gear in transit (a "drop" event in the trace) and the arm recovers it.
 TEST(DomainChallengesSlow, Drop) {
   const auto trace = std::filesystem::temp_directory_path() / "raekit_domain_drop.jsonl";

@@ -52,6 +52,9 @@ struct RunResult {
   /// (domain::MethodOptions::kits_at_once); "": unknown (written before the field existed:
   /// one at a time).
   std::string kits;
+  /// Belt parts stored in bins beyond the live kits' demand (domain::MethodOptions::stock_spare;
+  /// 0: no stocking); -1: unknown (written before the field existed: no stocking).
+  int stock_spare = -1;
   nlohmann::json shipments = nlohmann::json::array();  ///< to_json(ShipmentScore) of each
   std::vector<std::string> lost;      ///< what was lost and why, one line each
   /// Points short of achievable_score by cause (metrics/lost.hpp); empty when unknown or none.
