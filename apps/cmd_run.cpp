@@ -310,8 +310,8 @@ RAEKIT_COMMAND(
              "one-at-a-time")
           ->check(CLI::IsMember({"at-once", "one-at-a-time"}));
       sub.add_option("--stock-spare", a->opts.methods.stock_spare,
-                     "Belt parts of a type an idle arm stores in a bin beyond what the live kits "
-                     "want (a belt part passes once; a later order may want it); 0: never")
+                     "Belt parts of a type no live kit wants that an idle arm stores in a bin (a "
+                     "belt part passes once; a later order may want it); 0: never")
           ->capture_default_str()
           ->check(CLI::NonNegativeNumber);
       sub.add_flag("--no-belt-prior", [a](std::int64_t) { a->opts.rollout_arrivals = false; },

@@ -442,22 +442,27 @@ int belt_pulley(Belief& b, double y) {
 
 }  // namespace
 
-TEST(Stock, TheNeedIsThePendingDemandAndTheSpareLessWhatTheBinsHold) {
+TEST(Stock, TheNeedIsTheSpareLessWhatTheBinsHoldOfATypeNoKitWants) {
   MethodOptions o;
   o.stock_spare = 2;
-  Belief b = wanting("pulley_part", 2);
-  EXPECT_EQ(stock_need(b, "pulley_part", o), 4);
-  EXPECT_EQ(stock_need(b, "gear_part", o), 2) << "no kit wants gears: the spare only";
+  Belief b = wanting("gear_part", 1);
+  EXPECT_EQ(stock_need(b, "gear_part", o), 0) << "a live kit wants gears: its own to fetch";
+  EXPECT_EQ(stock_need(b, "pulley_part", o), 2) << "no kit wants pulleys: the spare";
   b.add_part("pulley_part", in_bin(4), Where::Bin, 4);
   const int faulty = b.add_part("pulley_part", in_bin(3), Where::Bin, 3);
   b.find(faulty)->faulty = true;
-  EXPECT_EQ(stock_need(b, "pulley_part", o), 3) << "a faulty part is no stock";
+  EXPECT_EQ(stock_need(b, "pulley_part", o), 1) << "a faulty part is no stock";
   const int coming = belt_pulley(b, 2.0);
-  EXPECT_EQ(stock_need(b, "pulley_part", o), 3) << "a belt part nobody fetches is not stock";
+  EXPECT_EQ(stock_need(b, "pulley_part", o), 1) << "a belt part nobody fetches is not stock";
   b.find(coming)->reserved = true;
-  EXPECT_EQ(stock_need(b, "pulley_part", o), 2) << "one reserved on the belt is on its way";
+  EXPECT_EQ(stock_need(b, "pulley_part", o), 0) << "one reserved on the belt is on its way";
   o.stock_spare = 0;
-  EXPECT_EQ(stock_need(b, "pulley_part", o), 0);
+  b.find(coming)->reserved = false;
+  EXPECT_EQ(stock_need(b, "pulley_part", o), -1);
+  // Once the kit's gear is placed, gears are stock again.
+  b.kits[0].slots[0].state = SlotState::Placed;
+  o.stock_spare = 2;
+  EXPECT_EQ(stock_need(b, "gear_part", o), 2);
 }
 
 TEST(Stock, TheSpotIsOnTheArmsSideNearestTheCupAndClearOfPartsAndWalls) {
@@ -497,7 +502,7 @@ TEST(Stock, AnIdleArmStoresABeltPartOfATypeTheBinsLack) {
   b.add_part("gear_part", in_bin(6), Where::Bin, 6);
   const int pulley = belt_pulley(b, 3.5);
   const int gear = b.add_part("gear_part", at(L::kBeltX, 3.6, L::kBeltTopZ), Where::Belt);
-  EXPECT_EQ(part_to_stock(b, 1, o), pulley) << "gears are plentiful (3 for a demand of 1 + 2)";
+  EXPECT_EQ(part_to_stock(b, 1, o), pulley) << "gears are wanted (the kit fetches them)";
   (void)gear;
   b.arm(1).owner = arm_owner(1);
   EXPECT_EQ(part_to_stock(b, 1, o), 0) << "a kit holds the arm";

@@ -60,8 +60,8 @@ struct MethodOptions {
   double await_belt_within = 30.0;
   double await_belt_max = 45.0;  ///< s m_await_belt waits at most for a belt part in reach
   /// The conveyor as a source (m_stock): an arm free for stock_idle s stores a passing belt part
-  /// in a bin when the bins hold fewer good parts of its type than the live kits want plus
-  /// stock_spare (a belt part passes once; a later order may want it). 0: never.
+  /// in a bin when the bins hold fewer than stock_spare good parts of a type no live kit wants
+  /// (a belt part passes once; a later order may want it). 0: never.
   int stock_spare = 2;
   double stock_idle = 1.0;
   /// Throws std::invalid_argument for non-positive values (stock_spare and stock_idle: negative).

@@ -161,9 +161,10 @@ struct SlotRef {
 
 /// The claim key (ArmBelief::owner) of an arm storing a belt part in a bin.
 inline constexpr const char* kStockOwner = "stock";
-/// How many more good parts of `type` the bins should hold: the pending slots of the live kits
-/// wanting it plus o.stock_spare (for orders still to come: a belt part passes once), less the
-/// good parts of it already in a bin or on its way to a slot (held, or reserved on the belt).
+/// How many more good parts of `type` the bins should hold for orders still to come (a belt part
+/// passes once): o.stock_spare less the good parts of it already in a bin or on their way
+/// (held, or reserved on the belt); none while a live kit still wants the type (its own
+/// methods fetch it).
 [[nodiscard]] int stock_need(const Belief& b, const std::string& type, const MethodOptions& o);
 /// A spot in a bin that arm 1..2 reaches where a part of `type` fits: no believed part within
 /// the two footprints plus 2 cm, the bin's walls 2 cm clear; of the bins on the arm's side

@@ -349,12 +349,15 @@ double footprint(const std::string& type) {
 }  // namespace
 
 int stock_need(const Belief& b, const std::string& type, const MethodOptions& o) {
-  int need = o.stock_spare;
+  // A type a live kit still wants is that kit's to fetch, from the belt itself when it must:
+  // stored first, it is carried twice, and the arm stocking it is missing from the kits (ARIAC
+  // qual_b_3: arm2 stored five parts the second order wanted, 92 -> 45 of 111, out of time).
   for (const Kit& k : b.kits) {
     if (k.cancelled || k.finished) continue;
     for (const Slot& sl : k.slots)
-      if (sl.state == SlotState::Pending && sl.product.type == type) ++need;
+      if (sl.state == SlotState::Pending && sl.product.type == type) return 0;
   }
+  int need = o.stock_spare;
   for (const auto& p : b.parts()) {
     if (p.type != type || p.faulty || p.left) continue;
     const bool on_its_way = p.where == Where::Held || (p.where == Where::Belt && p.reserved);
