@@ -158,22 +158,23 @@ TEST(DomainAriacSlow, SampleNotEnoughReachesItsBestAndSaysWhy) {
 }
 
 // One flipped pulley per shipment, placed upright: its presence point and the bonus are kept,
-// only its pose point is lost (the best without flipping is 22/24). Seed 1 reaches 15, in 288 s
-// with both kits built at once (16 in 396 s one at a time): shipment 0 (agv1) is complete with the
-// upright pulley; shipment 1 (agv2) lacks both pulleys: the bins' two went to shipment 0 (a
-// scarce type goes to the earlier shipment, part_left_for) and arm2's belt pulleys fail at the
-// tray (a belt grasp is off-centre; descend_to at the edge of reach ends in a tracking error,
-// issue 19's note).
+// only its pose point is lost (the best without flipping is 22/24). Seed 1 reaches that best
+// (it was 15, shipment 1 on agv2 lacking both pulleys, before three changes of one commit: a
+// belt pick claims its intercept as its work spot, a place whose part dropped switches the
+// suction off, idle arms stock belt parts; which of them made the difference is not measured).
 TEST(DomainAriacSlow, QualB1PlacesFlippedPulleysUprightAndSaysWhy) {
   const auto r = run(ariac("ariac2019_qual_b_1.yaml"));
   expect_runs_to_the_end(r);
   EXPECT_EQ(r.max_score, 24);
   EXPECT_EQ(r.achievable_score, 24);
-  EXPECT_EQ(r.score, 15) << describe(r);
-  EXPECT_TRUE(lost_mentions(r, "order_0 shipment 0 part_1 (pulley_part): placed upright "
-                               "(flipping not supported)"))
-      << describe(r);
-  EXPECT_EQ(r.lost_by_cause.at("flipping"), 1) << describe(r);
+  EXPECT_EQ(r.score, 22) << describe(r);
+  for (int s : {0, 1})
+    EXPECT_TRUE(lost_mentions(r, fmt::format("order_0 shipment {} part_1 (pulley_part): placed "
+                                             "upright (flipping not supported)",
+                                             s)))
+        << describe(r);
+  EXPECT_EQ(r.lost_by_cause.at("flipping"), 2) << describe(r);
+  EXPECT_EQ(r.lost_by_cause.size(), 1u) << describe(r);
   ASSERT_FALSE(r.shipments.empty());
 }
 
