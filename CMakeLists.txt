@@ -9,6 +9,27 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# Sanitizer builds (CMakePresets.json: "sanitize" = ASan + UBSan, "tsan" = ThreadSanitizer;
+# scripts/setup --sanitize). Everything of ours is instrumented; Debian's libraries are not.
+set(RAEKIT_SANITIZE "" CACHE STRING "Sanitizers for every target: address,undefined or thread")
+if(RAEKIT_SANITIZE)
+  add_compile_options(-fsanitize=${RAEKIT_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${RAEKIT_SANITIZE})
+endif()
+
+# libFuzzer targets (fuzz/, scripts/fuzz): clang only. The libraries get coverage
+# instrumentation (fuzzer-no-link) and ASan + UBSan; the fuzz_* executables link libFuzzer.
+option(RAEKIT_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(RAEKIT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RAEKIT_FUZZ needs clang (cmake --preset fuzz, or -DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Where the read-only ARIAC trial files live (tests read them in place, never copied).
 # Default: ../shared/ariac beside the checkout, else the workplace's /work/shared/ariac.
 set(_ariac "${CMAKE_SOURCE_DIR}/../shared/ariac")
@@ -107,6 +128,14 @@ endforeach()
 raekit_tests(cli DEPS raekit_common raekit_render nlohmann_json::nlohmann_json)
 if(TARGET test_cli)
   add_dependencies(test_cli raekit)
+endif()
+
+if(RAEKIT_FUZZ)
+  foreach(f orders results)
+    add_executable(fuzz_${f} ${CMAKE_SOURCE_DIR}/fuzz/fuzz_${f}.cpp)
+    target_link_libraries(fuzz_${f} PRIVATE raekit_metrics)
+    target_link_options(fuzz_${f} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
 
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)

@@ -240,6 +240,10 @@ RAEKIT_COMMAND(
       sub.add_option("--max-time", a->opts.max_time,
                      "Maximum simulated seconds (0: the time limit + 5 s, or 1500 s)")
           ->capture_default_str();
+      sub.add_option("--max-wall", a->opts.max_wall,
+                     "Stop the run after this many wall-clock seconds (0: never); the result "
+                     "says stopped: max_wall")
+          ->capture_default_str();
       sub.add_option("--frames", a->rec.frames_dir, "Write numbered PNG frames to this directory");
       sub.add_option("--video", a->rec.video_path, "Write an H.264 MP4 of the run (needs ffmpeg)");
       sub.add_option("--fps", a->rec.fps, "Frames per simulated second")->capture_default_str();

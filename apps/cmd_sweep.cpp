@@ -3,6 +3,7 @@
 // directories of shards. See docs/sweeps.md.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -28,6 +29,7 @@ struct SweepArgs {
   std::vector<std::string> run_args;
   std::vector<std::string> merge;
   double progress_interval = 10.0;
+  double max_wall = 0.0;
   bool quiet = false;
   bool fake = false;
 };
@@ -59,6 +61,10 @@ int do_sweep(const SweepArgs& a) {
   o.engines = m::parse_name_list(a.engines, "--engines");
   o.seeds = m::parse_seeds(a.seeds, "--seeds");
   o.run_args = a.run_args;
+  if (!(a.max_wall >= 0.0) || !std::isfinite(a.max_wall))
+    throw InputError("--max-wall", 0, "must be a number of seconds >= 0");
+  // Each run stops itself (raekit run --max-wall) and is recorded as stopped, not lost.
+  if (a.max_wall > 0) o.run_args.push_back(fmt::format("--max-wall={}", a.max_wall));
   o.jobs = a.jobs;
   if (!a.shard.empty()) o.shard = m::parse_shard(a.shard);
   o.out = a.out;
@@ -112,6 +118,10 @@ RAEKIT_COMMAND(
           ->expected(1, -1);
       sub.add_option("--progress-interval", a->progress_interval,
                      "Seconds between progress lines when stderr is not a terminal")
+          ->capture_default_str();
+      sub.add_option("--max-wall", a->max_wall,
+                     "Stop each run after this many wall-clock seconds (raekit run --max-wall; "
+                     "recorded with stopped: max_wall)")
           ->capture_default_str();
       sub.add_flag("-q,--quiet", a->quiet, "No progress output");
       // For tests only: deterministic fake results instead of `raekit run` (also

@@ -57,10 +57,17 @@ void append_line_durable(const std::filesystem::path& path, std::string_view lin
     throw std::runtime_error(fmt::format("{}: cannot open: {}", path.string(), std::strerror(errno)));
   std::string buf(line);
   buf.push_back('\n');
+  // Where the line starts: a write cut short (a full disk: part of the line fits) is cut off
+  // again, so the file never ends in half a line that a reader would have to guess about.
+  const off_t start = ::lseek(fd, 0, SEEK_END);
   try {
     write_all(fd, buf, path);
-    ::fsync(fd);
+    if (::fsync(fd) != 0)
+      throw std::runtime_error(fmt::format("{}: fsync failed: {}", path.string(),
+                                           std::strerror(errno)));
   } catch (...) {
+    // Best effort: if even the truncation fails, readers still drop a partial last line.
+    if (start >= 0 && ::ftruncate(fd, start) != 0) errno = 0;
     ::close(fd);
     throw;
   }

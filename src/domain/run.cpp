@@ -52,6 +52,8 @@ void RunOptions::validate() const {
   physics.validate();
   if (!(max_time >= 0.0) || !std::isfinite(max_time))
     throw InputError("run", 0, "max time must be >= 0");
+  if (!(max_wall >= 0.0) || !std::isfinite(max_wall))
+    throw InputError("--max-wall", 0, "must be a number of seconds >= 0");
   if (order_retries < 0) throw InputError("run", 0, "order retries must be >= 0");
   if (!(drop_region_prior >= 0.0 && drop_region_prior <= 1.0))
     throw InputError("run", 0, "drop region prior must be in [0, 1]");
@@ -629,12 +631,14 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   Publisher publisher(world, trial, colour_of, trace, hooks);
   std::vector<std::string> warnings;
   bool unstable = false;
+  std::string stopped;  // RunResult::stopped
 
   sync_belief(belief, world, world.time(), world.sensors_blacked_out());
   while (true) {
     // World::step; its sensor reports -> belief (the subscription above); the platform.
     if (loop.step() == sim::StepStatus::Unstable) {
       unstable = true;
+      stopped = "unstable";
       warnings.push_back(fmt::format("t={:.2f}: simulation unstable, run stopped", world.time()));
       break;
     }
@@ -652,6 +656,17 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
     if (world.time() >= max_time) {
       trace.event("max_time");
       warnings.push_back(fmt::format("stopped at the maximum sim time {:.0f} s", max_time));
+      stopped = "max_time";
+      break;
+    }
+    if (opt.max_wall > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() >=
+            opt.max_wall) {
+      trace.event("max_wall", {{"max_wall", opt.max_wall}});
+      warnings.push_back(fmt::format("stopped at t={:.2f} s: the run reached --max-wall {} s of "
+                                     "wall-clock time",
+                                     world.time(), opt.max_wall));
+      stopped = "max_wall";
       break;
     }
     if (scheduler.done(trial) && engine.idle()) break;
@@ -696,6 +711,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   r.rollouts = selector.rollouts ? selector.rollouts() : 0;
   r.planned_decisions = selector.planned_decisions ? selector.planned_decisions() : 0;
   r.peak_rss_mb = peak_rss_mb();
+  r.stopped = stopped;
   if (r.sim_time > 0) {
     r.arm1_busy = arm_busy.busy(1) / r.sim_time;
     r.arm2_busy = arm_busy.busy(2) / r.sim_time;

@@ -112,6 +112,7 @@ void to_json(nlohmann::json& j, const RunResult& r) {
       {"threads", r.threads},
       {"physics", r.physics},
       {"kits", r.kits},
+      {"stopped", r.stopped},
       {"shipments", r.shipments},
       {"lost", r.lost},
       {"lost_by_cause", r.lost_by_cause},
@@ -155,6 +156,7 @@ void from_json(const nlohmann::json& j, RunResult& r) {
     j.at("threads").get_to(x.threads);
     x.physics = j.value("physics", nlohmann::json::object());  // added later
     x.kits = j.value("kits", std::string());                      // added later
+    x.stopped = j.value("stopped", std::string());                // added later
     x.shipments = j.at("shipments");
     if (!x.shipments.is_array()) throw std::invalid_argument("result JSON: shipments not an array");
     j.at("lost").get_to(x.lost);

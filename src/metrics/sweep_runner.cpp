@@ -96,6 +96,19 @@ class DirLock {
   int fd_ = -1;
 };
 
+/// Temp files of write_file_atomic (".summary.json.tmp1a2b3c4d") left by a sweep killed while it
+/// wrote one: removed under the lock, so that killed sweeps do not pile them up. The outputs
+/// themselves are whole (the rename is atomic).
+void remove_stale_temp_files(const fs::path& dir) {
+  std::error_code ec;
+  for (const char* name : {"summary.json", "summary.csv", "summary.md", "sweep.json",
+                           "runs.jsonl"}) {
+    const std::string prefix = fmt::format(".{}.tmp", name);
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.path().filename().string().rfind(prefix, 0) == 0) fs::remove(e.path(), ec);
+  }
+}
+
 // From common/random.hpp (portable), so fake results are the same everywhere.
 double unit(std::uint64_t& s) { return to_unit(splitmix64_next(s)); }
 
@@ -410,56 +423,64 @@ bool same_outcome(const RunResult& a, const RunResult& b) {
   return ja == jb;
 }
 
-std::vector<RunResult> read_runs(const fs::path& jsonl, bool repair) {
-  std::error_code ec;
-  if (!fs::exists(jsonl, ec)) return {};
-  const std::string text = read_text(jsonl);
+RunsText parse_runs(std::string_view text, const std::string& name) {
+  RunsText out;
   std::map<RunKey, RunResult> runs;
   std::vector<RunKey> order;
   std::size_t pos = 0;
   int line_no = 0;
+  out.keep = text.size();
   while (pos < text.size()) {
     ++line_no;
     const auto nl = text.find('\n', pos);
-    const bool last = nl == std::string::npos || nl + 1 >= text.size();
-    const std::string line = text.substr(pos, nl == std::string::npos ? nl : nl - pos);
+    const bool last = nl == std::string_view::npos || nl + 1 >= text.size();
+    const std::string_view line =
+        text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
     const std::size_t start = pos;
-    pos = nl == std::string::npos ? text.size() : nl + 1;
+    pos = nl == std::string_view::npos ? text.size() : nl + 1;
     if (trim(line).empty()) continue;
     RunResult r;
     try {
       r = run_result_from_json(nlohmann::json::parse(line));
     } catch (const std::exception& e) {
-      if (last || nl == std::string::npos) {  // a killed writer's partial line: drop it
-        if (repair) fs::resize_file(jsonl, start);
+      if (last) {  // a killed writer's partial line: dropped
+        out.keep = start;
+        out.dropped_line = line_no;
         break;
       }
-      throw InputError(jsonl.string(), line_no, fmt::format("bad run record: {}", e.what()));
+      throw InputError(name, line_no, fmt::format("bad run record: {}", e.what()));
     }
-    if (nl == std::string::npos && repair) {  // complete record without its newline
-      append_line_durable(jsonl, "");
-    }
+    if (nl == std::string_view::npos) out.missing_newline = true;  // complete, no newline
     const RunKey key = key_of(r);
     const auto it = runs.find(key);
     if (it != runs.end()) {
       if (!same_outcome(it->second, r))
-        throw InputError(jsonl.string(), line_no,
-                         fmt::format("conflicting results for {}", to_string(key)));
+        throw InputError(name, line_no, fmt::format("conflicting results for {}", to_string(key)));
       continue;
     }
     order.push_back(key);
     runs.emplace(key, std::move(r));
   }
-  std::vector<RunResult> out;
-  out.reserve(order.size());
-  for (const auto& k : order) out.push_back(std::move(runs.at(k)));
+  out.runs.reserve(order.size());
+  for (const auto& k : order) out.runs.push_back(std::move(runs.at(k)));
   return out;
+}
+
+std::vector<RunResult> read_runs(const fs::path& jsonl, bool repair) {
+  std::error_code ec;
+  if (!fs::exists(jsonl, ec)) return {};
+  const std::string text = read_text(jsonl);
+  RunsText parsed = parse_runs(text, jsonl.string());
+  if (repair && parsed.dropped_line > 0) fs::resize_file(jsonl, parsed.keep);
+  else if (repair && parsed.missing_newline) append_line_durable(jsonl, "");
+  return std::move(parsed.runs);
 }
 
 SweepReport run_sweep(const SweepOptions& opts, const RunFn& run, std::ostream& progress) {
   opts.validate();
   fs::create_directories(opts.out);
   const DirLock lock(opts.out);
+  remove_stale_temp_files(opts.out);
   const fs::path jsonl = opts.out / "runs.jsonl";
   std::vector<RunResult> all = read_runs(jsonl, /*repair=*/true);
   std::set<RunKey> done;
@@ -489,6 +510,8 @@ SweepReport run_sweep(const SweepOptions& opts, const RunFn& run, std::ostream& 
   int active = 0;
   bool abort = false;
   std::exception_ptr input_error;
+  std::exception_ptr record_error;  // runs.jsonl could not be written (a full disk): stop
+  std::mutex record_mu;             // one append at a time (a failed one is cut off again)
 
   const auto worker = [&] {
     while (true) {
@@ -505,7 +528,20 @@ SweepReport run_sweep(const SweepOptions& opts, const RunFn& run, std::ostream& 
         result = run(spec);
         if (key_of(*result) != spec.key())
           throw std::runtime_error(fmt::format("the result is for {}", to_string(key_of(*result))));
-        append_line_durable(jsonl, to_json(*result).dump());
+        try {
+          std::lock_guard<std::mutex> rg(record_mu);
+          append_line_durable(jsonl, to_json(*result).dump());
+        } catch (const std::exception& e) {
+          // Not a run error: no later run could be recorded either. Stop starting runs; the
+          // file keeps whole lines only, and a rerun resumes once there is room.
+          std::lock_guard<std::mutex> g(mu);
+          abort = true;
+          if (!record_error)
+            record_error = std::make_exception_ptr(std::runtime_error(fmt::format(
+                "cannot record {}: {}; the sweep stopped (rerun the same command to resume)",
+                to_string(spec.key()), e.what())));
+          throw;
+        }
       } catch (const InputError&) {
         std::lock_guard<std::mutex> g(mu);
         abort = true;
@@ -557,6 +593,7 @@ SweepReport run_sweep(const SweepOptions& opts, const RunFn& run, std::ostream& 
   }
   for (auto& t : threads) t.join();
   if (input_error) std::rethrow_exception(input_error);
+  if (record_error) std::rethrow_exception(record_error);
 
   rep.recorded = int(all.size());
   write_summaries(opts.out, summarize_runs(all));
@@ -567,6 +604,7 @@ int merge_sweeps(const std::vector<fs::path>& inputs, const fs::path& out) {
   if (inputs.empty()) throw InputError("--merge", 0, "no sweep directories to merge");
   fs::create_directories(out);
   const DirLock lock(out);
+  remove_stale_temp_files(out);
   std::map<RunKey, std::pair<RunResult, std::string>> runs;
   std::vector<nlohmann::json> invocations;
   std::vector<fs::path> sources = inputs;
@@ -729,16 +767,21 @@ GroupStats group_stats_from_json(const nlohmann::json& j) {
   }
 }
 
-std::vector<GroupStats> read_summary(const fs::path& path) {
-  const fs::path p = fs::is_directory(path) ? path / "summary.json" : path;
-  std::string text;
+std::vector<GroupStats> parse_summary(std::string_view text, const std::string& name) {
+  nlohmann::json j;
   try {
-    text = read_text(p);
-  } catch (const std::exception&) {
-    throw InputError(p.string(), 0, "cannot read the summary (no such file?)");
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // The line of the byte where parsing stopped (1-based; nlohmann counts bytes from 1).
+    const std::size_t at = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+    if (e.byte >= text.size() && text.find_first_not_of(" \t\r\n") != std::string_view::npos)
+      throw InputError(name, line, fmt::format("truncated sweep summary: the JSON ends after {} "
+                                               "bytes before it is complete (a copy cut short?)",
+                                               text.size()));
+    throw InputError(name, line, fmt::format("not a sweep summary: {}", e.what()));
   }
   try {
-    const auto j = nlohmann::json::parse(text);
     const nlohmann::json* groups = &j;
     if (j.is_object()) {
       if (j.value("schema", 0) != kSweepSchema)
@@ -751,8 +794,19 @@ std::vector<GroupStats> read_summary(const fs::path& path) {
     for (const auto& g : *groups) out.push_back(group_stats_from_json(g));
     return out;
   } catch (const std::exception& e) {
-    throw InputError(p.string(), 0, fmt::format("not a sweep summary: {}", e.what()));
+    throw InputError(name, 0, fmt::format("not a sweep summary: {}", e.what()));
   }
+}
+
+std::vector<GroupStats> read_summary(const fs::path& path) {
+  const fs::path p = fs::is_directory(path) ? path / "summary.json" : path;
+  std::string text;
+  try {
+    text = read_text(p);
+  } catch (const std::exception&) {
+    throw InputError(p.string(), 0, "cannot read the summary (no such file?)");
+  }
+  return parse_summary(text, p.string());
 }
 
 // ---------------------------------------------------------------------------------- runners
@@ -869,7 +923,22 @@ RunResult fake_result(const RunSpec& spec) {
 RunFn fake_runner(FakeRunnerOptions opts) {
   return [opts = std::move(opts)](const RunSpec& spec) -> RunResult {
     if (!opts.log.empty()) append_line_durable(opts.log, to_string(spec.key()));
-    if (opts.delay > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(opts.delay));
+    // As `raekit run --max-wall S` (what sweep --max-wall passes on): a run longer than S stops
+    // at S, unsuccessful, recorded with stopped = "max_wall".
+    double max_wall = 0.0;
+    for (const auto& a : spec.run_args)
+      if (a.rfind("--max-wall=", 0) == 0) max_wall = std::atof(a.c_str() + 11);
+    const bool stop = max_wall > 0.0 && opts.delay > max_wall;
+    const double sleep = stop ? max_wall : opts.delay;
+    if (sleep > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(sleep));
+    if (stop) {
+      RunResult r = fake_result(spec);
+      r.success = false;
+      r.score = 0;
+      r.stopped = "max_wall";
+      r.finalize();
+      return r;
+    }
     if (std::find(opts.fail_seeds.begin(), opts.fail_seeds.end(), spec.seed) !=
         opts.fail_seeds.end())
       throw std::runtime_error(fmt::format("fake failure of seed {}", spec.seed));

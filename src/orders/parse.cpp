@@ -35,7 +35,20 @@ constexpr std::size_t kMaxBeltArrivals = 200;
 constexpr long kMaxCount = 1000;
 constexpr double kMaxCoordinate = 100.0;  // metres / radians
 constexpr double kMaxSeconds = 1e6;
-constexpr std::size_t kMaxFileBytes = 16u << 20;
+// Bounds on what one file can make us allocate. YAML anchors let a short file name one mapping
+// many times (F frames each `*models` of M models is F x M spawns), so a file-size bound alone
+// does not bound the Trial: each list we build is bounded too, far above any ARIAC trial (the
+// largest of 2017-2020 is 6.8 kB, 3 orders, about 200 parts with its belt cycles).
+constexpr std::size_t kMaxFileBytes = 1u << 20;
+constexpr std::size_t kMaxOrders = 50;
+constexpr std::size_t kMaxSpawns = 200;
+constexpr std::size_t kMaxDropRegions = 100;
+constexpr std::size_t kMaxAliases = 100;
+constexpr std::size_t kMaxFaulty = 1000;
+constexpr std::size_t kMaxGrids = 100;     // bin grids over all bins
+constexpr long kMaxParts = 2000;           // bins + spawns + belt parts over all cycles
+// The bins of each year's cell (2018 and 2019: six; 2017: eight; 2020: sixteen).
+int bins_of_year(int year) { return year == 2017 ? 8 : year == 2020 ? 16 : 6; }
 
 std::string join(const std::vector<std::string>& v) {
   std::string s;
@@ -300,6 +313,8 @@ class TrialParser {
     if (!top.find("time_limit")) t_.time_limit = kDefaultTimeLimit;  // as gear.py
     if (c_.colour_line() > 0) mark(2020, "a coloured part type", c_.colour_line());
     decide_year();
+    check_bins_of_year();
+    check_part_count();
     warn_missing_parts();
     if (!t_.belt.empty() && !cycles_given_) t_.belt_cycles = 1;
     if (!t_.belt.empty() && t_.belt_cycles == 0)
@@ -348,9 +363,12 @@ class TrialParser {
           long x = 0;
           const std::string sv = v.IsScalar() ? v.Scalar() : "";
           const auto [end, ec] = std::from_chars(sv.data(), sv.data() + sv.size(), x);
-          n *= (ec == std::errc() && end == sv.data() + sv.size() && x > 0) ? x : 0;
+          // Clamped: only compared with what an order wants, and a huge count must not overflow.
+          n *= (ec == std::errc() && end == sv.data() + sv.size() && x > 0)
+                   ? std::min(x, kMaxGridSide * kMaxGridSide)
+                   : 0;
         }
-        shelf_count_[type] += n;
+        shelf_count_[type] = std::min(shelf_count_[type] + n, kMaxParts);
       }
     }
   }
@@ -439,6 +457,10 @@ class TrialParser {
         cycles_line_ = o.line;
       } else if (o.key == "model_type_aliases") {
         const Map a(c_, o.value, o.line, "options.model_type_aliases");
+        if (a.entries().size() > kMaxAliases)
+          c_.fail(a.entries()[kMaxAliases].line,
+                  fmt::format("options.model_type_aliases: more than {} aliases (limit {})",
+                              kMaxAliases, kMaxAliases));
         for (const auto& al : a.entries()) {
           const std::string target = c_.scalar(al, "alias " + al.key);
           if (!split_part_type(target))
@@ -461,6 +483,9 @@ class TrialParser {
     static const std::regex id_re("[A-Za-z0-9_]+");
     static const std::regex update_re("(.+)_update_[0-9]+");
     std::vector<std::pair<std::size_t, int>> updates;  // order index, line
+    if (m.entries().size() > kMaxOrders)
+      c_.fail(m.entries()[kMaxOrders].line,
+              fmt::format("orders: more than {} orders (limit {})", kMaxOrders, kMaxOrders));
     for (const auto& oe : m.entries()) {
       if (!std::regex_match(oe.key, id_re))
         c_.fail(oe.line, fmt::format("order id '{}' must be letters, digits and '_'", oe.key));
@@ -522,6 +547,9 @@ class TrialParser {
     if (const Entry* de = m.find("destinations")) {
       if (!de->value.IsSequence())
         c_.fail(de->vline(), fmt::format("{}.destinations must be a list like [agv1, any]", w));
+      if (de->value.size() > static_cast<std::size_t>(kMaxShipments))
+        c_.fail(de->vline(), fmt::format("{}.destinations has {} entries: too many (limit {})", w,
+                                         de->value.size(), kMaxShipments));
       for (std::size_t i = 0; i < de->value.size(); ++i) {
         const YAML::Node d = de->value[i];
         const int l = line_of(d, de->line);
@@ -565,17 +593,19 @@ class TrialParser {
 
   void bins(const Entry& e) {
     const Map m(c_, e.value, e.line, "models_over_bins");
-    static const std::regex bin_re("bin([0-9]+)");
+    // No leading zero and at most two digits: the names ARIAC's years used (bin1..bin16).
+    static const std::regex bin_re("bin([1-9][0-9]?)");
     // ARIAC 2017 had 8 bins and 2020 16; the cell has 6. A bin above 6 takes the lowest bin the
     // file leaves empty, the bins above 6 in number order, so that its parts stay in the cell
     // (2017's files fill mostly bins 5 to 8). The grid's own offsets are kept: all bins are
-    // 0.6 m square. More bins than the cell's six cannot be placed: an error.
+    // 0.6 m square. More bins than the cell's six cannot be placed: an error. Whether the file's
+    // year had the bin at all is checked once the year is known (check_bins_of_year).
     std::set<int> used;
     std::vector<int> high;
     for (const auto& be : m.entries()) {
       std::smatch sm;
       if (!std::regex_match(be.key, sm, bin_re)) continue;  // reported below
-      const int n = std::stoi(sm[1].str().substr(0, 3));
+      const int n = std::stoi(sm[1].str());
       if (n >= 1 && n <= 6) used.insert(n);
       else if (n > 6 && n <= 16) high.push_back(n);
     }
@@ -596,18 +626,23 @@ class TrialParser {
     for (const auto& be : m.entries()) {
       std::smatch sm;
       if (!std::regex_match(be.key, sm, bin_re))
-        c_.fail(be.line, fmt::format("models_over_bins: '{}' is not a bin name (bin1..bin6)",
+        c_.fail(be.line, fmt::format("models_over_bins: '{}' is not a bin name (bin1..bin6; "
+                                     "2017's cell also had bin7, bin8, 2020's up to bin16)",
                                      be.key));
-      const int n = std::stoi(sm[1].str().substr(0, 3));
-      if (n < 1 || n > 16)
-        c_.fail(be.line, fmt::format("models_over_bins: no bin '{}' (bin1..bin6)", be.key));
+      const int n = std::stoi(sm[1].str());
+      if (n > 16)
+        c_.fail(be.line, fmt::format("models_over_bins: no ARIAC year had '{}' (2017: bin1..bin8, "
+                                     "2018 and 2019: bin1..bin6, 2020: bin1..bin16)",
+                                     be.key));
       t_.bin_keys.push_back(be.key);
       const int cell_bin = n <= 6 ? n : moved.at(n);
-      if (n > 6)
+      if (n > 6) {
+        high_bins_.emplace_back(n, be.line);
         c_.warn(be.line, fmt::format("models_over_bins.{}: the cell has bin1..bin6 (ARIAC 2017 had "
                                      "8, 2020 16); its parts are put in bin{}, which the file "
                                      "leaves empty",
                                      be.key, cell_bin));
+      }
       const std::string bw = "models_over_bins." + be.key;
       const Map bm(c_, be.value, be.line, bw);
       bm.check_keys({"models"});
@@ -615,6 +650,9 @@ class TrialParser {
       const Map mm(c_, me.value, me.line, bw + ".models");
       for (const auto& ge : mm.entries()) {
         const std::string gw = bw + ".models." + ge.key;
+        if (t_.bins.size() >= kMaxGrids)
+          c_.fail(ge.line, fmt::format("{}: more than {} bin grids in the file (limit {})", gw,
+                                       kMaxGrids, kMaxGrids));
         BinGrid g;
         g.bin = cell_bin;
         g.key = be.key;
@@ -634,6 +672,42 @@ class TrialParser {
         t_.bins.push_back(std::move(g));
       }
     }
+  }
+
+  /// A bin above 6 is read into a free bin of the cell only if the file's year had it: 2017's
+  /// bin7 and bin8, 2020's bin7..bin16. A 2019 file naming bin9 names a bin no cell of its year
+  /// had (its parts would be put somewhere no ARIAC run put them): an error at its line.
+  void check_bins_of_year() const {
+    const int have = bins_of_year(t_.year);
+    for (const auto& [n, line] : high_bins_)
+      if (n > have)
+        c_.fail(line, fmt::format("models_over_bins: bin{} is not a bin of ARIAC {}'s cell "
+                                  "(bin1..bin{}; the year is read from the file's keys{}, "
+                                  "docs/orders.md \"Which year\"): no bin to put its parts in",
+                                  n, t_.year, have,
+                                  t_.year_reason.empty() ? "" : ": " + t_.year_reason));
+  }
+
+  /// Every part the trial makes (bins, spawns, belt parts over all cycles) within kMaxParts,
+  /// before plan_parts allocates them: 100 cycles of 200 belt parts would be 20000 bodies.
+  void check_part_count() const {
+    long bins = 0;
+    int line = 1;
+    for (const auto& g : t_.bins) {
+      bins += static_cast<long>(g.num_x) * g.num_y;
+      if (bins > kMaxParts) {
+        line = g.loc.line;
+        break;
+      }
+    }
+    const long belt = static_cast<long>(t_.belt.size()) * t_.belt_cycles;
+    const long total = bins + static_cast<long>(t_.spawns.size()) + belt;
+    if (total <= kMaxParts) return;
+    if (bins <= kMaxParts) line = belt > 0 && cycles_line_ > 0 ? cycles_line_ : t_.belt_loc.line;
+    c_.fail(line, fmt::format("the file makes {} parts ({} in bins, {} spawned, {} belt parts x {} "
+                              "cycles): too many (limit {})",
+                              total, bins, t_.spawns.size(), t_.belt.size(), t_.belt_cycles,
+                              kMaxParts));
   }
 
   void belt(const Entry& e) {
@@ -676,6 +750,9 @@ class TrialParser {
       c_.fail(e.vline(), fmt::format("{} must be a list of part names like gear_part_3", e.key));
     if (e.key == "faulty_parts") mark(2017, "faulty_parts", e.line);
     static const std::regex name_re("(.+)_([0-9]{1,9})");
+    if (e.value.size() > kMaxFaulty)
+      c_.fail(e.vline(), fmt::format("{} lists {} names: too many (limit {})", e.key,
+                                     e.value.size(), kMaxFaulty));
     for (std::size_t i = 0; i < e.value.size(); ++i) {
       const YAML::Node n = e.value[i];
       const int l = line_of(n, e.line);
@@ -705,6 +782,9 @@ class TrialParser {
     const Map rm(c_, re.value, re.line, "drops.drop_regions");
     for (const auto& de : rm.entries()) {
       const std::string w = "drops.drop_regions." + de.key;
+      if (t_.drops.size() >= kMaxDropRegions)
+        c_.fail(de.line, fmt::format("{}: more than {} drop regions (limit {})", w,
+                                     kMaxDropRegions, kMaxDropRegions));
       const Map dm(c_, de.value, de.line, w);
       // 2017 wrote part_type_to_drop.
       dm.check_keys({"frame", "min", "max", "destination", "product_type_to_drop",
@@ -783,6 +863,11 @@ class TrialParser {
       const Map mm(c_, me.value, me.line, fw + ".models");
       for (const auto& se : mm.entries()) {
         const std::string sw = fw + ".models." + se.key;
+        // At the frame's line: with an anchor (`models: *m`) the model's own line is the
+        // anchor's, and it is the frame that adds them once more.
+        if (t_.spawns.size() >= kMaxSpawns)
+          c_.fail(fe.line, fmt::format("{}: more than {} models to spawn in the file (limit {})",
+                                       fw, kMaxSpawns, kMaxSpawns));
         const Map sm(c_, se.value, se.line, sw);
         sm.check_keys({"type", "pose"});
         SpawnModel s;
@@ -862,11 +947,16 @@ class TrialParser {
   std::map<std::string, long> shelf_count_;   // ARIAC type -> parts on 2020's shelves
   bool cycles_given_ = false;
   int cycles_line_ = 0;
+  std::vector<std::pair<int, int>> high_bins_;  // bins above 6: ARIAC number, line
 };
 
 }  // namespace
 
 Trial parse_trial(const std::string& yaml_text, const std::string& file_name) {
+  if (yaml_text.size() > kMaxFileBytes)
+    throw InputError(file_name, 0, fmt::format("file of {} bytes: too large for an order file "
+                                               "(limit {})",
+                                               yaml_text.size(), kMaxFileBytes));
   Trial t;
   t.file = file_name;
   YAML::Node root;
@@ -890,13 +980,12 @@ Trial load_trial(const std::string& path) {
     throw InputError(path, 0, "cannot open: is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, fmt::format("cannot open: {}", std::strerror(errno)));
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // Read at most one byte more than the limit, so that a huge file (or a FIFO, /dev/zero) is
+  // rejected by parse_trial's size check without being read whole.
+  std::string text(kMaxFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw InputError(path, 0, "cannot read");
-  const std::string text = ss.str();
-  if (text.size() > kMaxFileBytes)
-    throw InputError(path, 0, fmt::format("file larger than {} bytes: not an order file",
-                                          kMaxFileBytes));
+  text.resize(static_cast<std::size_t>(in.gcount()));
   return parse_trial(text, path);
 }
 

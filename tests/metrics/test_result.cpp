@@ -108,6 +108,7 @@ TEST(Result, JsonRoundTrip) {
   r.arm2_busy = 0.5;
   r.recoveries = {{"physics re-seat", 2}};
   r.kits = "at-once";
+  r.stopped = "max_wall";
   const nlohmann::json j = to_json(r);
   const RunResult b = run_result_from_json(nlohmann::json::parse(j.dump()));
   EXPECT_EQ(b.order, r.order);
@@ -136,6 +137,7 @@ TEST(Result, JsonRoundTrip) {
   EXPECT_DOUBLE_EQ(b.arm1_busy, 0.25);
   EXPECT_DOUBLE_EQ(b.arm2_busy, 0.5);
   EXPECT_EQ(b.kits, "at-once");
+  EXPECT_EQ(b.stopped, "max_wall");
   EXPECT_EQ(b.lost_by_cause, r.lost_by_cause);
   EXPECT_EQ(b.warnings, r.warnings);
   EXPECT_EQ(to_json(b), j);
@@ -149,8 +151,10 @@ TEST(Result, JsonRoundTrip) {
   old.erase("arm1_busy");
   old.erase("arm2_busy");
   old.erase("kits");
+  old.erase("stopped");
   const RunResult o = run_result_from_json(old);
   EXPECT_EQ(o.kits, "") << "unknown";
+  EXPECT_EQ(o.stopped, "") << "ran to its end";
   EXPECT_DOUBLE_EQ(o.arm1_busy, -1.0);
   EXPECT_DOUBLE_EQ(o.arm2_busy, -1.0);
   EXPECT_TRUE(o.recoveries.empty());

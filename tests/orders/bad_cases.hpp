@@ -31,6 +31,13 @@ inline const BadCase kBadCases[] = {
     {"duplicate_key", 9, "destinations has 2 entries but shipment_count is 3"},
     {"blackout_negative_duration", 26, "sensor_blackout.duration = -5 s"},
     {"no_orders", 1, "no 'orders' key"},
+    // Issue 23: bins no cell of the file's year had, bounded resources, bounded expressions.
+    {"bin_no_year", 22, "bin9 is not a bin of ARIAC 2019's cell (bin1..bin6"},
+    {"bin_of_no_year", 13, "no ARIAC year had 'bin17'"},
+    {"spawn_alias_expansion", 43, "more than 200 models to spawn in the file (limit 200)"},
+    {"belt_cycles_too_many_parts", 5, "2100 parts (0 in bins, 0 spawned, 21 belt parts x 100 "
+                                      "cycles): too many (limit 2000)"},
+    {"expression_too_deep", 12, "expression nested too deeply"},
 };
 
 

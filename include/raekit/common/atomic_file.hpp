@@ -10,7 +10,9 @@ namespace raekit {
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
 /// Append one line (a '\n' is added) with a single write(2) on an O_APPEND descriptor and fsync,
-/// so concurrent appenders never interleave and a killed process leaves whole lines only.
+/// so concurrent appenders never interleave and a killed process leaves whole lines only. When
+/// the write or the fsync fails (a full disk), what was written of the line is cut off again and
+/// std::runtime_error names the file and the reason.
 void append_line_durable(const std::filesystem::path& path, std::string_view line);
 
 }  // namespace raekit

@@ -49,6 +49,9 @@ struct RunOptions {
   std::string trace;          ///< trace.jsonl path ("" = none)
   bool quiet = false;         ///< no progress on stderr
   double max_time = 0.0;      ///< max simulated seconds (0: time limit + 5 s, or 1500 s)
+  /// Max wall-clock seconds of the run loop (0: none); checked between control steps, so one
+  /// long planning decision can overrun it by its own length. RunResult::stopped says so.
+  double max_wall = 0.0;
   int order_retries = 2;      ///< fulfil_order re-posted this many times after a failure
   MethodOptions methods;      ///< tunables of the operational models
   planning::RaePlanOptions plan;  ///< look-ahead options (engines that plan, e.g. "rae-plan")
@@ -62,7 +65,7 @@ struct RunOptions {
   /// The chosen engine's declared parameters, bound to these options' fields (engines.hpp:
   /// engine_params); InputError when the engine is unknown.
   [[nodiscard]] ParamSet engine_params();
-  /// Throws InputError for an empty order path, negative max_time or order_retries, a
+  /// Throws InputError for an empty order path, negative max_time, max_wall or order_retries, a
   /// drop_region_prior outside [0, 1], or invalid look-ahead options.
   void validate() const;
 };

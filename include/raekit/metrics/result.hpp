@@ -52,6 +52,10 @@ struct RunResult {
   /// (domain::MethodOptions::kits_at_once); "": unknown (written before the field existed:
   /// one at a time).
   std::string kits;
+  /// Why the run loop stopped before the trial's end: "max_wall" (raekit run --max-wall: the
+  /// wall-clock cap), "max_time" (the sim-time cap), "unstable" (the physics); "": it ran to
+  /// its end (every order done, or the time limit). Older results have none: "".
+  std::string stopped;
   nlohmann::json shipments = nlohmann::json::array();  ///< to_json(ShipmentScore) of each
   std::vector<std::string> lost;      ///< what was lost and why, one line each
   /// Points short of achievable_score by cause (metrics/lost.hpp); empty when unknown or none.

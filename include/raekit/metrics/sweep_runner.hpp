@@ -154,6 +154,16 @@ struct SweepReport {
 [[nodiscard]] std::vector<RunResult> read_runs(const std::filesystem::path& jsonl,
                                                bool repair = false);
 
+/// What parse_runs made of a runs.jsonl text.
+struct RunsText {
+  std::vector<RunResult> runs;   ///< one per key, in file order
+  std::size_t keep = 0;          ///< bytes before the dropped partial last line (else all)
+  int dropped_line = 0;          ///< the partial last line that was dropped; 0: none
+  bool missing_newline = false;  ///< the last record is complete but has no newline
+};
+/// read_runs on text (`name` for messages): the same checks, no file access (fuzz/).
+[[nodiscard]] RunsText parse_runs(std::string_view text, const std::string& name);
+
 /// Whether two results of the same key agree on everything but the wall-clock measurements
 /// (wall_time, planning_time, peak_rss_mb) and the files the runs wrote (artifacts).
 [[nodiscard]] bool same_outcome(const RunResult& a, const RunResult& b);
@@ -189,6 +199,10 @@ void write_summaries(const std::filesystem::path& dir, const std::vector<GroupSt
 /// Read a summary.json (or DIR/summary.json for a directory). Throws InputError (naming the
 /// file) when it is missing, unreadable or invalid.
 [[nodiscard]] std::vector<GroupStats> read_summary(const std::filesystem::path& path);
+/// read_summary on text (`name` for messages). A text cut short (the JSON ends before it is
+/// complete) is `name:LINE: truncated sweep summary: ...`.
+[[nodiscard]] std::vector<GroupStats> parse_summary(std::string_view text,
+                                                    const std::string& name);
 
 /// The production runner: `exe run ORDER --engine E --seed S --out TMP --quiet ARGS...` as a
 /// child process (its stdout/stderr to a per-run log under `work_dir`), then read_result(TMP).
