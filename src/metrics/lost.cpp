@@ -131,8 +131,10 @@ std::map<std::string, int> lost_by_cause(const TrialScore& actual, const TrialSc
         int n = n_run;
         if (auto it = ps.missing_by_type.find(kind); it != ps.missing_by_type.end())
           n -= it->second;
+        // A named reference: clang 14 cannot capture a structured binding in a lambda.
+        const std::string& k = kind;
         for (int i = 0; i < n; ++i) {
-          const auto of_kind = [&](const ProductNote& pn) { return kind.rfind(pn.type, 0) == 0; };
+          const auto of_kind = [&](const ProductNote& pn) { return k.rfind(pn.type, 0) == 0; };
           units.push_back({take_cause(of_kind, fallback), double(point_worth)});
         }
       }

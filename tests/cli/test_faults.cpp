@@ -272,16 +272,22 @@ TEST(CliSlurmSlow, ArrayOfTwoShardsAndTheMergeJobEqualTheLocalSweep) {
   ASSERT_EQ(sb.raekit(" sweep --orders a.yaml b.yaml --seeds 1-6 --jobs 2 --quiet --out whole").rc,
             0);
   // As scripts/slurm_sweep.sh's header says: the array, then the merge after it (afterany).
-  const std::string job =
-      "jid=$(sbatch --parsable --array=0-1 -o slurm-%A_%a.out " + q(kScripts + "/slurm_sweep.sh") +
-      " --orders a.yaml b.yaml --seeds 1-6 --quiet --out slurm) && "
-      "mid=$(sbatch --parsable --dependency=afterany:$jid -o merge.out --wrap " +
-      q(q(kBin) + " sweep --merge slurm/shards/0 slurm/shards/1 --out slurm") +
-      ") && for i in $(seq 1 240); do squeue -h -j $jid,$mid 2>/dev/null | grep -q . || break; "
-      "sleep 0.5; done; squeue -h -j $jid,$mid; cat slurm-*.out merge.out";
+  // The jobs inherit this environment (sbatch's default --export=ALL): RAEKIT, the fake runner.
+  std::ofstream(sb.dir / "job.sh")
+      << "set -e\n"
+         "jid=$(sbatch --parsable --array=0-1 -o slurm-%A_%a.out " << kScripts
+      << "/slurm_sweep.sh --orders a.yaml b.yaml --seeds 1-6 --quiet --out slurm)\n"
+         "mid=$(sbatch --parsable --dependency=afterany:$jid -o merge.out --wrap \"$RAEKIT "
+         "sweep --merge slurm/shards/0 slurm/shards/1 --out slurm\")\n"
+         "for i in $(seq 1 240); do\n"
+         "  squeue -h -j $jid,$mid 2>/dev/null | grep -q . || break\n"
+         "  sleep 0.5\n"
+         "done\n"
+         "squeue -h -j $jid,$mid\n"
+         "cat slurm-*.out merge.out\n";
   const Outcome o = run("cd " + q(sb.dir.string()) + " && RAEKIT_FAKE_RUNNER=1 RAEKIT=" + q(kBin) +
                         " " + q(std::string(RAEKIT_SOURCE_DIR) + "/tests/cli/local_slurm.sh") +
-                        " " + q((sb.dir / "cluster").string()) + " bash -c " + q(job) + " 2>&1");
+                        " " + q((sb.dir / "cluster").string()) + " bash job.sh 2>&1");
   if (o.rc == 77) GTEST_SKIP() << o.output;
   ASSERT_EQ(o.rc, 0) << o.output;
   EXPECT_NE(o.output.find("sweep: merged 24 run(s) from 2 directories into slurm"),

@@ -147,7 +147,7 @@ TEST(CliSweep, ProgressResumeAndCheck) {
   std::ofstream(sb.dir / "garbage.json") << "{not json";
   const Outcome garbage = sb.raekit("check --baseline out garbage.json");
   EXPECT_EQ(garbage.rc, 2);
-  EXPECT_EQ(garbage.output.rfind("garbage.json: not a sweep summary: ", 0), 0u)
+  EXPECT_EQ(garbage.output.rfind("garbage.json:1: not a sweep summary: ", 0), 0u)
       << garbage.output;
   EXPECT_EQ(sb.raekit("check --baseline out out --cost-tol -1").rc, 2);
 }

@@ -299,9 +299,19 @@ TEST(Years, BinsAboveSixTakeFreeBinsInNumberOrder) {
            ":\n    models:\n      gear_part: {xyz_start: [0.1, 0.1, 0], xyz_end: [0.2, 0.2, 0], "
            "num_models_x: 2, num_models_y: 1}\n";
   };
-  const Trial t = parse_trial(
-      order_with("models_over_bins:\n" + grid("bin8") + grid("bin1") + grid("bin7") + grid("bin2")),
-      "b.yaml");
+  // Bins 7 and 8 need a year whose cell had them: 2020 here (a coloured alias target; the key
+  // comes last, so the lines above stay). As a 2019 file, bin8 is an error at its line.
+  const std::string bins =
+      "models_over_bins:\n" + grid("bin8") + grid("bin1") + grid("bin7") + grid("bin2");
+  EXPECT_EQ(error_of(order_with(bins)).rfind("inline.yaml:10: models_over_bins: bin8 is not a bin "
+                                             "of ARIAC 2019's cell (bin1..bin6",
+                                             0),
+            0u)
+      << error_of(order_with(bins));
+  const Trial t =
+      parse_trial(order_with(bins + "options:\n  model_type_aliases: {x: gear_part_red}\n"),
+                  "b.yaml");
+  EXPECT_EQ(t.year, 2020);
   std::vector<std::pair<std::string, int>> where;
   for (const auto& g : t.bins) where.emplace_back(g.key, g.bin);
   EXPECT_EQ(where, (std::vector<std::pair<std::string, int>>{
@@ -321,7 +331,8 @@ TEST(Years, BinsAboveSixTakeFreeBinsInNumberOrder) {
   EXPECT_EQ(error_of(order_with(seven)),
             "inline.yaml:28: models_over_bins.bin12: the cell has six bins and the file already "
             "fills all six; no bin is left for it");
-  EXPECT_NE(error_of(order_with("models_over_bins:\n" + grid("bin17"))).find("no bin 'bin17'"),
+  EXPECT_NE(error_of(order_with("models_over_bins:\n" + grid("bin17")))
+                .find("no ARIAC year had 'bin17'"),
             std::string::npos);
 }
 
