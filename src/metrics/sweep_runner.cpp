@@ -769,17 +769,30 @@ GroupStats group_stats_from_json(const nlohmann::json& j) {
 
 std::vector<GroupStats> parse_summary(std::string_view text, const std::string& name) {
   nlohmann::json j;
+  const auto line_at = [&](std::size_t at) {
+    at = std::min(at, text.size());
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  };
   try {
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     // The line of the byte where parsing stopped (1-based; nlohmann counts bytes from 1).
-    const std::size_t at = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+    const int line = line_at(e.byte > 0 ? e.byte - 1 : 0);
     if (e.byte >= text.size() && text.find_first_not_of(" \t\r\n") != std::string_view::npos)
       throw InputError(name, line, fmt::format("truncated sweep summary: the JSON ends after {} "
                                                "bytes before it is complete (a copy cut short?)",
                                                text.size()));
     throw InputError(name, line, fmt::format("not a sweep summary: {}", e.what()));
+  } catch (const nlohmann::json::exception& e) {
+    // Found by fuzz/fuzz_results: a number beyond double's range (`1e999`) is out_of_range
+    // (406), not a parse_error, and carries no position: the line of the number it names.
+    const std::string what = e.what();
+    int line = 0;
+    const auto q1 = what.find('\''), q2 = what.rfind('\'');
+    if (q1 != std::string::npos && q2 > q1 + 1)
+      if (const auto at = text.find(what.substr(q1 + 1, q2 - q1 - 1)); at != text.npos)
+        line = line_at(at);
+    throw InputError(name, line, fmt::format("not a sweep summary: {}", what));
   }
   try {
     const nlohmann::json* groups = &j;

@@ -37,8 +37,8 @@ constexpr double kMaxCoordinate = 100.0;  // metres / radians
 constexpr double kMaxSeconds = 1e6;
 // Bounds on what one file can make us allocate. YAML anchors let a short file name one mapping
 // many times (F frames each `*models` of M models is F x M spawns), so a file-size bound alone
-// does not bound the Trial: each list we build is bounded too, far above any ARIAC trial (the
-// largest of 2017-2020 is 6.8 kB, 3 orders, about 200 parts with its belt cycles).
+// does not bound the Trial: each list we build is bounded too, far above any ARIAC trial (of
+// 2017-2020's the largest file is 6.8 kB; at most 3 orders and 71 parts, belt cycles included).
 constexpr std::size_t kMaxFileBytes = 1u << 20;
 constexpr std::size_t kMaxOrders = 50;
 constexpr std::size_t kMaxSpawns = 200;

@@ -316,3 +316,20 @@ TEST(CliFaultsSlow, ARealRunStopsAtMaxWallAndSaysSo) {
       << j.at("warnings").dump();
   EXPECT_GT(j.at("peak_rss_mb").get<double>(), 0.0);  // bounded resources: recorded per run
 }
+
+// Found by fuzz/fuzz_results (tests/data/results/bad/): a summary with a number beyond double's
+// range. nlohmann reports it as out_of_range, not parse_error; `check` must still say where,
+// exit 2 (it was an uncaught exception, exit 1, once the readers took text).
+TEST(CliFaults, CheckOnASummaryWithAnOverflowingNumberNamesItsLine) {
+  Sandbox sb;
+  ASSERT_EQ(sb.raekit(kSweep + " --out whole").rc, 0);
+  const std::string bad =
+      std::string(RAEKIT_SOURCE_DIR) + "/tests/data/results/bad/summary_number_overflow.json";
+  const Outcome o = sb.raekit("check --baseline whole " + q(bad));
+  EXPECT_EQ(o.rc, 2) << o.output;
+  EXPECT_EQ(o.output.rfind(bad + ":11: not a sweep summary: [json.exception.out_of_range.406] "
+                                 "number overflow parsing '104.0E901178432416'",
+                           0),
+            0u)
+      << o.output;
+}
