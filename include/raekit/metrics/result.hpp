@@ -52,14 +52,19 @@ struct RunResult {
   /// (domain::MethodOptions::kits_at_once); "": unknown (written before the field existed:
   /// one at a time).
   std::string kits;
-  /// Belt parts stored in bins beyond the live kits' demand (domain::MethodOptions::stock_spare;
-  /// 0: no stocking); -1: unknown (written before the field existed: no stocking).
+  /// Belt parts of a type no live kit wants that idle arms store in bins (domain::MethodOptions::
+  /// stock_spare; 0: no stocking); -1: unknown (written before the field existed: no stocking).
   int stock_spare = -1;
+  /// Why the run loop stopped before the trial's end: "max_wall" (raekit run --max-wall: the
+  /// wall-clock cap), "max_time" (the sim-time cap), "unstable" (the physics); "": it ran to
+  /// its end (every order done, or the time limit). Older results have none: "".
+  std::string stopped;
   nlohmann::json shipments = nlohmann::json::array();  ///< to_json(ShipmentScore) of each
   std::vector<std::string> lost;      ///< what was lost and why, one line each
   /// Points short of achievable_score by cause (metrics/lost.hpp); empty when unknown or none.
   std::map<std::string, int> lost_by_cause;
-  /// Recoveries by kind ("physics re-seat": a part re-seated after a bad acceleration); empty: none.
+  /// Recoveries by kind (domain/recoveries.hpp: "retry <method>", "back out of a start in
+  /// collision", "physics re-seat": a part re-seated after a bad acceleration); empty: none.
   std::map<std::string, int> recoveries;
   std::vector<std::string> warnings;
   /// Files the run wrote besides the result, for reports (`raekit report`); empty: none, and then
