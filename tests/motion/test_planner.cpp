@@ -80,9 +80,20 @@ WallQuery wall_query() {
 
 }  // namespace
 
+namespace {
+/// The platform's options (exec/platform.cpp): the iteration bound decides, the wall-clock cap
+/// of 30 s is a safety net. With the default 1 s cap these wall queries failed under ASan's
+/// slowdown, so their outcome depended on the machine's speed.
+PlannerOptions platform_like() {
+  PlannerOptions o;
+  o.time_limit = 30.0;
+  return o;
+}
+}  // namespace
+
 TEST(Planner, PathAroundAnObstacleIsCollisionFreeWhenCheckedDensely) {
   auto cm = wall_model();
-  MotionPlanner planner(cm);
+  MotionPlanner planner(cm, platform_like());
   const auto wq = wall_query();
   WorldCollisionState w;
   w.other_arm = cm->kinematics(1).home();
@@ -102,7 +113,7 @@ TEST(Planner, PathAroundAnObstacleIsCollisionFreeWhenCheckedDensely) {
 
 TEST(Planner, DeterministicForASeed) {
   auto cm = wall_model();
-  MotionPlanner planner(cm);
+  MotionPlanner planner(cm, platform_like());
   const auto wq = wall_query();
   PlanRequest req{0, wq.start, wq.goal, {}, std::nullopt};
   const auto a = planner.plan(req);
