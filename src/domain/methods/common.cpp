@@ -357,17 +357,13 @@ std::vector<Stmt> release_steps(IntOf arm_of, std::function<Pose(const Context&)
                                 const Options& o) {
   using namespace acting;
   std::vector<Stmt> s;
-  auto held_type = [=](const Context& c) {
-    const BeliefPart* p = belief(c).find(belief(c).arm(arm_of(c)).held);
-    return p ? p->type : std::string();
-  };
   s.push_back(claim_spot(arm_of, [=](const Context& c) { return target_of(c).xyz.y(); }, o));
   s.push_back(clear_other_arm(arm_of, [=](const Context& c) { return target_of(c).xyz.y(); }));
   s.push_back(motion(arm_of, [=](const Context& c) {
     const Pose t = cup_for(belief(c).arm(arm_of(c)), target_of(c));
     return cmd::move_above(
         arm_of(c),
-        Eigen::Vector3d(t.xyz.x(), t.xyz.y(), t.xyz.z() + top_of(held_type(c)) + o.place_above),
+        Eigen::Vector3d(t.xyz.x(), t.xyz.y(), t.xyz.z() + top_of(held_type(belief(c), arm_of(c))) + o.place_above),
         wrap_angle(t.rpy.z()));
   }));
   // Suction off before failing: after a lost grip the vacuum grips again only once it was
@@ -379,7 +375,7 @@ std::vector<Stmt> release_steps(IntOf arm_of, std::function<Pose(const Context&)
   s.push_back(motion(arm_of, [=](const Context& c) {
     const Pose t = target_of(c);
     return cmd::descend_to(arm_of(c),
-                           t.xyz.z() + top_of(held_type(c)) + L::kCupMargin + o.place_gap);
+                           t.xyz.z() + top_of(held_type(belief(c), arm_of(c))) + L::kCupMargin + o.place_gap);
   }));
   s.push_back(assign<Belief>("releasing", [=](Belief& b, const Context& c) {
     b.arm(arm_of(c)).releasing = true;
@@ -391,6 +387,11 @@ std::vector<Stmt> release_steps(IntOf arm_of, std::function<Pose(const Context&)
   s.push_back(retreat_lift(arm_of, o));
   s.push_back(leave_spot(arm_of));
   return s;
+}
+
+std::string held_type(const Belief& b, int arm) {
+  const BeliefPart* p = b.find(b.arm(arm).held);
+  return p ? p->type : std::string();
 }
 
 std::vector<Stmt> cat(std::vector<Stmt> a, const std::vector<Stmt>& b) {

@@ -98,6 +98,8 @@ using OwnerOf = std::function<std::string(const Context&)>;
 
 // ---- shared conditions and steps ----
 
+/// The type of the part arm `arm` holds ("" when none is believed).
+[[nodiscard]] std::string held_type(const Belief& b, int arm);
 /// Height of a part's top above its origin.
 [[nodiscard]] double top_of(const std::string& type);
 /// Where arm `arm` throws parts away when it has to stop first (clear_hands): over the middle

@@ -52,7 +52,7 @@ bool arm_reaches_part(const Belief& b, int arm, const BeliefPart& p, const Metho
   if (p.where == Where::Belt) {
     const BeltReach r = belt_reach(arm);
     // It must come into reach (or be in it) with time to spare for the arm.
-    const double y_int = std::min(x.y() - b.options().belt_speed * o.belt_lead, r.hi - 0.1);
+    const double y_int = belt_intercept_y(b, arm, p, o);
     return r.lo < r.hi && y_int >= r.lo + 0.1 && x.y() > r.lo + 0.3;
   }
   return can_reach(arm, x, o.pregrasp);

@@ -12,16 +12,6 @@
 
 namespace raekit::domain::methods {
 
-namespace {
-
-/// The type of the part arm `arm` holds ("" when none is believed).
-std::string held_type(const Belief& b, int arm) {
-  const BeliefPart* p = b.find(b.arm(arm).held);
-  return p ? p->type : std::string();
-}
-
-}  // namespace
-
 void register_stock(MethodLibrary& lib, const Options& o) {
   using namespace acting;
   IntOf arm0 = [](const Context& c) { return to_int(c.arg(0)); };
