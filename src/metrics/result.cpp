@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "raekit/common/atomic_file.hpp"
+#include "raekit/common/json_numbers.hpp"
 
 namespace raekit::metrics {
 
@@ -126,6 +127,11 @@ void to_json(nlohmann::json& j, const RunResult& r) {
 void from_json(const nlohmann::json& j, RunResult& r) {
   try {
     if (!j.is_object()) throw std::invalid_argument("result JSON: not an object");
+    try {
+      require_int_range_floats(j);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("result JSON: {}", e.what()));
+    }
     const int schema = j.at("schema").get<int>();
     if (schema != kResultSchema)
       throw std::invalid_argument(

@@ -1,5 +1,7 @@
 #include "raekit/metrics/scorer.hpp"
 
+#include "raekit/common/json_numbers.hpp"
+
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -645,6 +647,11 @@ nlohmann::json to_json(const ShipmentScore& s) {
 
 ShipmentScore shipment_score_from_json(const nlohmann::json& j) {
   ShipmentScore s;
+  try {
+    require_int_range_floats(j);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("shipment score JSON: ") + e.what());
+  }
   try {
     s.order_id = j.value("order_id", std::string());
     s.shipment_index = j.value("shipment_index", 0);

@@ -30,6 +30,7 @@
 
 #include "raekit/common/atomic_file.hpp"
 #include "raekit/common/error.hpp"
+#include "raekit/common/json_numbers.hpp"
 #include "raekit/common/random.hpp"
 
 namespace fs = std::filesystem;
@@ -433,7 +434,10 @@ RunsText parse_runs(std::string_view text, const std::string& name) {
   while (pos < text.size()) {
     ++line_no;
     const auto nl = text.find('\n', pos);
-    const bool last = nl == std::string_view::npos || nl + 1 >= text.size();
+    // Only a line without its newline can be a killed writer's partial record: a record and its
+    // newline are appended in one write, the newline last. A bad line that has its newline is
+    // damage, reported like any other bad line.
+    const bool partial = nl == std::string_view::npos;
     const std::string_view line =
         text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
     const std::size_t start = pos;
@@ -443,7 +447,7 @@ RunsText parse_runs(std::string_view text, const std::string& name) {
     try {
       r = run_result_from_json(nlohmann::json::parse(line));
     } catch (const std::exception& e) {
-      if (last) {  // a killed writer's partial line: dropped
+      if (partial) {  // a killed writer's partial line: dropped
         out.keep = start;
         out.dropped_line = line_no;
         break;
@@ -736,6 +740,7 @@ void write_summaries(const fs::path& dir, const std::vector<GroupStats>& groups)
 }
 
 GroupStats group_stats_from_json(const nlohmann::json& j) {
+  require_int_range_floats(j);  // std::invalid_argument, as below
   try {
     GroupStats g;
     j.at("order").get_to(g.order);
@@ -795,6 +800,7 @@ std::vector<GroupStats> parse_summary(std::string_view text, const std::string& 
     throw InputError(name, line, fmt::format("not a sweep summary: {}", what));
   }
   try {
+    require_int_range_floats(j);  // before any integer is read (the schema too)
     const nlohmann::json* groups = &j;
     if (j.is_object()) {
       if (j.value("schema", 0) != kSweepSchema)

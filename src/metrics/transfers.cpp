@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "raekit/common/error.hpp"
+#include "raekit/common/json_numbers.hpp"
 
 namespace raekit::metrics {
 
@@ -119,6 +120,11 @@ std::vector<Transfer> transfers_of_trace(std::istream& in, const std::string& na
     }
     if (!e.is_object() || !e.contains("k") || !e["k"].is_string())
       throw InputError(name, line_no, "a trace event is a JSON object with a string \"k\"");
+    try {
+      require_int_range_floats(e);
+    } catch (const std::invalid_argument& ex) {
+      throw InputError(name, line_no, ex.what());
+    }
     const std::string k = e["k"];
     const double t = e.value("t", last_t);
     last_t = t;

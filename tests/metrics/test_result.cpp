@@ -185,6 +185,28 @@ TEST(Result, FromJsonRejectsBadInput) {
   EXPECT_THROW((void)run_result_from_json(nlohmann::json::array()), std::invalid_argument);
 }
 
+// Found by fuzz/fuzz_results (CI, stop 30): a floating-point number too large for the int it is read
+// into was a static_cast with undefined behaviour; now every such number is refused by name.
+TEST(Result, FromJsonRejectsAFloatNoIntegerFieldCanTake) {
+  const nlohmann::json j = to_json(sample());
+  for (const char* key : {"score", "retries", "threads", "schema", "sim_time"}) {
+    nlohmann::json bad = j;
+    bad[key] = 7.77778e+110;
+    try {
+      (void)run_result_from_json(bad);
+      ADD_FAILURE() << key << " = 7.77778e+110 was read";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
+    }
+  }
+  nlohmann::json bad = j;
+  bad["lost_by_cause"] = {{"no good part", -3e10}};  // inside a map of ints
+  EXPECT_THROW((void)run_result_from_json(bad), std::invalid_argument);
+  nlohmann::json fine = j;
+  fine["sim_time"] = 2.0e9;  // a float field below 2^31 still reads
+  EXPECT_DOUBLE_EQ(run_result_from_json(fine).sim_time, 2.0e9);
+}
+
 TEST(Result, WriteAtomicAndReadBack) {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("raekit_metrics_result_" + std::to_string(::getpid()));

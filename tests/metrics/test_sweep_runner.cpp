@@ -372,6 +372,22 @@ TEST(SweepRun, TruncatedLastLineIsIgnoredAndRepaired) {
     EXPECT_EQ(e.line(), 1);
     EXPECT_EQ(e.file(), jsonl.string());
   }
+  // So is a bad last line that has its newline (a writer appends the newline last: the line is
+  // complete, and damaged), and a number no integer field can take (found by fuzz/fuzz_results).
+  nlohmann::json huge = to_json(fake_result(plan[1]));
+  huge["retries"] = 7.77778e+110;
+  for (const std::string& second : {std::string("{garbage"), huge.dump()}) {
+    {
+      std::ofstream f(jsonl);
+      f << to_json(fake_result(plan[0])).dump() << "\n" << second << "\n";
+    }
+    try {
+      (void)read_runs(jsonl);
+      ADD_FAILURE() << "read: " << second;
+    } catch (const raekit::InputError& e) {
+      EXPECT_EQ(e.line(), 2);
+    }
+  }
 }
 
 TEST(SweepRun, ResumeAfterKillRunsExactlyTheMissingRuns) {
@@ -574,4 +590,18 @@ TEST(SweepRun, ProgressGoesToTheGivenStream) {
   o.seeds = parse_seeds("3");
   (void)run_sweep(o, fake_runner(), silent);
   EXPECT_EQ(silent.str(), "");
+}
+
+// fuzz/fuzz_results: `raekit check` read the schema and counts with a float-to-int cast.
+TEST(SweepSummary, AFloatNoIntegerFieldCanTakeIsAnInputError) {
+  for (const char* text : {R"({"schema": 1e300, "groups": []})",
+                           R"([{"order": "a", "engine": "rae", "runs": -4e19}])"}) {
+    try {
+      (void)parse_summary(text, "s.json");
+      ADD_FAILURE() << "read: " << text;
+    } catch (const raekit::InputError& e) {
+      EXPECT_EQ(e.file(), "s.json");
+      EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
+    }
+  }
 }
