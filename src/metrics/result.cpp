@@ -127,49 +127,45 @@ void to_json(nlohmann::json& j, const RunResult& r) {
 void from_json(const nlohmann::json& j, RunResult& r) {
   try {
     if (!j.is_object()) throw std::invalid_argument("result JSON: not an object");
-    try {
-      require_int_range_floats(j);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(fmt::format("result JSON: {}", e.what()));
-    }
-    const int schema = j.at("schema").get<int>();
+    int schema = 0;
+    get_int(j, "schema", schema);
     if (schema != kResultSchema)
       throw std::invalid_argument(
           fmt::format("result JSON: schema {} (this build reads {})", schema, kResultSchema));
     RunResult x;
     j.at("order").get_to(x.order);
     j.at("engine").get_to(x.engine);
-    j.at("seed").get_to(x.seed);
+    get_int(j, "seed", x.seed);
     j.at("success").get_to(x.success);
-    j.at("score").get_to(x.score);
-    j.at("max_score").get_to(x.max_score);
+    get_int(j, "score", x.score);
+    get_int(j, "max_score", x.max_score);
     j.at("arm_collision").get_to(x.arm_collision);
-    x.achievable_score = j.value("achievable_score", -1);  // added later, like scoring_rules
+    x.achievable_score = value_int(j, "achievable_score", -1);  // added later, like scoring_rules
     // Added after schema 1 was fixed: results written before it have none.
     x.scoring_rules = j.value("scoring_rules", std::string());
     j.at("sim_time").get_to(x.sim_time);
     j.at("wall_time").get_to(x.wall_time);
     j.at("cost").get_to(x.cost);
     j.at("efficiency").get_to(x.efficiency);
-    j.at("retries").get_to(x.retries);
-    j.at("failed_commands").get_to(x.failed_commands);
+    get_int(j, "retries", x.retries);
+    get_int(j, "failed_commands", x.failed_commands);
     j.at("planning_time").get_to(x.planning_time);
-    j.at("rollouts").get_to(x.rollouts);
-    j.at("decisions").get_to(x.decisions);
-    x.planned_decisions = j.value("planned_decisions", 0L);  // added later
+    get_int(j, "rollouts", x.rollouts);
+    get_int(j, "decisions", x.decisions);
+    x.planned_decisions = value_int(j, "planned_decisions", 0L);  // added later
     x.peak_rss_mb = j.value("peak_rss_mb", 0.0);
     x.arm1_busy = j.value("arm1_busy", -1.0);  // added later
     x.arm2_busy = j.value("arm2_busy", -1.0);
-    j.at("threads").get_to(x.threads);
+    get_int(j, "threads", x.threads);
     x.physics = j.value("physics", nlohmann::json::object());  // added later
     x.kits = j.value("kits", std::string());                      // added later
-    x.stock_spare = j.value("stock_spare", -1);                    // added later
+    x.stock_spare = value_int(j, "stock_spare", -1);                 // added later
     x.stopped = j.value("stopped", std::string());                // added later
     x.shipments = j.at("shipments");
     if (!x.shipments.is_array()) throw std::invalid_argument("result JSON: shipments not an array");
     j.at("lost").get_to(x.lost);
-    if (const auto it = j.find("lost_by_cause"); it != j.end()) it->get_to(x.lost_by_cause);
-    if (const auto it = j.find("recoveries"); it != j.end()) it->get_to(x.recoveries);
+    if (const auto it = j.find("lost_by_cause"); it != j.end()) x.lost_by_cause = json_int_map(*it);
+    if (const auto it = j.find("recoveries"); it != j.end()) x.recoveries = json_int_map(*it);
     j.at("warnings").get_to(x.warnings);
     x.artifacts = j.value("artifacts", nlohmann::json::object());  // added later
     if (!x.artifacts.is_object()) throw std::invalid_argument("result JSON: artifacts not an object");

@@ -648,17 +648,12 @@ nlohmann::json to_json(const ShipmentScore& s) {
 ShipmentScore shipment_score_from_json(const nlohmann::json& j) {
   ShipmentScore s;
   try {
-    require_int_range_floats(j);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("shipment score JSON: ") + e.what());
-  }
-  try {
     s.order_id = j.value("order_id", std::string());
-    s.shipment_index = j.value("shipment_index", 0);
+    s.shipment_index = value_int(j, "shipment_index", 0);
     s.shipment_type = j.value("shipment_type", std::string());
     s.destination = j.value("destination", std::string());
     s.delivered = j.value("delivered", false);
-    s.agv = j.value("agv", 0);
+    s.agv = value_int(j, "agv", 0);
     s.delivery_time = j.value("delivery_time", 0.0);
     for (auto [field, key] : {std::pair{&s.presence, "presence"}, {&s.presence_max, "presence_max"},
                               {&s.bonus, "bonus"}, {&s.bonus_max, "bonus_max"},
@@ -667,13 +662,15 @@ ShipmentScore shipment_score_from_json(const nlohmann::json& j) {
                               {&s.type_presence_max, "type_presence_max"},
                               {&s.faulty_removed, "faulty_removed"}, {&s.missing, "missing"},
                               {&s.unwanted, "unwanted"}, {&s.misplaced, "misplaced"}})
-      *field = j.value(key, 0);
+      *field = value_int(j, key, 0);
     s.wrong_agv = j.value("wrong_agv", false);
     for (auto [field, key] : {std::pair{&s.missing_by_type, "missing_by_type"},
                               {&s.unwanted_by_type, "unwanted_by_type"},
                               {&s.faulty_by_type, "faulty_by_type"}})
-      if (const auto it = j.find(key); it != j.end()) it->get_to(*field);
+      if (const auto it = j.find(key); it != j.end()) *field = json_int_map(*it);
   } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(std::string("shipment score JSON: ") + e.what());
+  } catch (const std::invalid_argument& e) {  // value_int, json_int_map
     throw std::invalid_argument(std::string("shipment score JSON: ") + e.what());
   }
   return s;

@@ -182,7 +182,7 @@ std::string mean_se(const Summary& s, int digits) {
 
 Summary summary_from_json(const nlohmann::json& j) {
   Summary s;
-  j.at("n").get_to(s.n);
+  get_int(j, "n", s.n);
   j.at("mean").get_to(s.mean);
   j.at("stddev").get_to(s.stddev);
   j.at("stderr").get_to(s.stderr_);
@@ -740,13 +740,12 @@ void write_summaries(const fs::path& dir, const std::vector<GroupStats>& groups)
 }
 
 GroupStats group_stats_from_json(const nlohmann::json& j) {
-  require_int_range_floats(j);  // std::invalid_argument, as below
   try {
     GroupStats g;
     j.at("order").get_to(g.order);
     j.at("engine").get_to(g.engine);
-    j.at("runs").get_to(g.runs);
-    j.at("successes").get_to(g.successes);
+    get_int(j, "runs", g.runs);
+    get_int(j, "successes", g.successes);
     j.at("success_ci").at("lo").get_to(g.success_ci.lo);
     j.at("success_ci").at("hi").get_to(g.success_ci.hi);
     g.score = summary_from_json(j.at("score"));
@@ -758,12 +757,12 @@ GroupStats group_stats_from_json(const nlohmann::json& j) {
     g.planning_time = summary_from_json(j.at("planning_time"));
     g.retries = summary_from_json(j.at("retries"));
     g.failed_commands = summary_from_json(j.at("failed_commands"));
-    j.at("arm_collisions").get_to(g.arm_collisions);
+    get_int(j, "arm_collisions", g.arm_collisions);
     // Added later: summaries written before have none.
-    g.achievable_runs = j.value("achievable_runs", 0);
-    g.achieved_points = j.value("achieved_points", 0L);
-    g.achievable_points = j.value("achievable_points", 0L);
-    g.full_score = j.value("full_score", 0);
+    g.achievable_runs = value_int(j, "achievable_runs", 0);
+    g.achieved_points = value_int(j, "achieved_points", 0L);
+    g.achievable_points = value_int(j, "achievable_points", 0L);
+    g.full_score = value_int(j, "full_score", 0);
     if (g.runs < 0 || g.successes < 0 || g.successes > g.runs)
       throw std::invalid_argument("successes not in 0..runs");
     return g;
@@ -800,12 +799,11 @@ std::vector<GroupStats> parse_summary(std::string_view text, const std::string& 
     throw InputError(name, line, fmt::format("not a sweep summary: {}", what));
   }
   try {
-    require_int_range_floats(j);  // before any integer is read (the schema too)
     const nlohmann::json* groups = &j;
     if (j.is_object()) {
-      if (j.value("schema", 0) != kSweepSchema)
+      if (value_int(j, "schema", 0) != kSweepSchema)
         throw std::invalid_argument(fmt::format("schema {} (this build reads {})",
-                                                j.value("schema", 0), kSweepSchema));
+                                                value_int(j, "schema", 0), kSweepSchema));
       groups = &j.at("groups");
     }
     if (!groups->is_array()) throw std::invalid_argument("groups is not an array");

@@ -120,63 +120,63 @@ std::vector<Transfer> transfers_of_trace(std::istream& in, const std::string& na
     }
     if (!e.is_object() || !e.contains("k") || !e["k"].is_string())
       throw InputError(name, line_no, "a trace event is a JSON object with a string \"k\"");
-    try {
-      require_int_range_floats(e);
-    } catch (const std::invalid_argument& ex) {
-      throw InputError(name, line_no, ex.what());
-    }
     const std::string k = e["k"];
-    const double t = e.value("t", last_t);
-    last_t = t;
-    const long stack = e.value("stack", 0L);
-    if (k == "decision") {
-      const std::string task = e.value("task", "");
-      const std::string chosen = e.value("chosen", "");
-      const std::string head = head_of(task);
-      if (ends_transfer(head)) close(stack, t);
-      if (head == "transfer") {
-        Open o;
-        o.t.task = task;
-        o.t.start = t;
-        o.t.kind = starts_with(chosen, "m_relay") ? "relay" : "other";
-        open[stack] = std::move(o);
-        continue;
+    // A value of the wrong type (a string "t", a float id beyond long) is bad input, not a crash.
+    try {
+      const double t = e.value("t", last_t);
+      last_t = t;
+      const long stack = value_int(e, "stack", 0L);
+      if (k == "decision") {
+        const std::string task = e.value("task", "");
+        const std::string chosen = e.value("chosen", "");
+        const std::string head = head_of(task);
+        if (ends_transfer(head)) close(stack, t);
+        if (head == "transfer") {
+          Open o;
+          o.t.task = task;
+          o.t.start = t;
+          o.t.kind = starts_with(chosen, "m_relay") ? "relay" : "other";
+          open[stack] = std::move(o);
+          continue;
+        }
+        auto it = open.find(stack);
+        if (it == open.end()) continue;
+        Open& o = it->second;
+        if (head == "get_part" && o.t.kind == "other") {
+          if (starts_with(chosen, "m_from_bin")) o.t.kind = "bin";
+          else if (starts_with(chosen, "m_from_belt") || starts_with(chosen, "m_await_belt"))
+            o.t.kind = "belt";
+          else if (starts_with(chosen, "m_from_tray")) o.t.kind = "tray";
+        }
+        if (head == "place_part") o.place_arm = first_arg_arm(task);
+        if (head == "check_part") o.checking = true;
+      } else if (k == "command_start") {
+        auto it = open.find(stack);
+        if (it == open.end()) continue;
+        const std::string cmd = e.value("command", "");
+        Running r;
+        r.start = t;
+        r.stack = stack;
+        r.arm = first_arg_arm(cmd);
+        r.phase = phase_of(it->second, head_of(cmd), r.arm, &r.release);
+        running[value_int(e, "id", -1L)] = r;
+      } else if (k == "command_end") {
+        auto rit = running.find(value_int(e, "id", -1L));
+        if (rit == running.end()) continue;
+        const Running r = rit->second;
+        running.erase(rit);
+        auto it = open.find(r.stack);
+        if (it == open.end()) continue;
+        Open& o = it->second;
+        const double d = std::max(0.0, t - r.start);
+        o.t.phases[r.phase] += d;
+        o.command_time += d;
+        if (r.release && e.value("status", "") == "done") o.t.placed = true;
+      } else if (k == "stack_done") {
+        close(stack, t);
       }
-      auto it = open.find(stack);
-      if (it == open.end()) continue;
-      Open& o = it->second;
-      if (head == "get_part" && o.t.kind == "other") {
-        if (starts_with(chosen, "m_from_bin")) o.t.kind = "bin";
-        else if (starts_with(chosen, "m_from_belt") || starts_with(chosen, "m_await_belt"))
-          o.t.kind = "belt";
-        else if (starts_with(chosen, "m_from_tray")) o.t.kind = "tray";
-      }
-      if (head == "place_part") o.place_arm = first_arg_arm(task);
-      if (head == "check_part") o.checking = true;
-    } else if (k == "command_start") {
-      auto it = open.find(stack);
-      if (it == open.end()) continue;
-      const std::string cmd = e.value("command", "");
-      Running r;
-      r.start = t;
-      r.stack = stack;
-      r.arm = first_arg_arm(cmd);
-      r.phase = phase_of(it->second, head_of(cmd), r.arm, &r.release);
-      running[e.value("id", -1L)] = r;
-    } else if (k == "command_end") {
-      auto rit = running.find(e.value("id", -1L));
-      if (rit == running.end()) continue;
-      const Running r = rit->second;
-      running.erase(rit);
-      auto it = open.find(r.stack);
-      if (it == open.end()) continue;
-      Open& o = it->second;
-      const double d = std::max(0.0, t - r.start);
-      o.t.phases[r.phase] += d;
-      o.command_time += d;
-      if (r.release && e.value("status", "") == "done") o.t.placed = true;
-    } else if (k == "stack_done") {
-      close(stack, t);
+    } catch (const std::exception& ex) {  // nlohmann's type errors, json_int's range errors
+      throw InputError(name, line_no, fmt::format("bad trace event: {}", ex.what()));
     }
   }
   std::vector<long> left;

@@ -186,25 +186,35 @@ TEST(Result, FromJsonRejectsBadInput) {
 }
 
 // Found by fuzz/fuzz_results (CI, stop 30): a floating-point number too large for the int it is read
-// into was a static_cast with undefined behaviour; now every such number is refused by name.
+// into was a static_cast with undefined behaviour; now such a number is refused, with its key.
 TEST(Result, FromJsonRejectsAFloatNoIntegerFieldCanTake) {
   const nlohmann::json j = to_json(sample());
-  for (const char* key : {"score", "retries", "threads", "schema", "sim_time"}) {
+  for (const char* key : {"score", "retries", "threads", "schema", "seed", "rollouts"}) {
     nlohmann::json bad = j;
     bad[key] = 7.77778e+110;
     try {
       (void)run_result_from_json(bad);
       ADD_FAILURE() << key << " = 7.77778e+110 was read";
     } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(std::string(key) + ": 7.77778e+110 is not an integer"),
+                std::string::npos)
+          << e.what();
     }
   }
   nlohmann::json bad = j;
   bad["lost_by_cause"] = {{"no good part", -3e10}};  // inside a map of ints
   EXPECT_THROW((void)run_result_from_json(bad), std::invalid_argument);
+  bad = j;
+  bad["score"] = 2.5;  // not integral either
+  EXPECT_THROW((void)run_result_from_json(bad), std::invalid_argument);
   nlohmann::json fine = j;
-  fine["sim_time"] = 2.0e9;  // a float field below 2^31 still reads
-  EXPECT_DOUBLE_EQ(run_result_from_json(fine).sim_time, 2.0e9);
+  fine["sim_time"] = 7.77778e+110;  // a floating-point field takes any double
+  fine["score"] = 4.0;              // an integral float fits an int field
+  fine["rollouts"] = 3.0e16;        // and a long one beyond int's range
+  const RunResult r = run_result_from_json(fine);
+  EXPECT_DOUBLE_EQ(r.sim_time, 7.77778e+110);
+  EXPECT_EQ(r.score, 4);
+  EXPECT_EQ(r.rollouts, 30000000000000000L);
 }
 
 TEST(Result, WriteAtomicAndReadBack) {

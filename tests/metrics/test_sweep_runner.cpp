@@ -601,7 +601,27 @@ TEST(SweepSummary, AFloatNoIntegerFieldCanTakeIsAnInputError) {
       ADD_FAILURE() << "read: " << text;
     } catch (const raekit::InputError& e) {
       EXPECT_EQ(e.file(), "s.json");
-      EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("is not an integer in"), std::string::npos) << e.what();
     }
   }
+}
+
+// fuzz/fuzz_results (a 1 h run, found at 390 s, when every float beyond 2^31 was refused): a run
+// with a cost of 1.5e17 (written as an integer) is readable, so its summary (the mean, a float)
+// must read back too; and long counts beyond int's range.
+TEST(SweepSummary, LargeValuesReadBackFromTheSummary) {
+  RunResult r;
+  r.order = "o.yaml";
+  r.engine = "rae-plan";
+  r.rollouts = 30271363608226544L;
+  r.decisions = 1L << 40;
+  r.sim_time = 3.0e16;
+  nlohmann::json line = to_json(r);
+  line["cost"] = 151356818041132908ULL;
+  const RunsText runs = parse_runs(line.dump() + "\n", "runs.jsonl");
+  ASSERT_EQ(runs.runs.size(), 1u);
+  EXPECT_EQ(runs.runs[0].rollouts, 30271363608226544L);
+  const auto groups = summarize_runs(runs.runs);
+  const auto back = parse_summary(summary_json(groups).dump(2), "summary.json");
+  EXPECT_EQ(summary_json(back), summary_json(groups));
 }
