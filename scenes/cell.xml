@@ -154,9 +154,15 @@
 
     <!-- Conveyor belt along y at x 1.2, top at z 0.91, 0.65 wide, from y +4 to -4. The static
          frame is visual; the carrying surface is a long box on a slide joint driven at the belt
-         velocity by belt_motor (sim::World wraps its position every metre: the surface is uniform,
-         so the wrap changes no contact). The surface is 19 boxes of 0.6 m (11.4 m): convex collision
-         of a small part against one 11 m box is numerically unreliable. -->
+         velocity by belt_motor (sim::World wraps its position every 1.2 m, two boxes: the surface
+         and its seams come back where they were, so the wrap changes no contact). The surface is
+         19 boxes of 0.6 m (11.4 m): convex collision of a small part against one 11 m box is
+         numerically unreliable. The boxes are 0.6 m deep (top at 0.91) because a cylinder that
+         lands across a seam gets a sideways contact normal from the neighbouring box when its
+         penetration is a noticeable fraction of the box's half-height (MuJoCo's convex collider
+         measures depth along the line between the geoms' centres): 0.02 m deep boxes threw 12 of
+         75 pulleys, gears and disks dropped from 0.1 m off the belt, 0.6 m deep ones none
+         (WorldSlow.APartDroppedOntoTheBeltAnywhereLandsAndRides). -->
     <geom name="belt_visual" class="visual" type="box" pos="1.2 0 0.8995" size="0.325 4 0.01"
           material="belt"/>
     <geom name="belt_side_l" class="visual" type="box" pos="0.86 0 0.89" size="0.015 4.05 0.035"
@@ -168,43 +174,43 @@
     <geom class="visual" type="box" pos="1.2 -3.7 0.44" size="0.3 0.05 0.44" material="stand"/>
     <body name="belt" pos="1.2 0 0.9">
       <joint name="belt_drive" type="slide" axis="0 1 0" damping="0"/>
-      <geom name="belt_surface_0" class="carrier" type="box" pos="0 -5.40 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_0" class="carrier" type="box" pos="0 -5.40 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
-      <geom name="belt_surface_1" class="carrier" type="box" pos="0 -4.80 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_1" class="carrier" type="box" pos="0 -4.80 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
-      <geom name="belt_surface_2" class="carrier" type="box" pos="0 -4.20 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_2" class="carrier" type="box" pos="0 -4.20 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
-      <geom name="belt_surface_3" class="carrier" type="box" pos="0 -3.60 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_3" class="carrier" type="box" pos="0 -3.60 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
-      <geom name="belt_surface_4" class="carrier" type="box" pos="0 -3.00 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_4" class="carrier" type="box" pos="0 -3.00 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
-      <geom name="belt_surface_5" class="carrier" type="box" pos="0 -2.40 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_5" class="carrier" type="box" pos="0 -2.40 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
-      <geom name="belt_surface_6" class="carrier" type="box" pos="0 -1.80 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_6" class="carrier" type="box" pos="0 -1.80 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
-      <geom name="belt_surface_7" class="carrier" type="box" pos="0 -1.20 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_7" class="carrier" type="box" pos="0 -1.20 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
-      <geom name="belt_surface_8" class="carrier" type="box" pos="0 -0.60 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_8" class="carrier" type="box" pos="0 -0.60 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
-      <geom name="belt_surface_9" class="carrier" type="box" pos="0 0.00 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_9" class="carrier" type="box" pos="0 0.00 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
-      <geom name="belt_surface_10" class="carrier" type="box" pos="0 0.60 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_10" class="carrier" type="box" pos="0 0.60 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
-      <geom name="belt_surface_11" class="carrier" type="box" pos="0 1.20 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_11" class="carrier" type="box" pos="0 1.20 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
-      <geom name="belt_surface_12" class="carrier" type="box" pos="0 1.80 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_12" class="carrier" type="box" pos="0 1.80 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
-      <geom name="belt_surface_13" class="carrier" type="box" pos="0 2.40 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_13" class="carrier" type="box" pos="0 2.40 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
-      <geom name="belt_surface_14" class="carrier" type="box" pos="0 3.00 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_14" class="carrier" type="box" pos="0 3.00 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
-      <geom name="belt_surface_15" class="carrier" type="box" pos="0 3.60 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_15" class="carrier" type="box" pos="0 3.60 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
-      <geom name="belt_surface_16" class="carrier" type="box" pos="0 4.20 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_16" class="carrier" type="box" pos="0 4.20 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
-      <geom name="belt_surface_17" class="carrier" type="box" pos="0 4.80 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_17" class="carrier" type="box" pos="0 4.80 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
-      <geom name="belt_surface_18" class="carrier" type="box" pos="0 5.40 0" size="0.325 0.3 0.01"
+      <geom name="belt_surface_18" class="carrier" type="box" pos="0 5.40 -0.29" size="0.325 0.3 0.3"
             mass="26" rgba="0 0 0 0"/>
     </body>
     <site name="belt_origin" pos="1.2 4 0.91" size="0.01" rgba="1 1 0 0.5" group="3"/>

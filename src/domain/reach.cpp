@@ -1,5 +1,6 @@
 #include "raekit/domain/reach.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -38,6 +39,9 @@ bool can_reach(int arm, const Eigen::Vector3d& point, double above) {
 
 namespace {
 
+/// How far along y the TCP may be from the carriage for a belt pick (see scan_belt_reach).
+constexpr double kBeltLean = 0.35;
+
 BeltReach scan_belt_reach(int arm) {
   namespace L = sim::layout;
   BeltReach r;
@@ -47,7 +51,15 @@ BeltReach scan_belt_reach(int arm) {
       r.hi = std::max(r.hi, y);
     }
   }
-  if (r.lo > r.hi) r = BeltReach{};
+  if (r.lo > r.hi) return BeltReach{};
+  // Where the IK just reaches, the arm is stretched out flat: its forearm sweeps a few cm over
+  // the belt and hits the other parts riding on it (ARIAC qual_b_1, seed 1: arm2 sent to catch
+  // pulleys at y 1.05, 0.79 m beyond its rail end, touched a pulley with link3 on five picks and
+  // then could not move out of the contact). So the span is cut to the rail's ends plus a lean
+  // (the TCP at most kBeltLean along y from the carriage): the cup reaches down from above.
+  const double base = L::kArmBaseY[arm - 1];
+  r.lo = std::max(r.lo, base - L::kRailTravel - kBeltLean);
+  r.hi = std::min(r.hi, base + L::kRailTravel + kBeltLean);
   return r;
 }
 

@@ -270,7 +270,13 @@ std::optional<std::string> CellPlatform::plan_transit(Process& p, const ArmConfi
   const auto& kin = collision_->kinematics(arm);
   std::vector<ArmConfig> goals;
   if (tcp) {
-    const auto ik = kin.solve_ik(*tcp, start);
+    // Over the belt the elbow stays up: an elbow-down forearm passes a few cm over the belt, and
+    // the parts riding by ran into it while the cup waited for its part (ARIAC
+    // example_custom_config: arm2's link3 hit a pulley, was pushed into a configuration in
+    // self-collision and never moved again).
+    motion::IkOptions io;
+    io.prefer_elbow_up = tcp->translation().x() > L::kBeltX - L::kBeltWidth / 2;
+    const auto ik = kin.solve_ik(*tcp, start, io);
     if (!ik.ok()) return fmt::format("unreachable: IK {}", motion::to_string(ik.status));
     for (const auto& g : ik.solutions)
       if (planner_->is_valid(arm, g, world)) goals.push_back(g);

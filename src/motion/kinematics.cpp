@@ -217,6 +217,10 @@ IkResult ArmKinematics::solve_ik(const Eigen::Isometry3d& tcp, const ArmConfig& 
       if (pose_error(tcp_pose(q), tcp) > opt.tolerance) continue;  // never return a wrong pose
       double cost = (q.tail<6>() - seed.tail<6>()).norm() + opt.rail_weight * std::abs(rail - seed[0]);
       if (!in_band && std::abs(rail - seed_rail) > 1e-9) cost += opt.band_penalty;
+      if (opt.prefer_elbow_up) {
+        const auto b = body_poses(q);
+        if (b[3].translation().z() < b[4].translation().z()) cost += opt.band_penalty;
+      }
       found.emplace_back(cost, q);
     }
   }

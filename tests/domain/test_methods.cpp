@@ -81,6 +81,12 @@ TEST(Reach, ArmsReachTheirSideOfTheCell) {
   EXPECT_LT(r1.lo, r1.hi);
   EXPECT_LT(r2.lo, r2.hi);
   EXPECT_GT(r1.hi, r2.hi);
+  // Within the rail span plus the lean of 0.35 m: not where the IK just reaches (arm2's IK
+  // reaches y 1.15 on the belt, where its forearm touched the parts riding by).
+  EXPECT_NEAR(r2.hi, L::kArmBaseY[1] + L::kRailTravel + 0.35, 0.051);
+  EXPECT_NEAR(r1.lo, L::kArmBaseY[0] - L::kRailTravel - 0.35, 0.051);
+  EXPECT_LE(r1.lo, L::kArmBaseY[0] - L::kRailTravel);  // the whole rail span, at least
+  EXPECT_GE(r2.hi, L::kArmBaseY[1] + L::kRailTravel);
 }
 
 TEST_F(Methods, DirectWithTheArmThatReachesTheTray) {

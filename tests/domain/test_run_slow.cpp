@@ -162,6 +162,9 @@ TEST(DomainAriacSlow, SampleNotEnoughReachesItsBestAndSaysWhy) {
 // (it was 15, shipment 1 on agv2 lacking both pulleys, before three changes of one commit: a
 // belt pick claims its intercept as its work spot, a place whose part dropped switches the
 // suction off, idle arms stock belt parts; which of them made the difference is not measured).
+// With the belt's pulleys no longer thrown off on landing (deep carrier boxes) it fell to 16:
+// arm2, stretched to y 1.05 for a belt pick, touched a riding pulley with its forearm five times;
+// a belt reach cut to the rail plus 0.35 m and the elbow kept up over the belt bring it back to 22.
 TEST(DomainAriacSlow, QualB1PlacesFlippedPulleysUprightAndSaysWhy) {
   const auto r = run(ariac("ariac2019_qual_b_1.yaml"));
   expect_runs_to_the_end(r);

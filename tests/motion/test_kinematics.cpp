@@ -174,3 +174,24 @@ TEST(Kinematics, TopDownPoseAndHome) {
   bad.tolerance = 0;
   EXPECT_THROW(bad.validate(), std::invalid_argument);
 }
+
+// Over the belt at arm2's rail end the solution nearest home has the elbow down (its forearm
+// passes a few cm over the belt); prefer_elbow_up puts the elbow above the wrist at the same pose.
+TEST(Kinematics, PreferElbowUpPutsTheElbowAboveTheWrist) {
+  const ArmKinematics k(1);
+  const auto tcp = top_down_tcp_pose({L::kBeltX, 0.51, 1.04}, 1.57);
+  const auto elbow_up = [&](const ArmConfig& q) {
+    const auto b = k.body_poses(q);
+    return b[3].translation().z() > b[4].translation().z();
+  };
+  const IkResult plain = k.solve_ik(tcp, k.home());
+  ASSERT_TRUE(plain.ok());
+  EXPECT_FALSE(elbow_up(plain.q));
+  IkOptions o;
+  o.prefer_elbow_up = true;
+  const IkResult up = k.solve_ik(tcp, k.home(), o);
+  ASSERT_TRUE(up.ok());
+  EXPECT_TRUE(elbow_up(up.q));
+  EXPECT_LT((k.tcp_pose(up.q).translation() - tcp.translation()).norm(), 1e-6);
+  EXPECT_EQ(up.solutions.size(), plain.solutions.size());  // the same set, ordered differently
+}

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "cell_helpers.hpp"
 #include "raekit/sim/layout.hpp"
 #include "raekit/sim/scene.hpp"
@@ -328,4 +330,42 @@ TEST(WorldSlow, DropRegionReleasesHeldPartAtDestination) {
   EXPECT_NEAR(p.xyz.x(), r.destination.xyz.x(), 0.01);
   EXPECT_NEAR(p.xyz.y(), r.destination.xyz.y(), 0.01);
   EXPECT_NEAR(p.xyz.z(), layout::kTrayZ, 0.01);
+}
+
+// ARIAC's trial files spawn belt parts 0.1 m above the belt (example_custom_config, qual_a_2): a
+// cylinder that landed across a seam between two carrier boxes was thrown off the belt (12 of 75
+// before the boxes were made deep; the seams pass the spawn point every 3 s). Spawn times over one
+// seam period, every 0.25 s, for each cylindrical type; then one rides past two carrier wraps.
+TEST(WorldSlow, APartDroppedOntoTheBeltAnywhereLandsAndRides) {
+  const auto dropped = [](const std::string& type, double t_spawn) {
+    PartSpec g = spec(type + "_0", type, {});
+    g.pose = frame_to_world("belt", Pose{Eigen::Vector3d(0, 0, 0.1), Eigen::Vector3d(0, 0, 1.5708)});
+    g.from_belt = true;
+    g.spawn_time = t_spawn;
+    return g;
+  };
+  for (const std::string type : {"pulley_part", "gear_part", "disk_part"}) {
+    std::string thrown;
+    for (int k = 0; k < 12; ++k) {
+      const double t_spawn = 1.0 + 0.25 * k;
+      Cell c = build_cell(std::vector<PartSpec>{dropped(type, t_spawn)});
+      World w(c.model, c.parts, orders::Trial{});
+      w.run_for(t_spawn + 1.5);
+      const Pose p = w.part_pose(type + "_0");
+      if (std::abs(p.xyz.x() - layout::kBeltX) > 0.01 || std::abs(p.xyz.z() - layout::kBeltTopZ) > 0.003)
+        thrown += fmt::format(" {:.2f} s (at {:.3f} {:.3f} {:.3f})", t_spawn, p.xyz.x(), p.xyz.y(),
+                              p.xyz.z());
+    }
+    EXPECT_EQ(thrown, "") << type << " spawned at these times left the belt";
+  }
+  Cell c = build_cell(std::vector<PartSpec>{dropped("pulley_part", 2.0)});
+  World w(c.model, c.parts, orders::Trial{});
+  w.run_for(3.0);
+  const Pose p0 = w.part_pose("pulley_part_0");
+  const double t0 = w.time();
+  w.run_for(13.0);  // 2 m of belt: the carrier wraps at least once
+  const Pose p1 = w.part_pose("pulley_part_0");
+  EXPECT_NEAR((p0.xyz.y() - p1.xyz.y()) / (w.time() - t0), layout::kBeltSpeed, 0.002);
+  EXPECT_NEAR(p1.xyz.x(), p0.xyz.x(), 0.002);
+  EXPECT_NEAR(p1.xyz.z(), layout::kBeltTopZ, 0.003);
 }

@@ -9,8 +9,9 @@ namespace raekit::domain {
 /// pre-grasp), within its joint and rail limits.
 [[nodiscard]] bool can_reach(int arm, const Eigen::Vector3d& point, double above = 0.12);
 
-/// The rail interval (world y of the TCP) over which arm 1..2 can reach a belt point at belt
-/// height: [lo, hi]; lo > hi when it cannot reach the belt.
+/// The interval of world y over which arm 1..2 picks from the belt: where its cup reaches a belt
+/// point at belt height (the IK) and at most 0.35 m beyond its rail's ends (a stretched-out arm
+/// sweeps its forearm over the belt); [lo, hi], lo > hi when it cannot reach the belt.
 struct BeltReach {
   double lo = 1.0, hi = 0.0;
 };

@@ -77,8 +77,9 @@ inline constexpr double kStagingX = -15.0, kStagingY = -6.0, kStagingSpacing = 0
 inline constexpr int kStagingColumns = 24;
 /// How far an AGV drives away from its station along y (away from the cell) when delivering.
 inline constexpr double kAgvDriveDistance = 4.0;
-/// Belt carrier surface wrap period (m): the belt body's slide joint is kept in [-wrap, 0].
-inline constexpr double kBeltWrap = 1.0;
+/// Belt carrier surface wrap period (m): the belt body's slide joint is kept in [-wrap, 0]. Two
+/// of the carrier's 0.6 m boxes (scenes/cell.xml), so a wrap puts every seam back where it was.
+inline constexpr double kBeltWrap = 1.2;
 /// Contact margin of the suction cup geom: cup contacts (and the vacuum's pull) act from this
 /// distance, so a held part's top face hangs about kCupMargin below the cup face (site armN_tcp).
 inline constexpr double kCupMargin = 0.004;
