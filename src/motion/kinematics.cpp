@@ -220,6 +220,9 @@ IkResult ArmKinematics::solve_ik(const Eigen::Isometry3d& tcp, const ArmConfig& 
       if (opt.prefer_elbow_up) {
         const auto b = body_poses(q);
         if (b[3].translation().z() < b[4].translation().z()) cost += opt.band_penalty;
+        // ... with the shoulder turned as the seed's: an elbow up reached by turning the shoulder
+        // half round left the arm reaching back past its own carriage for the next place.
+        if (std::abs(std::remainder(q[1] - seed[1], 2 * kPi)) > kPi / 2) cost += opt.band_penalty;
       }
       found.emplace_back(cost, q);
     }

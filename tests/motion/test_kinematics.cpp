@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "raekit/motion/kinematics.hpp"
@@ -193,5 +194,8 @@ TEST(Kinematics, PreferElbowUpPutsTheElbowAboveTheWrist) {
   ASSERT_TRUE(up.ok());
   EXPECT_TRUE(elbow_up(up.q));
   EXPECT_LT((k.tcp_pose(up.q).translation() - tcp.translation()).norm(), 1e-6);
+  // The shoulder stays turned as the seed's (a half-turned shoulder reached back past the
+  // carriage on the next place: orders/belt_pulley.yaml).
+  EXPECT_LT(std::abs(std::remainder(up.q[1] - k.home()[1], 2 * M_PI)), M_PI / 2);
   EXPECT_EQ(up.solutions.size(), plain.solutions.size());  // the same set, ordered differently
 }

@@ -57,8 +57,9 @@ struct IkOptions {
   int rail_candidates = 4;
   /// Cost weights: |delta rail| (per m) vs joint distance (per rad); penalty outside the band.
   double rail_weight = 1.0, band_penalty = 10.0;
-  /// Prefer the elbow up: a solution whose elbow joint (armN_link3's origin) is below its first
-  /// wrist joint (armN_link4's) costs band_penalty more. Off by default; the platform sets it for targets over the
+  /// Prefer the elbow up with the shoulder turned as the seed's: a solution whose elbow joint
+  /// (armN_link3's origin) is below its first wrist joint (armN_link4's) costs band_penalty more,
+  /// and so does one whose shoulder pan is more than pi/2 from the seed's. Off by default; the platform sets it for targets over the
   /// belt, where an elbow-down forearm sweeps just over the belt and hits the parts riding on it.
   bool prefer_elbow_up = false;
   /// Every returned solution satisfies |FK(q) - target| <= tolerance (m, and rad for rotation).
