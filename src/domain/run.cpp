@@ -16,6 +16,7 @@
 #include "raekit/acting/engine.hpp"
 #include "raekit/common/error.hpp"
 #include "raekit/domain/engines.hpp"
+#include "raekit/domain/methods.hpp"
 #include "raekit/domain/preconditions.hpp"
 #include "raekit/domain/recoveries.hpp"
 #include "raekit/domain/sync.hpp"
@@ -702,6 +703,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
     // The end.
     if (world.time_up()) {
       trace.event("time_limit");
+      note_unfinished_kits(belief);
       break;
     }
     if (world.time() >= max_time) {

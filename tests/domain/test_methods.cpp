@@ -884,3 +884,18 @@ TEST(MethodsOnFakePlatform, AStoredBeltPartEndsInABinAndTheArmIsFreeAgain) {
   EXPECT_EQ(busy.b.arm(1).owner, arm_owner(1)) << "the kit's claim stays";
   EXPECT_TRUE(busy.platform.started.empty());
 }
+
+// The time limit ends a kit whose delivery is still under way before its own end notes its
+// pending slots: note_unfinished_kits writes them (qual_b_3 seed 1 had 33 points unexplained).
+TEST_F(Methods, AtTheTimeLimitPendingSlotsOfUnfinishedKitsAreOutOfTime) {
+  b.announce(order("o", {product("p0", "gear_part", 0, 0), product("p1", "disk_part", 0.1, 0)}));
+  ASSERT_EQ(b.kits.size(), 1u);
+  b.kits[0].slots[0].state = SlotState::Placed;
+  note_unfinished_kits(b);
+  ASSERT_EQ(b.notes.size(), 1u);
+  EXPECT_EQ(b.notes[0], "o shipment 0 p1 (disk_part): out of time");
+  b.notes.clear();
+  b.kits[0].finished = true;  // its own end noted it already
+  note_unfinished_kits(b);
+  EXPECT_TRUE(b.notes.empty());
+}

@@ -80,6 +80,11 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& options =
 
 /// World target (origin of the part) and yaw of slot `k` of `kit` on its AGV.
 [[nodiscard]] Eigen::Vector3d slot_target(const Kit& kit, int k);
+/// At the time limit: a note "out of time" for every pending slot of a kit that has not ended
+/// (neither finished nor replaced), the note a kit's own end would have written. Without it a
+/// kit whose delivery was still under way when the clock ran out left its missing parts
+/// unexplained (ARIAC qual_b_3 seed 1: 33 points "missing (no reason noted)").
+void note_unfinished_kits(Belief& b);
 /// Whether arm 1..2 reaches believed part `part` now (its top, from above).
 [[nodiscard]] bool arm_reaches_part(const Belief& b, int arm, const BeliefPart& part,
                                     const MethodOptions& o = {});

@@ -203,3 +203,16 @@ void register_kit(MethodLibrary& lib, const Options& o) {
 }
 
 }  // namespace raekit::domain::methods
+
+namespace raekit::domain {
+
+void note_unfinished_kits(Belief& b) {
+  for (const Kit& k : b.kits) {
+    if (k.finished || k.cancelled) continue;
+    for (const Slot& sl : k.slots)
+      if (sl.state == SlotState::Pending)
+        b.notes.push_back(methods::slot_note(k.order, k.shipment, sl, "out of time"));
+  }
+}
+
+}  // namespace raekit::domain
