@@ -35,13 +35,10 @@ void get_int(const nlohmann::json& j, const char* key, T& out) {
 /// j[key] as T, or `fallback` when j has no such key (like nlohmann's value()).
 template <class T>
 [[nodiscard]] T value_int(const nlohmann::json& j, const char* key, T fallback) {
-  const auto it = j.find(key);
-  if (it == j.end()) return fallback;
-  try {
-    return json_int<T>(*it);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string(key) + ": " + e.what());
-  }
+  if (!j.contains(key)) return fallback;
+  T out;
+  get_int(j, key, out);
+  return out;
 }
 
 /// An object of integers ({"no good part": 3, ...}).

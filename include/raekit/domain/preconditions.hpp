@@ -171,9 +171,12 @@ inline constexpr const char* kStockOwner = "stock";
 /// (with the middle two), the one nearest the cup first. False when there is none.
 [[nodiscard]] bool stock_spot(const Belief& b, int arm, const std::string& type,
                               Eigen::Vector3d* spot);
+/// The lowest belt y at which arm 1..2 catches a part to store (its rail's end: at the far end
+/// of its belt reach the arm is stretched sideways, with a long carry back to the bins).
+[[nodiscard]] double stock_min_y(int arm);
 /// The belt part arm 1..2 should store in a bin now (m_stock), 0 for none: the arm is free and
 /// empty-handed, the part is one it can catch (arm_reaches_part) of a type the bins need
-/// (stock_need), where the pick would wait for it lies within the arm's rail span, a spot for
+/// (stock_need), where the pick would wait for it is not below stock_min_y, a spot for
 /// it exists (stock_spot), and there is time left (out_of_time); of several, the one farthest
 /// along the belt (it comes into reach first).
 [[nodiscard]] int part_to_stock(const Belief& b, int arm, const MethodOptions& o);

@@ -363,7 +363,8 @@ std::vector<Stmt> release_steps(IntOf arm_of, std::function<Pose(const Context&)
     const Pose t = cup_for(belief(c).arm(arm_of(c)), target_of(c));
     return cmd::move_above(
         arm_of(c),
-        Eigen::Vector3d(t.xyz.x(), t.xyz.y(), t.xyz.z() + top_of(held_type(belief(c), arm_of(c))) + o.place_above),
+        Eigen::Vector3d(t.xyz.x(), t.xyz.y(),
+                        t.xyz.z() + top_of(held_type(belief(c), arm_of(c))) + o.place_above),
         wrap_angle(t.rpy.z()));
   }));
   // Suction off before failing: after a lost grip the vacuum grips again only once it was
@@ -374,8 +375,8 @@ std::vector<Stmt> release_steps(IntOf arm_of, std::function<Pose(const Context&)
                   {suction_off(arm_of), fail("dropped in transit")}));
   s.push_back(motion(arm_of, [=](const Context& c) {
     const Pose t = target_of(c);
-    return cmd::descend_to(arm_of(c),
-                           t.xyz.z() + top_of(held_type(belief(c), arm_of(c))) + L::kCupMargin + o.place_gap);
+    return cmd::descend_to(arm_of(c), t.xyz.z() + top_of(held_type(belief(c), arm_of(c))) +
+                                          L::kCupMargin + o.place_gap);
   }));
   s.push_back(assign<Belief>("releasing", [=](Belief& b, const Context& c) {
     b.arm(arm_of(c)).releasing = true;

@@ -403,6 +403,8 @@ bool stock_spot(const Belief& b, int arm, const std::string& type, Eigen::Vector
   return false;
 }
 
+double stock_min_y(int arm) { return L::kArmBaseY[arm - 1] - L::kRailTravel; }
+
 int part_to_stock(const Belief& b, int arm, const MethodOptions& o) {
   const ArmBelief& a = b.arm(arm);
   if (o.stock_spare <= 0 || !a.owner.empty() || a.gripping || a.held || out_of_time(b, o))
@@ -411,10 +413,9 @@ int part_to_stock(const Belief& b, int arm, const MethodOptions& o) {
   for (const auto& p : b.parts()) {
     if (p.where != Where::Belt || p.reserved || p.faulty) continue;
     if (stock_need(b, p.type, o) <= 0 || !arm_reaches_part(b, arm, p, o)) continue;
-    // Caught where pick_steps would wait for it, which must lie within the arm's rail span: at
-    // the far end of its belt reach the arm is stretched sideways (plans there took the
-    // planner's whole budget and failed) with a long carry back to the bins.
-    if (belt_intercept_y(b, arm, p, o) < L::kArmBaseY[arm - 1] - L::kRailTravel) continue;
+    // Caught where pick_steps would wait for it (plans beyond stock_min_y took the planner's
+    // whole budget and failed).
+    if (belt_intercept_y(b, arm, p, o) < stock_min_y(arm)) continue;
     if (!stock_spot(b, arm, p.type, nullptr)) continue;
     if (!best || b.predicted(p).y() < b.predicted(*b.find(best)).y()) best = p.id;
   }

@@ -27,11 +27,10 @@ void register_stock(MethodLibrary& lib, const Options& o) {
       if_([](const Context& c) { return belief(c).arm(to_int(c.arg(0))).owner != kStockOwner; },
           {fail("arm taken")}),
   };
-  body = cat(std::move(body), pick_steps(arm0, part1, true, o, /*recover=*/false, [](const Context& c) {
-               // Within the arm's rail span (part_to_stock's condition, checked again after
-               // any wait for the work spot).
-               return L::kArmBaseY[to_int(c.arg(0)) - 1] - L::kRailTravel;
-             }));
+  // part_to_stock's bound, checked again after any wait for the work spot.
+  body = cat(std::move(body),
+             pick_steps(arm0, part1, true, o, /*recover=*/false,
+                        [](const Context& c) { return stock_min_y(to_int(c.arg(0))); }));
   // The spot, chosen with the part in hand (the bins as the cameras see them now); the belt
   // intercept's scratch field holds it for the release, as the relay's hand-off does.
   body.push_back(assign<Belief>("stock spot", [](Belief& b, const Context& c) {
