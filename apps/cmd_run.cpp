@@ -318,6 +318,11 @@ RAEKIT_COMMAND(
                      "belt part passes once; a later order may want it); 0: never")
           ->capture_default_str()
           ->check(CLI::NonNegativeNumber);
+      sub.add_option("--flip-tries", a->opts.methods.flip_tries,
+                     "Two-arm flips (hand-overs) of an upside-down target before a part is placed "
+                     "upright (presence and bonus kept); 0: never flip")
+          ->capture_default_str()
+          ->check(CLI::NonNegativeNumber);
       sub.add_flag("--no-belt-prior", [a](std::int64_t) { a->opts.rollout_arrivals = false; },
                    "rae-plan: rollouts do not sample future belt arrivals (an ablation)");
       sub.add_option("--drop-prior", a->opts.drop_region_prior,

@@ -1,5 +1,6 @@
-# raekit challenge: a flipped part. part_0 must lie upside down; we cannot flip parts: it is placed
-# upright ("flipping not supported"), keeping its presence point and the bonus (5 of 6).
+# raekit challenge: a flipped part. part_0 must lie upside down: arm2 picks the pulley and hands
+# it over to arm1, whose cup takes it by its underside (m_flip, 6 of 6). With --flip-tries 0 it
+# is placed upright ("flipping not possible"), keeping its presence point and the bonus (5 of 6).
 time_limit: 400
 options:
   belt_population_cycles: 0

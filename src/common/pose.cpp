@@ -32,6 +32,10 @@ Pose Pose::from_quaternion(const Eigen::Vector3d& pos, const Eigen::Quaterniond&
   return p;
 }
 
+bool upside_down(const Pose& p) { return p.rotation()(2, 2) < 0; }
+
+double lying_yaw(const Pose& p) { return rpy_from_rotation(p.rotation()).z(); }
+
 Eigen::Vector3d rpy_from_rotation(const Eigen::Matrix3d& R) {
   const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
   double roll, yaw;

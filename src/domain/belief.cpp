@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -85,6 +86,13 @@ Where Belief::locate(const Eigen::Vector3d& p, int* index) {
 namespace {
 
 /// Height of the resting surface under a located point.
+/// The lowest point of a part's axis: its origin, or for a part lying upside down the end of
+/// its axis (the origin is at the bottom face, which is then on top).
+Eigen::Vector3d resting_point(const Pose& w, const std::string& type) {
+  if (!upside_down(w)) return w.xyz;
+  return w.xyz + w.rotation().col(2) * L::part_height(type);
+}
+
 double surface_z(Where w) {
   switch (w) {
     case Where::Bin: return L::kBinFloorZ;
@@ -169,8 +177,10 @@ void Belief::mark_held(int arm, int id) {
   a.throw_state = ArmBelief::Throw::None;  // a stale discard must never throw a new part
   a.offset_seen = false;
   a.held_offset.setZero();
+  a.held_flipped = false;
   if (BeliefPart* p = find(id)) {
     a.held_yaw = p->pose.rpy.z();
+    a.held_flipped = upside_down(p->pose);
     p->where = Where::Held;
     p->arm = arm;
     p->bin = p->agv = 0;
@@ -183,6 +193,10 @@ void Belief::mark_released(int arm, const Pose& pose) {
   if (BeliefPart* p = find(a.held)) {
     int idx = 0;
     p->pose = pose;
+    if (a.held_flipped) {  // the origin (its bottom face) on top, the z axis down
+      p->pose.rpy = Eigen::Vector3d(std::numbers::pi, 0, pose.rpy.z());
+      p->pose.xyz.z() += L::part_height(p->type);
+    }
     p->where = locate(pose.xyz, &idx);
     p->bin = p->where == Where::Bin ? idx : 0;
     p->agv = p->where == Where::Tray ? idx : 0;
@@ -204,6 +218,52 @@ void Belief::mark_released(int arm, const Pose& pose) {
   }
   a.held = 0;
   a.releasing = false;
+}
+
+namespace {
+
+/// The held part's pose in the cup's TCP frame (z out of the cup, into the part), from what the
+/// arm believes: upright under a cup pointing down at yaw phi, the part's yaw is phi + delta
+/// (delta = held_yaw - grip_yaw) and R_rel = Rx(pi) Rz(delta); held by its underside, R_rel =
+/// Rz(-delta). held_offset is the origin's offset in the cup's yaw frame (x, y) = TCP (x, -y).
+Eigen::Isometry3d held_in_tcp(const ArmBelief& a, double height) {
+  const double delta = a.offset_seen ? a.held_yaw - a.grip_yaw : 0.0;
+  const Eigen::Matrix3d Rz = Eigen::AngleAxisd(delta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d Rx = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
+  P.linear() = a.held_flipped ? Eigen::Matrix3d(Rz.transpose()) : Eigen::Matrix3d(Rx * Rz);
+  const Eigen::Vector2d o = a.offset_seen ? a.held_offset : Eigen::Vector2d::Zero();
+  P.translation() = Eigen::Vector3d(o.x(), -o.y(), L::kCupMargin + (a.held_flipped ? 0 : height));
+  return P;
+}
+
+}  // namespace
+
+void Belief::mark_handed_over(int giver, int receiver) {
+  ArmBelief& g = arms_.at(giver - 1);
+  ArmBelief& r = arms_.at(receiver - 1);
+  BeliefPart* p = find(g.held);
+  if (!p) return;
+  static const motion::ArmKinematics kin[2] = {motion::ArmKinematics(0), motion::ArmKinematics(1)};
+  const auto tcp = [&](int arm) {
+    return kin[arm - 1].tcp_pose(Eigen::Map<const motion::ArmConfig>(arms_.at(arm - 1).q.data()));
+  };
+  const Eigen::Isometry3d world = tcp(giver) * held_in_tcp(g, L::part_height(p->type));
+  const Eigen::Isometry3d rel = tcp(receiver).inverse() * world;
+  const Eigen::Matrix3d& R = rel.linear();
+  r.held = p->id;
+  r.releasing = false;
+  r.throw_state = ArmBelief::Throw::None;
+  r.held_flipped = R(2, 2) > 0;  // the part's z along the cup's axis: held by its underside
+  r.grip_yaw = 0.0;
+  r.held_yaw = r.held_flipped ? -std::atan2(R(1, 0), R(0, 0)) : std::atan2(-R(1, 0), R(0, 0));
+  r.held_offset = Eigen::Vector2d(rel.translation().x(), -rel.translation().y());
+  r.offset_seen = true;
+  p->arm = receiver;
+  p->reserved_by = receiver;
+  g.held = 0;
+  g.releasing = false;
+  g.held_flipped = false;
 }
 
 void Belief::mark_discarded(int arm) {
@@ -261,9 +321,10 @@ void Belief::observe_camera(const sim::SensorReport& r) {
   for (const auto& d : r.detections) {
     const Pose w = sim::to_world(r, d);
     int idx = 0;
-    const Where where = locate(w.xyz, &idx);
+    const Eigen::Vector3d rest = resting_point(w, d.type);
+    const Where where = locate(rest, &idx);
     const bool on_surface = where != Where::Unknown &&
-                            w.xyz.z() - surface_z(where) <= options_.surface_tolerance;
+                            rest.z() - surface_z(where) <= options_.surface_tolerance;
     // A known part resting where it was seen is that part, whatever the cups do: first, so that
     // a placed neighbour seen under the cup placing the next part beside it is neither taken for
     // the held part nor skipped (skipped for forget_after, it was forgotten and re-detected as

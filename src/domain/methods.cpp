@@ -18,6 +18,7 @@ void MethodOptions::validate() const {
       throw std::invalid_argument("MethodOptions: every distance and time must be > 0");
   }
   if (max_attempts < 1) throw std::invalid_argument("MethodOptions: max_attempts must be >= 1");
+  if (flip_tries < 0) throw std::invalid_argument("MethodOptions: flip_tries must be >= 0");
   if (stock_spare < 0 || !(stock_idle >= 0.0) || !std::isfinite(stock_idle))
     throw std::invalid_argument("MethodOptions: stock_spare and stock_idle must be >= 0");
 }
@@ -30,6 +31,7 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& o) {
   methods::register_kit(lib, o);
   methods::register_slot(lib, o);
   methods::register_transfer(lib, o);
+  methods::register_flip(lib, o);
   methods::register_pick(lib, o);
   methods::register_place(lib, o);
   methods::register_qc(lib, o);

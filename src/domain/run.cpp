@@ -772,6 +772,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   r.physics = opt.physics.to_json();
   r.kits = opt.methods.kits_at_once ? "at-once" : "one-at-a-time";
   r.stock_spare = opt.methods.stock_spare;
+  r.flip_tries = opt.methods.flip_tries;
   r.recoveries = recoveries.counts();
   if (world.recoveries() > 0) r.recoveries["physics re-seat"] = world.recoveries();
   r.finalize();

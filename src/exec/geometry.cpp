@@ -55,6 +55,7 @@ ArmGeoms::ArmGeoms(const mjModel* m)
         const mjtNum* s = m->geom_size + 3 * g;
         Capsule c;
         c.body = pose_index;
+        c.cup = k == 8;
         if (m->geom_type[g] == mjGEOM_CAPSULE || m->geom_type[g] == mjGEOM_CYLINDER) {
           c.a = G * Eigen::Vector3d(0, 0, -s[1]);
           c.b = G * Eigen::Vector3d(0, 0, s[1]);
@@ -111,7 +112,7 @@ std::vector<std::array<Eigen::Vector3d, 2>> ArmGeoms::segments(int arm,
 }
 
 double ArmGeoms::clearance(const motion::ArmConfig& q0, const motion::ArmConfig& q1,
-                           const std::array<HeldSphere, 2>& held) const {
+                           const std::array<HeldSphere, 2>& held, bool cups) const {
   auto s0 = segments(0, q0), s1 = segments(1, q1);
   std::vector<double> r0, r1;
   r0.reserve(s0.size() + 1);
@@ -128,8 +129,13 @@ double ArmGeoms::clearance(const motion::ArmConfig& q0, const motion::ArmConfig&
   add_held(0, q0, s0, r0);
   add_held(1, q1, s1, r1);
   double best = std::numeric_limits<double>::infinity();
+  const auto is_cup = [&](int arm, std::size_t i) {
+    const auto& caps = arms_[arm].capsules;
+    return i < caps.size() && caps[i].cup;
+  };
   for (std::size_t i = 0; i < s0.size(); ++i)
     for (std::size_t j = 0; j < s1.size(); ++j) {
+      if (!cups && (is_cup(0, i) || is_cup(1, j))) continue;
       const double dd =
           segment_distance(s0[i][0], s0[i][1], s1[j][0], s1[j][1]) - r0[i] - r1[j];
       best = std::min(best, dd);

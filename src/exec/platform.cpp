@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "raekit/common/pose.hpp"
 #include "raekit/sim/layout.hpp"
 #include "raekit/sim/sensors.hpp"
 
@@ -121,6 +122,10 @@ struct CellPlatform::Process {
   // motions
   motion::Trajectory traj;
   bool approach = false;  ///< stops at the first cup contact (or grip)
+  /// A hand-over motion (move_tool, advance, withdraw): its clearance to the other arm counts
+  /// the arms' links, not their cups or the held parts' bounding spheres, since it is meant to
+  /// bring a cup to the other arm's part (or take it away from there).
+  bool meet = false;
   double timeout = 0;
   double travel = 0;
   ArmConfig last_ref = ArmConfig::Zero();
@@ -194,21 +199,23 @@ motion::WorldCollisionState CellPlatform::collision_state(int arm) const {
   return w;
 }
 
-double CellPlatform::arm_clearance(const ArmConfig& q0, const ArmConfig& q1) const {
+double CellPlatform::arm_clearance(const ArmConfig& q0, const ArmConfig& q1,
+                                  bool whole) const {
   // The sphere bounds the held box the planner checks (collision_state): a start that this
   // clearance lets through is never "start in collision: armN_held x armM_held" for the planner.
   const Eigen::Vector3d h = opts_.held_half_extents;
   const double r = h.norm();
   std::array<HeldSphere, 2> held{};
-  for (int arm = 0; arm < 2; ++arm)
+  for (int arm = 0; arm < 2 && whole; ++arm)
     if (world_.gripping(arm)) held[arm] = {h.z(), r};
-  return geoms_.clearance(q0, q1, held);
+  return geoms_.clearance(q0, q1, held, whole);
 }
 
-double CellPlatform::clearance_to(int arm, const ArmConfig& q,
-                                  const std::vector<ArmConfig>& other) const {
+double CellPlatform::clearance_to(int arm, const ArmConfig& q, const std::vector<ArmConfig>& other,
+                                  bool whole) const {
   double c = std::numeric_limits<double>::infinity();
-  for (const auto& o : other) c = std::min(c, arm == 0 ? arm_clearance(q, o) : arm_clearance(o, q));
+  for (const auto& o : other)
+    c = std::min(c, arm == 0 ? arm_clearance(q, o, whole) : arm_clearance(o, q, whole));
   return c;
 }
 
@@ -226,13 +233,13 @@ std::vector<ArmConfig> CellPlatform::committed(int arm) const {
   return out;
 }
 
-std::optional<std::string> CellPlatform::check_conflict(int arm,
-                                                        const motion::Trajectory& traj) const {
+std::optional<std::string> CellPlatform::check_conflict(int arm, const motion::Trajectory& traj,
+                                                        bool whole) const {
   const auto other = committed(1 - arm);
   double worst = std::numeric_limits<double>::infinity(), at_start = worst;
   const double T = traj.duration();
   for (double t = 0;; t += opts_.conflict_sample) {
-    const double c = clearance_to(arm, traj.sample(std::min(t, T)).q, other);
+    const double c = clearance_to(arm, traj.sample(std::min(t, T)).q, other, whole);
     worst = std::min(worst, c);
     if (t == 0) at_start = c;
     if (t >= T) break;
@@ -295,11 +302,11 @@ std::optional<std::string> CellPlatform::plan_transit(Process& p, const ArmConfi
   // check_conflict).
   {
     const auto other = committed(1 - arm);
-    const double at_start = clearance_to(arm, start, other);
+    const double at_start = clearance_to(arm, start, other, !p.meet);
     std::vector<ArmConfig> kept;
     double worst = std::numeric_limits<double>::infinity();
     for (const auto& g : goals) {
-      const double c = clearance_to(arm, g, other);
+      const double c = clearance_to(arm, g, other, !p.meet);
       worst = std::min(worst, c);
       if (c >= opts_.arm_margin || c >= at_start) kept.push_back(g);
     }
@@ -344,7 +351,7 @@ std::optional<std::string> CellPlatform::plan_transit(Process& p, const ArmConfi
       continue;
     }
     auto traj = motion::Trajectory::stop_at_waypoints(res.path, transit_limits(arm));
-    if (auto c = check_conflict(arm, traj)) {
+    if (auto c = check_conflict(arm, traj, !p.meet)) {
       last = *c;
       continue;
     }
@@ -383,7 +390,8 @@ double num(const CellPlatform::Process& p, std::size_t i) { return p.cmd.args[i]
 
 double positive_dz(const CellPlatform::Process& p) {
   const double dz = num(p, 1);
-  if (!(dz > 0)) throw BadArgs(fmt::format("{}: dz must be > 0", p.cmd.name));
+  if (!(dz > 0))
+    throw BadArgs(fmt::format("{}: {} must be > 0", p.cmd.name, p.def->spec.args[1].name));
   return dz;
 }
 
@@ -450,6 +458,37 @@ const std::vector<CellPlatform::CommandDef>& CellPlatform::commands() {
        .start = [](CellPlatform& s, Process& p) -> Fail {
          const double dz = positive_dz(p);
          return s.start_line(p, s.tcp_z(p.arm) + dz, s.opts_.grasp_scale);
+       },
+       .update = track,
+       .cancel = stop_arm},
+      {.spec = {.name = cmd::kMoveTool,
+                .args = {arm, {"x", A::number}, {"y", A::number}, {"z", A::number},
+                         {"roll", A::number}, {"pitch", A::number}, {"yaw", A::number}},
+                .motion = true},
+       .start = [](CellPlatform& s, Process& p) -> Fail {
+         Pose tcp;
+         tcp.xyz = Eigen::Vector3d(num(p, 1), num(p, 2), num(p, 3));
+         tcp.rpy = Eigen::Vector3d(num(p, 4), num(p, 5), num(p, 6));
+         p.meet = true;
+         const Eigen::Isometry3d goal = tcp.isometry();
+         return s.plan_transit(p, ArmConfig::Zero(), &goal);
+       },
+       .update = track,
+       .cancel = stop_arm},
+      {.spec = {.name = cmd::kAdvance, .args = {arm, {"d", A::number}}, .motion = true},
+       .start = [](CellPlatform& s, Process& p) -> Fail {
+         const double d = positive_dz(p);
+         p.approach = true;
+         p.meet = true;
+         return s.start_axis_line(p, d, s.opts_.grasp_scale);
+       },
+       .update = track,
+       .cancel = stop_arm},
+      {.spec = {.name = cmd::kWithdraw, .args = {arm, {"d", A::number}}, .motion = true},
+       .start = [](CellPlatform& s, Process& p) -> Fail {
+         const double d = positive_dz(p);
+         p.meet = true;
+         return s.start_axis_line(p, -d, s.opts_.grasp_scale);
        },
        .update = track,
        .cancel = stop_arm},
@@ -551,10 +590,21 @@ int command_arm(const Command& c) {
 }
 
 std::optional<std::string> CellPlatform::start_line(Process& p, double z, double scale) {
+  Eigen::Isometry3d goal = collision_->kinematics(p.arm).tcp_pose(hold_[p.arm]);
+  goal.translation().z() = z;
+  return start_line(p, goal, scale);
+}
+
+std::optional<std::string> CellPlatform::start_axis_line(Process& p, double d, double scale) {
+  Eigen::Isometry3d goal = collision_->kinematics(p.arm).tcp_pose(hold_[p.arm]);
+  goal.translation() += d * goal.linear().col(2);  // the cup's axis (TCP z, out of the cup)
+  return start_line(p, goal, scale);
+}
+
+std::optional<std::string> CellPlatform::start_line(Process& p, const Eigen::Isometry3d& goal,
+                                                    double scale) {
   const ArmConfig start = hold_[p.arm];
   const auto& kin = collision_->kinematics(p.arm);
-  Eigen::Isometry3d goal = kin.tcp_pose(start);
-  goal.translation().z() = z;
   const auto line = motion::cartesian_line(kin, start, goal, opts_.cartesian);
   if (!line.ok())
     return fmt::format("unreachable: Cartesian line {} at {:.0f}%{}",
@@ -563,7 +613,7 @@ std::optional<std::string> CellPlatform::start_line(Process& p, double z, double
   auto path = line.path;
   if (path.size() < 2) path.push_back(path.back());
   auto traj = motion::Trajectory::along_path(path, opts_.limits.scaled(scale));
-  if (auto c = check_conflict(p.arm, traj)) return c;
+  if (auto c = check_conflict(p.arm, traj, !p.meet)) return c;
   start_arm_motion(p, std::move(traj));
   return std::nullopt;
 }
@@ -713,20 +763,24 @@ void CellPlatform::step_motion(Process& p) {
 void CellPlatform::update() {
   // Proximity monitor: measured clearance, and each moving arm's look-ahead reference against
   // the other arm where it is now.
+  // A hand-over motion (Process::meet) is watched by the clearance of the links alone.
   const std::array<ArmConfig, 2> q = {measured_config(world_, 0), measured_config(world_, 1)};
   last_clearance_ = arm_clearance(q[0], q[1]);
   min_clearance_ = std::min(min_clearance_, last_clearance_);
   for (int arm = 0; arm < 2; ++arm) {
     if (arm_cmd_[arm] == 0) continue;
     Process& p = *procs_.at(arm_cmd_[arm]);
+    const bool held = !p.meet;
+    const double now_c = held ? last_clearance_ : arm_clearance(q[0], q[1], false);
     const ArmConfig ahead = p.traj.sample(world_.time() - p.t0 + opts_.proximity_lookahead).q;
-    const double c = arm == 0 ? arm_clearance(ahead, q[1]) : arm_clearance(q[0], ahead);
-    if (std::min(c, last_clearance_) < opts_.stop_margin && c < last_clearance_ + 1e-9) {
+    const double c =
+        arm == 0 ? arm_clearance(ahead, q[1], held) : arm_clearance(q[0], ahead, held);
+    if (std::min(c, now_c) < opts_.stop_margin && c < now_c + 1e-9) {
       hold(arm, q[arm]);
       finish(p, false,
              fmt::format("arm proximity: clearance {:.3f} m (look-ahead {:.3f} m) "
                          "below the margin {:.3f} m",
-                         last_clearance_, c, opts_.stop_margin));
+                         now_c, c, opts_.stop_margin));
     }
   }
   for (auto& [id, p] : procs_)

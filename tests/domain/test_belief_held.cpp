@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "domain/helpers.hpp"
 #include "raekit/domain/belief.hpp"
@@ -107,4 +108,108 @@ TEST(BeliefHeld, APlacedNeighbourUnderTheCupStaysOurs) {
   // The held part's offset comes from the part under the cup, not from the neighbour.
   ASSERT_TRUE(b.arm(1).offset_seen);
   EXPECT_LT(b.arm(1).held_offset.norm(), 0.005);
+}
+
+namespace {
+
+/// Arm `arm`'s (1, 2) joints with its TCP at `T`.
+std::array<double, 7> joints_at(int arm, const Eigen::Isometry3d& T) {
+  const motion::ArmKinematics k(arm - 1);
+  const auto r = k.solve_ik(T, k.home());
+  EXPECT_TRUE(r.ok());
+  std::array<double, 7> q{};
+  for (int i = 0; i < 7; ++i) q[static_cast<std::size_t>(i)] = r.q(i);
+  return q;
+}
+
+Eigen::Isometry3d tcp_of(int arm, const std::array<double, 7>& q) {
+  return motion::ArmKinematics(arm - 1).tcp_pose(Eigen::Map<const motion::ArmConfig>(q.data()));
+}
+
+}  // namespace
+
+// After a hand-over the receiver's belief says where the part will lie when its cup, pointing
+// down at yaw phi, puts it down: upside down, yaw phi + held_yaw - grip_yaw, its origin offset
+// by held_offset (what cup_for and mark_released use). Checked against the rigid grasp itself:
+// the part as picked (yaw 0.4 under a cup at yaw 0.1, 1 cm off along the cup's x), carried by
+// the giver's cup to the hand-over pose, then by the receiver's cup to a place pose.
+TEST(BeliefHeld, AHandedOverPartIsHeldUpsideDownWithItsYawAndOffsetCarriedOver) {
+  const double h = L::kPulleyHeight, m = L::kCupMargin;
+  Belief b;
+  const Pose part0 = in_bin(4, 0.0, 0.0, 0.4);
+  const int id = b.add_part("pulley_part", part0, Where::Bin, 4);
+  // The pick: cup at yaw 0.1, the part's origin 1 cm along the cup's x from the cup's axis.
+  const double psi = 0.1;
+  const Eigen::Vector3d off = Eigen::Vector3d(std::cos(psi), std::sin(psi), 0) * 0.01;
+  const Eigen::Isometry3d pick = motion::top_down_tcp_pose(
+      part0.xyz - off + Eigen::Vector3d(0, 0, h + m), psi);
+  const Eigen::Isometry3d grasp = pick.inverse() * part0.isometry();  // rigid from here on
+  b.set_arm(1, true, joints_at(1, pick), pick.translation());
+  b.mark_held(1, id);
+  b.arm(1).grip_yaw = psi;
+  b.arm(1).held_yaw = 0.4;
+  b.arm(1).held_offset = Eigen::Vector2d(0.01, 0.0);
+  b.arm(1).offset_seen = true;
+  // The hand-over over bin 4: arm1's cup along -y, arm2's along +y, a part's height apart.
+  const Eigen::Vector3d mid(L::kBinX, L::kBinY[3], 1.25);
+  Pose g, r;
+  g.xyz = mid + Eigen::Vector3d(0, h / 2 + m, 0);
+  g.rpy = Eigen::Vector3d(std::numbers::pi / 2, 0, 0);
+  r.xyz = mid - Eigen::Vector3d(0, h / 2 + m, 0);
+  r.rpy = Eigen::Vector3d(-std::numbers::pi / 2, 0, 0);
+  const auto qg = joints_at(1, g.isometry()), qr = joints_at(2, r.isometry());
+  b.set_arm(1, true, qg, g.xyz);
+  b.set_arm(2, true, qr, r.xyz);
+  const Eigen::Isometry3d at_handover = tcp_of(1, qg) * grasp;
+  const Eigen::Isometry3d under_receiver = tcp_of(2, qr).inverse() * at_handover;
+
+  b.arm(1).releasing = true;
+  b.mark_handed_over(1, 2);
+  const ArmBelief& a = b.arm(2);
+  EXPECT_EQ(a.held, id);
+  EXPECT_EQ(b.arm(1).held, 0);
+  EXPECT_EQ(b.find(id)->arm, 2);
+  EXPECT_TRUE(a.held_flipped);
+  ASSERT_TRUE(a.offset_seen);
+  for (double phi : {0.0, 1.0, -2.5}) {
+    const Eigen::Isometry3d place =
+        motion::top_down_tcp_pose(Eigen::Vector3d(0.3, -3.0, 0.9), phi);
+    const Pose lies = Pose::from_isometry(place * under_receiver);
+    EXPECT_TRUE(upside_down(lies)) << phi;
+    EXPECT_NEAR(wrap_angle(lying_yaw(lies) - (phi + a.held_yaw - a.grip_yaw)), 0.0, 1e-6) << phi;
+    const Eigen::Vector2d o(std::cos(phi) * a.held_offset.x() - std::sin(phi) * a.held_offset.y(),
+                            std::sin(phi) * a.held_offset.x() + std::cos(phi) * a.held_offset.y());
+    EXPECT_LT((lies.xyz.head<2>() - place.translation().head<2>() - o).norm(), 1e-6) << phi;
+  }
+}
+
+// A part held by its underside is believed upside down where it is released: its origin (the
+// old bottom face) a part's height above the tray, its z axis down. A camera's sighting of it
+// there is the same part on the tray (its lowest point rests on the tray), not a part in the air.
+TEST(BeliefHeld, APartReleasedUpsideDownIsSeenWhereItWasPut) {
+  Belief b;
+  const int id = b.add_part("pulley_part", in_bin(1), Where::Bin, 1);
+  const Eigen::Vector3d tcp(L::kAgvX, L::kAgvY[1], L::kTrayZ + 0.09);
+  b.set_arm(2, true, joints_at(2, motion::top_down_tcp_pose(tcp, 0.0)), tcp);
+  b.mark_held(2, id);
+  b.arm(2).held_flipped = true;
+  b.arm(2).releasing = true;
+  b.mark_released(2, at(L::kAgvX, L::kAgvY[1], L::kTrayZ, 0.5));
+  const BeliefPart& p = *b.find(id);
+  EXPECT_EQ(p.where, Where::Tray);
+  EXPECT_TRUE(upside_down(p.pose));
+  EXPECT_NEAR(lying_yaw(p.pose), 0.5, 1e-9);
+  EXPECT_NEAR(p.pose.xyz.z(), L::kTrayZ + L::kPulleyHeight, 1e-9);
+  Pose seen = p.pose;
+  seen.xyz.x() += 0.005;
+  for (double t = 0.1; t < 3.0; t += 0.1) b.observe({report("logical_camera_agv2", t, {{"pulley_part", seen}})});
+  int on_tray = 0;
+  for (const auto& q : b.parts()) on_tray += q.where == Where::Tray;
+  EXPECT_EQ(on_tray, 1);
+  ASSERT_NE(b.find(id), nullptr) << "the sighting is the released part";
+  EXPECT_NEAR(b.find(id)->pose.xyz.x(), seen.xyz.x(), 1e-9);
+  // Picked again, it is held by its underside (m_flip_relay picks it up at the hand-off spot).
+  b.set_arm(2, true, joints_at(2, motion::top_down_tcp_pose(tcp, 0.0)), tcp);
+  b.mark_held(2, id);
+  EXPECT_TRUE(b.arm(2).held_flipped);
 }

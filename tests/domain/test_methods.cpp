@@ -426,7 +426,8 @@ TEST(MethodsOnFakePlatform, NotEnoughPartsDeliversWhatItHas) {
 }
 
 // A flipped target keeps its presence point and the bonus when its part lies upright (ARIAC's
-// scorer loses only the pose point): it is placed so, and the kit's end says why.
+// scorer loses only the pose point): a gear, too thin for the two cups of a hand-over, is placed
+// so, and the kit's end says why.
 TEST(MethodsOnFakePlatform, FlippedProductIsPlacedUprightAndNoted) {
   FakeRun r;
   r.b.announce(order("o", {product("p0", "gear_part", 0.1, 0.0, 0, 3.14159),
@@ -439,7 +440,7 @@ TEST(MethodsOnFakePlatform, FlippedProductIsPlacedUprightAndNoted) {
   EXPECT_EQ(r.b.kits[0].slots[0].state, SlotState::Placed);
   EXPECT_EQ(r.b.kits[0].slots[1].state, SlotState::Placed);
   ASSERT_EQ(r.b.notes.size(), 1u);
-  EXPECT_EQ(r.b.notes[0], "o shipment 0 p0 (gear_part): placed upright (flipping not supported)");
+  EXPECT_EQ(r.b.notes[0], "o shipment 0 p0 (gear_part): placed upright (flipping not possible)");
 }
 
 // A failed place can leave the held part touching the tray; then every plan from there is

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -45,7 +46,8 @@ TEST(MethodOrder, EachTaskKeepsItsMethodsInOrder) {
       {"build_kit", {"m_on_agv"}},
       {"deliver_kit", {"m_deliver"}},
       {"fill_slot", {"m_out_of_reach", "m_fill", "m_fill_again", "m_fill_wait", "m_give_up"}},
-      {"transfer", {"m_direct", "m_relay"}},
+      {"transfer", {"m_direct", "m_relay", "m_flip", "m_flip_relay"}},
+      {"hand_over", {"m_hand_over"}},
       {"get_part", {"m_await_belt", "m_from_tray", "m_from_bin", "m_from_belt"}},
       {"pick_from", {"m_pick_bin", "m_pick_belt"}},
       {"place_part", {"m_place", "m_place_again", "m_recover"}},
@@ -138,6 +140,103 @@ TEST(Preconditions, DirectTransferNeedsTheTrayArmAndAPart) {
   EXPECT_FALSE(can_relay(b, kSlot, 1, 2, o)) << "arm2 does not reach the slot";
   b.add_part("gear_part", in_bin(5), Where::Bin, 5);
   EXPECT_TRUE(can_transfer_direct(b, kSlot, 1, o));
+}
+
+namespace {
+
+/// One upside-down pulley (roll pi) on agv2, whose tray only arm2 reaches.
+Belief flipped_pulley_on_agv2() {
+  Belief b;
+  orders::Order o = one_product("o", "pulley_part");
+  o.products[0].pose.rpy = Eigen::Vector3d(std::numbers::pi, 0, 0);
+  b.announce(o);
+  b.kits[0].agv = 2;
+  return b;
+}
+
+}  // namespace
+
+// An upside-down target: the arm that fetches the part (the giver) hands it to the tray's arm
+// (the receiver). While a flip can be made, the methods that place a part upright wait; after
+// flip_tries flips, or with flips off, they apply again (presence and bonus kept).
+TEST(Preconditions, AFlippedTargetIsFlippedWhileAFlipCanBeMade) {
+  MethodOptions o;
+  Belief b = flipped_pulley_on_agv2();
+  EXPECT_FALSE(flip_wanted(b, kSlot, o)) << "no pulley";
+  b.add_part("pulley_part", in_bin(6), Where::Bin, 6);  // arm1's side only
+  EXPECT_TRUE(flip_wanted(b, kSlot, o));
+  EXPECT_TRUE(can_flip(b, kSlot, 1, 2, o));
+  EXPECT_FALSE(can_flip(b, kSlot, 2, 1, o)) << "arm1 does not reach agv2's tray";
+  EXPECT_FALSE(can_relay(b, kSlot, 1, 2, o)) << "would place it upright";
+  EXPECT_FALSE(can_flip_relay(b, kSlot, 2, 1, o)) << "arm2 fetches no pulley";
+  EXPECT_FALSE(transfer_waits_for_arm(b, kSlot, o));
+  b.arm(1).owner = "someone else";
+  EXPECT_FALSE(can_flip(b, kSlot, 1, 2, o));
+  EXPECT_TRUE(transfer_waits_for_arm(b, kSlot, o)) << "the flip waits for the giver";
+  b.arm(1).owner.clear();
+  b.kits[0].slots[0].flips = 1;  // flip_tries (1) spent: upright
+  EXPECT_FALSE(flip_wanted(b, kSlot, o));
+  EXPECT_FALSE(can_flip(b, kSlot, 1, 2, o) && flip_wanted(b, kSlot, o));
+  EXPECT_TRUE(can_relay(b, kSlot, 1, 2, o));
+  MethodOptions never;
+  never.flip_tries = 0;
+  Belief c = flipped_pulley_on_agv2();
+  c.add_part("pulley_part", in_bin(6), Where::Bin, 6);
+  EXPECT_FALSE(flip_wanted(c, kSlot, never));
+  EXPECT_FALSE(can_flip(c, kSlot, 1, 2, never));
+  EXPECT_TRUE(can_relay(c, kSlot, 1, 2, never));
+}
+
+// The pulleys only the tray's arm fetches: it picks one and has the other arm turn it over
+// (m_flip_relay), unless the plain flip can be made.
+TEST(Preconditions, APartOnlyTheTraysArmFetchesIsTurnedOverByTheOther) {
+  MethodOptions o;
+  Belief b = flipped_pulley_on_agv2();
+  b.add_part("pulley_part", in_bin(1), Where::Bin, 1);  // arm2's side only
+  EXPECT_TRUE(flip_wanted(b, kSlot, o));
+  EXPECT_TRUE(can_flip_relay(b, kSlot, 2, 1, o));
+  EXPECT_FALSE(can_flip_relay(b, kSlot, 1, 2, o));
+  EXPECT_FALSE(can_flip(b, kSlot, 1, 2, o)) << "arm1 fetches no pulley";
+  EXPECT_FALSE(can_transfer_direct(b, kSlot, 2, o)) << "would place it upright";
+  b.add_part("pulley_part", in_bin(5), Where::Bin, 5);
+  EXPECT_TRUE(can_flip(b, kSlot, 1, 2, o));
+  EXPECT_FALSE(can_flip_relay(b, kSlot, 2, 1, o)) << "the plain flip does it";
+  // Upright targets never flip.
+  Belief up;
+  up.announce(one_product("o", "pulley_part"));
+  up.kits[0].agv = 2;
+  up.add_part("pulley_part", in_bin(5), Where::Bin, 5);
+  EXPECT_FALSE(flip_wanted(up, kSlot, o));
+  EXPECT_FALSE(can_flip(up, kSlot, 1, 2, o));
+  // Too thin for two cups at once: a gear is placed upright.
+  EXPECT_TRUE(can_be_handed_over("pulley_part"));
+  for (const char* t : {"gear_part", "disk_part", "gasket_part", "piston_rod_part"})
+    EXPECT_FALSE(can_be_handed_over(t)) << t;
+  Belief gear;
+  orders::Order og = one_product("o", "gear_part");
+  og.products[0].pose.rpy = Eigen::Vector3d(std::numbers::pi, 0, 0);
+  gear.announce(og);
+  gear.kits[0].agv = 2;
+  gear.add_part("gear_part", in_bin(6), Where::Bin, 6);
+  EXPECT_FALSE(flip_wanted(gear, kSlot, o));
+  EXPECT_TRUE(can_relay(gear, kSlot, 1, 2, o));
+}
+
+// m_hand_over: the giver holds a part (believed and gripped), the receiver's cup is empty.
+TEST(Preconditions, HandOverFromAGivingArmToAnEmptyOne) {
+  Belief b;
+  const int id = b.add_part("pulley_part", in_bin(5), Where::Bin, 5);
+  EXPECT_FALSE(can_hand_over(b, 1, 2));
+  b.set_arm(1, true, {}, Eigen::Vector3d::Zero());
+  b.mark_held(1, id);
+  EXPECT_TRUE(can_hand_over(b, 1, 2));
+  EXPECT_FALSE(can_hand_over(b, 2, 1));
+  EXPECT_FALSE(can_hand_over(b, 1, 1));
+  b.set_arm(2, true, {}, Eigen::Vector3d::Zero());
+  EXPECT_FALSE(can_hand_over(b, 1, 2)) << "the receiver grips something";
+  // Midway between the rails' ends, where both arms reach with their links apart.
+  EXPECT_DOUBLE_EQ(handover_point(1).y(), 0.0);
+  EXPECT_DOUBLE_EQ(handover_point(2).y(), 0.0);
 }
 
 TEST(Preconditions, PartsByWhereTheyAre) {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <cstring>
 
@@ -36,6 +37,10 @@ TEST(CellPlatform, BadArgumentsAreFailedStatusesNotCrashes) {
       {{"suction", {1, 2}}, "suction: on must be 0 or 1, got '2'"},
       {{"approach", {2, -0.1}}, "approach: dz must be > 0"},
       {{"retreat", {2, 0}}, "retreat: dz must be > 0"},
+      {{"advance", {1, 0.0}}, "advance: d must be > 0"},
+      {{"withdraw", {2, -0.2}}, "withdraw: d must be > 0"},
+      {{"move_tool", {1, 0.0, 0.5, 1.0}}, "move_tool takes 7 argument(s), got 4"},
+      {{"move_tool", {1, 0.0, 0.5, 1.0, std::nan(""), 0.0, 0.0}}, "move_tool: roll is not finite"},
       {{"rail", {1, 5.0}}, fmt::format("rail: y = {} outside +-{}", 5.0, L::kRailTravel)},
       {{"deliver", {0}}, "deliver: agv must be an integer 1..2, got '0'"},
       {{"sense", {"camera_of_nowhere"}}, "sense: unknown camera 'camera_of_nowhere'"},
@@ -53,6 +58,30 @@ TEST(CellPlatform, BadArgumentsAreFailedStatusesNotCrashes) {
   EXPECT_EQ(p.running(), 0);
   EXPECT_FALSE(p.arm_busy(0));
   EXPECT_FALSE(p.arm_busy(1));
+}
+
+// The hand-over's motions: the cup turned sideways (move_tool), then straight along its axis
+// (advance: nothing there, "free") and back (withdraw), the cup's orientation kept.
+TEST(CellPlatform, MoveToolAdvanceAndWithdrawFollowTheCupsAxis) {
+  Cell c;
+  const Eigen::Vector3d at(L::kBinX, 0.6, 1.25);
+  auto run = [&](const Command& cmd) {
+    const auto s = c.run(cmd);
+    EXPECT_EQ(s.state, CommandState::done) << cmd.to_string() << ": " << s.reason;
+    return s;
+  };
+  auto tcp = [&] {
+    return c.platform->collision_model().kinematics(0).tcp_pose(measured_config(*c.world, 0));
+  };
+  run(cmd::move_tool(1, at, {std::numbers::pi / 2, 0, 0}));  // the cup's axis along -y
+  EXPECT_LT((tcp().translation() - at).norm(), 0.005);
+  EXPECT_GT(tcp().linear().col(2).dot(Eigen::Vector3d(0, -1, 0)), 0.999);
+  const auto adv = run(cmd::advance(1, 0.05));
+  EXPECT_EQ(adv.result.at(1), acting::Value("free"));
+  EXPECT_LT((tcp().translation() - (at - Eigen::Vector3d(0, 0.05, 0))).norm(), 0.005);
+  run(cmd::withdraw(1, 0.05));
+  EXPECT_LT((tcp().translation() - at).norm(), 0.005);
+  EXPECT_GT(tcp().linear().col(2).dot(Eigen::Vector3d(0, -1, 0)), 0.999);
 }
 
 TEST(CellPlatform, UnreachableTargetFailsWithReason) {
@@ -171,14 +200,16 @@ TEST(CommandTable, EachCommandHasASpecAndABuilder) {
   const std::vector<Command> built = {
       cmd::move_above(1, {0.1, 0.2, 0.3}, 0.4), cmd::move_home(2), cmd::rail(1, 0.5),
       cmd::approach(1, 0.1), cmd::descend_to(2, 0.9), cmd::retreat(1, 0.1),
-      cmd::suction(2, true), cmd::deliver(1), cmd::sense("logical_camera_bin4"), cmd::wait(0.5)};
+      cmd::suction(2, true), cmd::deliver(1), cmd::sense("logical_camera_bin4"), cmd::wait(0.5),
+      cmd::move_tool(1, {0.1, 0.2, 0.3}, {0.4, 0.5, 0.6}), cmd::advance(2, 0.1),
+      cmd::withdraw(1, 0.1)};
   // Every builder names a row of the table with its arity (a new row needs no edit here).
   for (const auto& c : built) {
     const CommandSpec* spec = find_command(c.name);
     ASSERT_NE(spec, nullptr) << c.name;
     EXPECT_EQ(c.args.size(), spec->args.size()) << c.name;
   }
-  EXPECT_EQ(command_specs().size(), 10u);
+  EXPECT_EQ(command_specs().size(), 13u);
   EXPECT_EQ(find_command("fly"), nullptr);
   // The builders give the values the methods used to spell out (an int arm, double positions).
   EXPECT_EQ(cmd::move_above(2, {0.1, 0.2, 0.3}, 0.4),

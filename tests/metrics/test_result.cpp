@@ -109,6 +109,7 @@ TEST(Result, JsonRoundTrip) {
   r.recoveries = {{"physics re-seat", 2}};
   r.kits = "at-once";
   r.stock_spare = 2;
+  r.flip_tries = 1;
   r.stopped = "max_wall";
   const nlohmann::json j = to_json(r);
   const RunResult b = run_result_from_json(nlohmann::json::parse(j.dump()));
@@ -139,6 +140,7 @@ TEST(Result, JsonRoundTrip) {
   EXPECT_DOUBLE_EQ(b.arm2_busy, 0.5);
   EXPECT_EQ(b.kits, "at-once");
   EXPECT_EQ(b.stock_spare, 2);
+  EXPECT_EQ(b.flip_tries, 1);
   EXPECT_EQ(b.stopped, "max_wall");
   EXPECT_EQ(b.lost_by_cause, r.lost_by_cause);
   EXPECT_EQ(b.warnings, r.warnings);
@@ -154,10 +156,12 @@ TEST(Result, JsonRoundTrip) {
   old.erase("arm2_busy");
   old.erase("kits");
   old.erase("stock_spare");
+  old.erase("flip_tries");
   old.erase("stopped");
   const RunResult o = run_result_from_json(old);
   EXPECT_EQ(o.kits, "") << "unknown";
   EXPECT_EQ(o.stock_spare, -1) << "unknown";
+  EXPECT_EQ(o.flip_tries, -1) << "unknown";
   EXPECT_EQ(o.stopped, "") << "ran to its end";
   EXPECT_DOUBLE_EQ(o.arm1_busy, -1.0);
   EXPECT_DOUBLE_EQ(o.arm2_busy, -1.0);

@@ -18,6 +18,12 @@ struct Pose {
   [[nodiscard]] static Pose from_quaternion(const Eigen::Vector3d& p, const Eigen::Quaterniond& q);
 };
 
+/// The pose's z axis points down (roll or pitch about pi): a part lying upside down.
+[[nodiscard]] bool upside_down(const Pose& p);
+/// The yaw of a pose as a part lies: Rz(yaw) upright, Rz(yaw) Rx(pi) upside down (the Euler
+/// yaw of rpy_from_rotation; (0, pi, 0) is (pi, 0, pi): yaw pi).
+[[nodiscard]] double lying_yaw(const Pose& p);
+
 /// rpy (R = Rz*Ry*Rx) of a rotation matrix.
 [[nodiscard]] Eigen::Vector3d rpy_from_rotation(const Eigen::Matrix3d& R);
 /// Wrap an angle to (-pi, pi].

@@ -82,6 +82,9 @@ struct ArmBelief {
   double held_yaw = 0.0;
   double grip_yaw = 0.0;   ///< the cup yaw when it gripped (our own command)
   bool offset_seen = false;
+  /// The held part is held by its underside: put down with the cup pointing down, it lies upside
+  /// down (a part picked lying upside down, or taken over from the other arm's cup: m_flip).
+  bool held_flipped = false;
   /// Our own planned target point: the belt intercept, or the relay's hand-off spot.
   Eigen::Vector3d belt_target = Eigen::Vector3d::Zero();
   /// A discard throws the held part while the arm moves (docs/domain.md): Armed during the
@@ -138,6 +141,8 @@ struct Slot {
   bool waited = false;      ///< m_fill_wait already waited for a part
   double wait_since = 0.0;  ///< when m_fill_wait started waiting
   bool checked = false;     ///< a QC sense ran after its placement
+  int flips = 0;            ///< m_flip started on it (an upside-down target)
+  bool upside_down = false; ///< the part placed (Placed) was believed upside down then
 };
 
 /// One shipment being built.
@@ -232,8 +237,14 @@ class Belief : public acting::CloneableState<Belief> {
   void clear_reservations(int arm);
   /// The arm grips part `id`.
   void mark_held(int arm, int id);
-  /// The arm released its part at `pose` (we put it there): located by locate().
+  /// The arm released its part at `pose` (we put it there): located by locate(). `pose` is the
+  /// target of an upright part (origin on the surface, rpy (0, 0, yaw)); a part held by its
+  /// underside (ArmBelief::held_flipped) is believed upside down there.
   void mark_released(int arm, const Pose& pose);
+  /// Arm `giver`'s part is now held by arm `receiver`, whose cup took it on its opposite face
+  /// (m_hand_over). Where it sits under the receiver's cup follows from where it sat under the
+  /// giver's and the two cups' poses (forward kinematics of the measured joints).
+  void mark_handed_over(int giver, int receiver);
   /// The arm let go of its part somewhere unknown (thrown away): forgotten.
   void mark_discarded(int arm);
 

@@ -64,6 +64,9 @@ struct MethodOptions {
   /// (a belt part passes once; a later order may want it). 0: never.
   int stock_spare = 2;
   double stock_idle = 1.0;
+  /// An upside-down target (roll or pitch pi) is filled by a two-arm flip (m_flip) this many
+  /// times at most before a part is placed upright (presence and bonus kept). 0: never flip.
+  int flip_tries = 1;
   /// Throws std::invalid_argument for non-positive values (stock_spare and stock_idle: negative).
   void validate() const;
 };

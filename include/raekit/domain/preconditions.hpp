@@ -100,6 +100,31 @@ struct SlotRef {
 /// can fetch a part of its type that `to` cannot, and a hand-off spot is free.
 [[nodiscard]] bool can_relay(const Belief& b, const SlotRef& r, int from, int to,
                              const MethodOptions& o);
+/// m_flip(giver, receiver): the slot's target is upside down, flips are on
+/// (MethodOptions::flip_tries), the two arms are free for the slot's kit, `receiver` reaches the
+/// slot, and `giver` can fetch a part of its type (or wait for one on the belt).
+[[nodiscard]] bool can_flip(const Belief& b, const SlotRef& r, int giver, int receiver,
+                            const MethodOptions& o);
+/// m_flip_relay(arm, helper): as can_flip with `arm` both fetching and placing (it reaches the
+/// slot and fetches a part of its type), `helper` turning the part over, and a hand-off spot free
+/// where the helper puts it down upside down. Only when no giver but the tray's arm fetches one.
+[[nodiscard]] bool can_flip_relay(const Belief& b, const SlotRef& r, int arm, int helper,
+                                  const MethodOptions& o);
+/// The slot's target is upside down and a flip could fill it (some giver and receiver, whoever
+/// holds the arms), and fewer than MethodOptions::flip_tries flips of the slot were started:
+/// m_direct and m_relay, which place a part upright, wait their turn. After the tries, or when
+/// no flip can be made (one arm disabled, no part the other arm fetches), a part placed upright
+/// keeps the type's presence point and the bonus (ARIAC's scorer loses only the pose point).
+[[nodiscard]] bool flip_wanted(const Belief& b, const SlotRef& r, const MethodOptions& o);
+/// A part of `type` is thick enough for two cups at once, one on each face (the pulley).
+[[nodiscard]] bool can_be_handed_over(const std::string& type);
+/// m_hand_over(giver, receiver): two arms, the giver holds a part, the receiver's cup is empty.
+[[nodiscard]] bool can_hand_over(const Belief& b, int giver, int receiver);
+/// Where the cups meet in a hand-over from `giver` (1..2): midway between the rails' ends, over
+/// the gap between bins 3 and 4, the part's axis along the rail (y). Over the giver's middle bin
+/// (so that a part lost there falls into a bin) the receiver reached from the far end of its
+/// rail, its links within the arm margin of the giver's (ARIAC qual_a_3: every advance refused).
+[[nodiscard]] Eigen::Vector3d handover_point(int giver);
 /// fill_slot's wait for an arm: no transfer method applies, but one would if the arms other
 /// kits claim were free (so the slot waits instead of failing a transfer).
 [[nodiscard]] bool transfer_waits_for_arm(const Belief& b, const SlotRef& r,

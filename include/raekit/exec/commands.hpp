@@ -16,6 +16,14 @@
 ///   [1, "touched"]) or dz has been travelled (result [0, "free"]).
 /// - descend_to(arm, z): straight line down (or up) to TCP height z (placing).
 /// - retreat(arm, dz): straight up by dz.
+/// - move_tool(arm, x, y, z, roll, pitch, yaw): TCP at (x, y, z), the cup's frame at rpy
+///   (R = Rz Ry Rx; the cup points along the frame's z: rpy (pi, 0, yaw) is move_above's pose).
+///   The hand-over's motions (move_tool, advance, withdraw) keep their margin to the other
+///   arm's links only, not to the bounding sphere of its held part: they bring a cup to that
+///   part or away from it. The planner still checks the held parts' boxes.
+/// - advance(arm, d): straight along the cup's axis until the cup touches something or grips
+///   (result [1, "touched"]) or d has been travelled ([0, "free"]); approach for any cup pose.
+/// - withdraw(arm, d): straight back against the cup's axis by d.
 /// - suction(arm, on): on = 1 / off = 0; done after a 0.2 s settle with the vacuum sensor as
 ///   result: [1, "gripping"] or [0, "empty"].
 /// - deliver(agv): done when the AGV drove off, its tray was scored and it is back at its
@@ -97,6 +105,9 @@ inline constexpr std::string_view kRail = "rail";
 inline constexpr std::string_view kApproach = "approach";
 inline constexpr std::string_view kDescendTo = "descend_to";
 inline constexpr std::string_view kRetreat = "retreat";
+inline constexpr std::string_view kMoveTool = "move_tool";
+inline constexpr std::string_view kAdvance = "advance";
+inline constexpr std::string_view kWithdraw = "withdraw";
 inline constexpr std::string_view kSuction = "suction";
 inline constexpr std::string_view kDeliver = "deliver";
 inline constexpr std::string_view kSense = "sense";
@@ -119,6 +130,16 @@ inline constexpr std::string_view kWait = "wait";
 }
 [[nodiscard]] inline acting::Command retreat(int arm, double dz) {
   return {std::string(kRetreat), {arm, dz}};
+}
+[[nodiscard]] inline acting::Command move_tool(int arm, const Eigen::Vector3d& xyz,
+                                               const Eigen::Vector3d& rpy) {
+  return {std::string(kMoveTool), {arm, xyz.x(), xyz.y(), xyz.z(), rpy.x(), rpy.y(), rpy.z()}};
+}
+[[nodiscard]] inline acting::Command advance(int arm, double d) {
+  return {std::string(kAdvance), {arm, d}};
+}
+[[nodiscard]] inline acting::Command withdraw(int arm, double d) {
+  return {std::string(kWithdraw), {arm, d}};
 }
 [[nodiscard]] inline acting::Command suction(int arm, bool on) {
   return {std::string(kSuction), {arm, on ? 1 : 0}};

@@ -39,14 +39,18 @@ class ArmGeoms {
   /// as capsules, other geoms as bounding spheres. The held parts count because two arms that
   /// pick side by side in the middle bins keep their links apart while the parts under their
   /// cups touch (the planner then finds its start in collision: armN_held x armM_held).
+  /// `cups` false leaves the suction cups out (a hand-over: two cups on the two faces of one
+  /// part, a part's thickness apart).
   [[nodiscard]] double clearance(const motion::ArmConfig& q0, const motion::ArmConfig& q1,
-                                 const std::array<HeldSphere, 2>& held = {}) const;
+                                 const std::array<HeldSphere, 2>& held = {},
+                                 bool cups = true) const;
 
  private:
   struct Capsule {
     int body = 0;          ///< index in ArmKinematics::body_poses (the cup rides on the flange)
     Eigen::Vector3d a, b;  ///< segment ends in the body frame
     double radius = 0;
+    bool cup = false;  ///< a geom of the suction cup
   };
   struct Arm {
     std::vector<int> bodies;  ///< mj body ids of the arm

@@ -146,19 +146,27 @@ class CellPlatform : public acting::Platform {
                                                         const Eigen::Isometry3d* tcp);
   /// A straight vertical line of the TCP to height z (approach, descend_to, retreat).
   [[nodiscard]] std::optional<std::string> start_line(Process& p, double z, double scale);
+  /// A straight line of the TCP by d along the cup's axis (advance; withdraw with d < 0).
+  [[nodiscard]] std::optional<std::string> start_axis_line(Process& p, double d, double scale);
+  /// A straight line of the TCP to `goal` (orientation kept on the way).
+  [[nodiscard]] std::optional<std::string> start_line(Process& p, const Eigen::Isometry3d& goal,
+                                                      double scale);
   [[nodiscard]] double tcp_z(int arm) const;  ///< of the held configuration
   [[nodiscard]] double elapsed(const Process& p) const;
-  [[nodiscard]] std::optional<std::string> check_conflict(int arm,
-                                                          const motion::Trajectory& traj) const;
+  /// `whole` false: the links alone, without cups and held parts. without cups and held parts (a hand-over motion).
+  [[nodiscard]] std::optional<std::string> check_conflict(int arm, const motion::Trajectory& traj,
+                                                          bool whole = true) const;
   [[nodiscard]] motion::WorldCollisionState collision_state(int arm) const;
   [[nodiscard]] std::vector<motion::ArmConfig> committed(int arm) const;
   /// ArmGeoms::clearance of arm 0 at q0 and arm 1 at q1 with the parts the arms grip now (the
   /// held box of collision_state as its bounding sphere).
-  [[nodiscard]] double arm_clearance(const motion::ArmConfig& q0,
-                                     const motion::ArmConfig& q1) const;
+  /// `whole` false: the links alone, without cups and held parts.
+  [[nodiscard]] double arm_clearance(const motion::ArmConfig& q0, const motion::ArmConfig& q1,
+                                     bool whole = true) const;
   /// The smallest arm_clearance of arm 0..1 at q to any of the other arm's configurations.
   [[nodiscard]] double clearance_to(int arm, const motion::ArmConfig& q,
-                                    const std::vector<motion::ArmConfig>& other) const;
+                                    const std::vector<motion::ArmConfig>& other,
+                                    bool whole = true) const;
   void finish(Process& p, bool ok, std::string reason = {});
   void hold(int arm, const motion::ArmConfig& q);
   void step_motion(Process& p);

@@ -55,6 +55,9 @@ struct RunResult {
   /// Belt parts of a type no live kit wants that idle arms store in bins (domain::MethodOptions::
   /// stock_spare; 0: no stocking); -1: unknown (written before the field existed: no stocking).
   int stock_spare = -1;
+  /// MethodOptions::flip_tries of the run (0: flipped targets placed upright); -1: unknown
+  /// (written before the field existed: no flips).
+  int flip_tries = -1;
   /// Why the run loop stopped before the trial's end: "max_wall" (raekit run --max-wall: the
   /// wall-clock cap), "max_time" (the sim-time cap), "unstable" (the physics); "": it ran to
   /// its end (every order done, or the time limit). Older results have none: "".

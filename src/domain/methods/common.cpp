@@ -47,6 +47,9 @@ bool paused(const Context& c) { return belief(c).pausing(c.arg(0).as_string()); 
 
 namespace {
 
+/// m: a release re-aims when the cup's target moved this far after its move was planned.
+constexpr double kReaim = 0.01;
+
 /// Retreat distance: less near the trays, which are at the edge of the arms' reach.
 double lift_at(const Belief& b, int arm, const Options& o) {
   return std::abs(b.arm(arm).tcp.y()) > 2.7 ? o.tray_lift : o.lift;
@@ -65,14 +68,14 @@ Pose cup_for(const ArmBelief& a, const Pose& target) {
   return cup;
 }
 
+}  // namespace
+
 Stmt suction_off(IntOf arm_of) {
   return command([=](const Context& c) { return cmd::suction(arm_of(c), false); });
 }
 Stmt suction_on(IntOf arm_of) {
   return command([=](const Context& c) { return cmd::suction(arm_of(c), true); });
 }
-
-}  // namespace
 
 std::string kit_owner(const Context& c) {
   // Never throws: a finally update may run after the kit was replaced (an update's abort).
@@ -279,7 +282,9 @@ std::vector<Stmt> pick_steps(IntOf arm_of, IntOf part_of, bool belt, const Optio
     const Belief& b = belief(c);
     const BeliefPart& p = *b.find(part_of(c));
     const Eigen::Vector3d x = belt ? b.arm(arm_of(c)).belt_target : b.predicted(p);
-    return cmd::move_above(arm_of(c), Eigen::Vector3d(x.x(), x.y(), x.z() + top_of(p.type) + dz),
+    // A part lying upside down has its origin (its bottom face) on top.
+    const double top = upside_down(p.pose) ? 0.0 : top_of(p.type);
+    return cmd::move_above(arm_of(c), Eigen::Vector3d(x.x(), x.y(), x.z() + top + dz),
                            wrap_angle(p.pose.rpy.z()));
   };
   s.push_back(motion(arm_of, [=](const Context& c) { return above(c, belt ? o.belt_hover : o.pregrasp); }));
@@ -359,14 +364,30 @@ std::vector<Stmt> release_steps(IntOf arm_of, std::function<Pose(const Context&)
   std::vector<Stmt> s;
   s.push_back(claim_spot(arm_of, [=](const Context& c) { return target_of(c).xyz.y(); }, o));
   s.push_back(clear_other_arm(arm_of, [=](const Context& c) { return target_of(c).xyz.y(); }));
-  s.push_back(motion(arm_of, [=](const Context& c) {
+  auto above_target = [=](const Context& c) {
     const Pose t = cup_for(belief(c).arm(arm_of(c)), target_of(c));
     return cmd::move_above(
         arm_of(c),
         Eigen::Vector3d(t.xyz.x(), t.xyz.y(),
                         t.xyz.z() + top_of(held_type(belief(c), arm_of(c))) + o.place_above),
         wrap_angle(t.rpy.z()));
-  }));
+  };
+  s.push_back(motion(arm_of, above_target));
+  // A part taken over from the other arm's cup sits where the hand-over computed it
+  // (Belief::mark_handed_over), which is as good as the giver's grasp was known; the cameras over
+  // the tray see it on the way and correct that: aim again when it moved the cup's target by
+  // more than kReaim (ARIAC qual_b_1 seed 5: a flipped pulley from a belt grasp, released 3.8 cm
+  // off, lost by the tray camera, and the next part pressed onto it). Only for those: for every
+  // place, the re-aim's second move crossed final_01's drop region over the tray (seed 1: 18 ->
+  // 13 points).
+  s.push_back(if_(
+      [=](const Context& c) {
+        const ArmBelief& a = belief(c).arm(arm_of(c));
+        const Pose t = cup_for(a, target_of(c));
+        return a.gripping && a.held_flipped &&
+               (t.xyz.head<2>() - a.tcp.head<2>()).norm() > kReaim;
+      },
+      {motion(arm_of, above_target)}));
   // Suction off before failing: after a lost grip the vacuum grips again only once it was
   // switched off (sim::World), so the recovery's re-pick would touch the part and not hold it
   // (a generated trial's drop onto the tray: every re-pick "no grip", the next part pressed

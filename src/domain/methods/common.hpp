@@ -98,6 +98,9 @@ using OwnerOf = std::function<std::string(const Context&)>;
 
 // ---- shared conditions and steps ----
 
+/// suction(arm_of(c), off / on).
+[[nodiscard]] Stmt suction_off(IntOf arm_of);
+[[nodiscard]] Stmt suction_on(IntOf arm_of);
 /// The type of the part arm `arm` holds ("" when none is believed).
 [[nodiscard]] std::string held_type(const Belief& b, int arm);
 /// Height of a part's top above its origin.

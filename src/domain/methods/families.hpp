@@ -13,8 +13,10 @@ void register_order(acting::MethodLibrary& lib, const MethodOptions& o);
 void register_kit(acting::MethodLibrary& lib, const MethodOptions& o);
 /// fill_slot: m_out_of_reach, m_fill, m_fill_again, m_fill_wait, m_give_up (slot.cpp).
 void register_slot(acting::MethodLibrary& lib, const MethodOptions& o);
-/// transfer: m_direct, m_relay (transfer.cpp).
+/// transfer: m_direct, m_relay, m_flip (transfer.cpp).
 void register_transfer(acting::MethodLibrary& lib, const MethodOptions& o);
+/// hand_over: m_hand_over (flip.cpp).
+void register_flip(acting::MethodLibrary& lib, const MethodOptions& o);
 /// get_part: m_await_belt, m_from_bin, m_from_belt, m_from_tray; pick_from: m_pick_bin,
 /// m_pick_belt (pick.cpp).
 void register_pick(acting::MethodLibrary& lib, const MethodOptions& o);

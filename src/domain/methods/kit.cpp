@@ -84,9 +84,10 @@ void note_kit_end(Belief& b, const Kit& k) {
   for (const Slot& sl : k.slots) {
     if (sl.state == SlotState::Pending)
       b.notes.push_back(slot_note(k.order, k.shipment, sl, "out of time"));
-    if (sl.state == SlotState::Placed && sl.product.flipped())
-      b.notes.push_back(
-          slot_note(k.order, k.shipment, sl, "placed upright (flipping not supported)"));
+    if (sl.state == SlotState::Placed && sl.product.flipped() && !sl.upside_down)
+      b.notes.push_back(slot_note(k.order, k.shipment, sl,
+                                  sl.flips > 0 ? "placed upright (flipping failed)"
+                                               : "placed upright (flipping not possible)"));
     if (sl.state == SlotState::Placed && !sl.checked)
       b.notes.push_back(
           slot_note(k.order, k.shipment, sl, "not quality-checked (sensor blackout)"));

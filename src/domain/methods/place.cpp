@@ -14,7 +14,10 @@ Pose slot_pose(const Belief& b, const SlotRef& r) {
   const Kit& k = kit_of(b, r.order, r.shipment);
   Pose p;
   p.xyz = slot_target(k, r.slot);
-  p.rpy = Eigen::Vector3d(0, 0, k.slots.at(r.slot).product.pose.rpy.z());
+  // The yaw as the part will lie (for an upside-down target Rz(yaw) Rx(pi): (0, pi, 0) is yaw
+  // pi); a part held by its underside is believed upside down once released (mark_released).
+  const orders::Product& product = k.slots.at(r.slot).product;
+  p.rpy = Eigen::Vector3d(0, 0, product.flipped() ? lying_yaw(product.pose) : product.pose.rpy.z());
   return p;
 }
 
@@ -38,6 +41,7 @@ void register_place(MethodLibrary& lib, const Options& o) {
       const BeliefPart* p = b.find(sl.part);
       sl.checked = false;
       sl.state = p && p->where == Where::Tray ? SlotState::Placed : SlotState::Pending;
+      sl.upside_down = p && upside_down(p->pose);
     }));
     return MethodTemplate{.name = std::move(name),
                           .task = "place_part",

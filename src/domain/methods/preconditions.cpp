@@ -15,6 +15,12 @@ namespace raekit::domain {
 
 namespace L = sim::layout;
 
+/// Height of the hand-over: the pulley (0.225 m across) held sideways clears the bin's parts.
+constexpr double kHandoverZ = 1.25;
+/// The thinnest part two cups can hold on its two faces at once: 5 cm (the pulley, 7 cm). Two
+/// cups on a gear (1.2 cm) or a disk (2.3 cm) would touch rim to rim (ARIAC 2019 flips pulleys).
+constexpr double kHandoverMinHeight = 0.05;
+
 const Kit& kit_of(const Belief& b, const std::string& order, int s) {
   const Kit* k = b.kit(order, s);
   if (!k) throw std::runtime_error(fmt::format("no kit {} shipment {}", order, s));
@@ -206,23 +212,92 @@ bool relay_possible(const Belief& b, const SlotRef& r, int from, int to, const M
   return false;
 }
 
+/// m_flip(giver, receiver) whoever holds the arms.
+bool flip_possible(const Belief& b, const SlotRef& r, int giver, int receiver,
+                   const MethodOptions& o) {
+  const Slot& sl = slot_of(b, r);
+  if (o.flip_tries < 1 || !sl.product.flipped() || giver == receiver ||
+      !can_be_handed_over(sl.product.type))
+    return false;
+  return arm_reaches_slot_of(b, r, receiver) &&
+         (!fetchable(b, giver, sl.product.type, o).empty() ||
+          belt_awaitable(b, giver, sl.product.type, o));
+}
+
+/// m_flip_relay(arm, helper) whoever holds the arms.
+bool flip_relay_possible(const Belief& b, const SlotRef& r, int arm, int helper,
+                         const MethodOptions& o) {
+  const Slot& sl = slot_of(b, r);
+  if (o.flip_tries < 1 || !sl.product.flipped() || arm == helper ||
+      !can_be_handed_over(sl.product.type))
+    return false;
+  if (flip_possible(b, r, helper, arm, o)) return false;  // the plain flip does it
+  return arm_reaches_slot_of(b, r, arm) &&
+         (!fetchable(b, arm, sl.product.type, o).empty() ||
+          belt_awaitable(b, arm, sl.product.type, o)) &&
+         handoff_spot(b, nullptr);
+}
+
+bool any_flip_possible(const Belief& b, const SlotRef& r, const MethodOptions& o) {
+  for (int arm : {1, 2})
+    if (flip_possible(b, r, 3 - arm, arm, o) || flip_relay_possible(b, r, arm, 3 - arm, o))
+      return true;
+  return false;
+}
+
 }  // namespace
 
+bool can_flip(const Belief& b, const SlotRef& r, int giver, int receiver, const MethodOptions& o) {
+  const std::string owner = slot_owner(b, r);
+  return arm_free_for(b, giver, owner) && arm_free_for(b, receiver, owner) &&
+         flip_possible(b, r, giver, receiver, o);
+}
+
+bool can_flip_relay(const Belief& b, const SlotRef& r, int arm, int helper,
+                    const MethodOptions& o) {
+  const std::string owner = slot_owner(b, r);
+  return arm_free_for(b, arm, owner) && arm_free_for(b, helper, owner) &&
+         flip_relay_possible(b, r, arm, helper, o);
+}
+
+bool flip_wanted(const Belief& b, const SlotRef& r, const MethodOptions& o) {
+  return slot_of(b, r).flips < o.flip_tries && any_flip_possible(b, r, o);
+}
+
+bool can_be_handed_over(const std::string& type) {
+  return L::part_height(type) >= kHandoverMinHeight;
+}
+
+bool can_hand_over(const Belief& b, int giver, int receiver) {
+  if (giver == receiver) return false;
+  const ArmBelief &g = b.arm(giver), &r = b.arm(receiver);
+  return g.held != 0 && g.gripping && r.held == 0 && !r.gripping;
+}
+
+Eigen::Vector3d handover_point(int giver) {
+  (void)giver;  // the same point both ways
+  return {L::kBinX, 0.0, kHandoverZ};
+}
+
 bool can_transfer_direct(const Belief& b, const SlotRef& r, int arm, const MethodOptions& o) {
-  return arm_free_for(b, arm, slot_owner(b, r)) && direct_possible(b, r, arm, o);
+  return arm_free_for(b, arm, slot_owner(b, r)) && direct_possible(b, r, arm, o) &&
+         !flip_wanted(b, r, o);
 }
 
 bool can_relay(const Belief& b, const SlotRef& r, int from, int to, const MethodOptions& o) {
   const std::string owner = slot_owner(b, r);
   return arm_free_for(b, from, owner) && arm_free_for(b, to, owner) &&
-         relay_possible(b, r, from, to, o);
+         relay_possible(b, r, from, to, o) && !flip_wanted(b, r, o);
 }
 
 bool transfer_waits_for_arm(const Belief& b, const SlotRef& r, const MethodOptions& o) {
   bool now = false, unclaimed = false;
   for (int arm : {1, 2}) {
-    now = now || can_transfer_direct(b, r, arm, o) || can_relay(b, r, 3 - arm, arm, o);
-    unclaimed = unclaimed || direct_possible(b, r, arm, o) || relay_possible(b, r, 3 - arm, arm, o);
+    now = now || can_transfer_direct(b, r, arm, o) || can_relay(b, r, 3 - arm, arm, o) ||
+          can_flip(b, r, 3 - arm, arm, o) || can_flip_relay(b, r, arm, 3 - arm, o);
+    unclaimed = unclaimed || direct_possible(b, r, arm, o) ||
+                relay_possible(b, r, 3 - arm, arm, o) || flip_possible(b, r, 3 - arm, arm, o) ||
+                flip_relay_possible(b, r, arm, 3 - arm, o);
   }
   return unclaimed && !now;
 }

@@ -1,4 +1,5 @@
-// transfer(order, shipment, slot): which arm(s) bring a part to the slot.
+// transfer(order, shipment, slot): which arm(s) bring a part to the slot, and how (m_flip turns
+// it over on the way).
 #include "common.hpp"
 #include "families.hpp"
 
@@ -20,6 +21,100 @@ Stmt clear_hands_of_kit() {
   return acting::step([](const Context& c) -> Step {
     return Subtask{Task{"clear_hands", {kit_owner(c)}}, {}};
   });
+}
+
+/// The relay's second half: arm `param(putter)` puts its part down at a free hand-off spot in bin
+/// 3 or 4 and goes home; arm `param(taker)` picks it up there and places it in the slot
+/// (m_relay: the fetching arm puts; m_flip_relay: the helper that turned the part over).
+std::vector<Stmt> relay_through_spot(std::size_t putter, std::size_t taker, const Options& o) {
+  using namespace acting;
+  IntOf put = [putter](const Context& c) { return to_int(c.param(putter)); };
+  std::vector<Stmt> s = {assign<Belief>("hand-off spot", [put](Belief& b, const Context& c) {
+    Eigen::Vector3d spot;
+    if (!handoff_spot(b, &spot)) spot = Eigen::Vector3d(L::kBinX, L::kBinY[3], L::kBinFloorZ);
+    b.arm(put(c)).belt_target = spot;  // scratch for the release
+  })};
+  s = cat(std::move(s), release_steps(put,
+                                      [put](const Context& c) {
+                                        Pose p;
+                                        p.xyz = belief(c).arm(put(c)).belt_target;
+                                        return p;
+                                      },
+                                      o));
+  return cat(std::move(s),
+             {
+                 motion(put, [put](const Context& c) { return cmd::move_home(put(c)); }),
+                 step([put, taker](const Context& c) -> Step {
+                   // The part we just put down at the spot.
+                   const Belief& b = belief(c);
+                   const int id = handoff_part(b, b.arm(put(c)).belt_target,
+                                               slot_of(b, slot_ref(c)).product.type);
+                   if (id) return Subtask{Task{"pick_from", {c.param(taker), id}}, {}};
+                   return Fail{"hand-off part not found"};
+                 }),
+                 subtask("place_part", {param(taker), arg(0), arg(1), arg(2)}),
+             });
+}
+
+/// The part a flip hands over: a bin part when arm `param(0)` fetches one (pick_from), else
+/// whatever get_part finds. A part caught on the belt sits off-centre under the cup, by up to the
+/// cup's radius and unseen by any camera: turned sideways for the hand-over, such a pulley
+/// tilted in the cup and touched the arm's own wrist (ARIAC qual_b_1 seed 5: "arm2_link6
+/// touches pulley_part_8" on every try).
+Stmt get_part_for_flip(const Options& o) {
+  return acting::step([o](const Context& c) -> Step {
+    const Belief& b = belief(c);
+    const std::string& type = slot_of(b, slot_ref(c)).product.type;
+    const auto bin = fetchable_at(b, to_int(c.param(0)), type, Where::Bin, o);
+    if (!bin.empty()) return Subtask{Task{"pick_from", {c.param(0), bin.front()}}, {}};
+    return Subtask{Task{"get_part", {c.param(0), type}}, {}};
+  });
+}
+
+/// No camera saw where the fetched part sits under the cup (a belt grasp, off-centre by up to
+/// the cup's radius): turned sideways for the hand-over such a pulley met the arm's own wrist
+/// (ARIAC qual_b_1 seed 3, "arm2_link6 touches pulley_part_5" on every turn), so it is put down
+/// and picked again. Not for a part seen off-centre in a bin grasp: re-grasping those (over 1.5
+/// cm off) cost more than it saved (qual_a_3 seed 1: a pulley dropped on the way to the spot).
+bool needs_regrasp(const Context& c) {
+  const ArmBelief& a = belief(c).arm(to_int(c.param(0)));
+  return a.held != 0 && !a.offset_seen;
+}
+
+/// A flip's first half: both arms claimed, the flip counted, arm `param(0)` fetches a part
+/// (re-grasped centred if need be: put down at a hand-off spot and picked up again) and hands it
+/// over to arm `param(1)` (hand_over, flip.cpp), which then holds it by its underside.
+std::vector<Stmt> fetch_and_hand_over(const Options& o) {
+  using namespace acting;
+  IntOf giver = [](const Context& c) { return to_int(c.param(0)); };
+  std::vector<Stmt> regrasp = {assign<Belief>("re-grasp spot", [](Belief& b, const Context& c) {
+    Eigen::Vector3d spot;
+    if (!handoff_spot(b, &spot)) spot = Eigen::Vector3d(L::kBinX, L::kBinY[3], L::kBinFloorZ);
+    b.arm(to_int(c.param(0))).belt_target = spot;  // scratch for the release
+  })};
+  regrasp = cat(std::move(regrasp), release_steps(giver,
+                                                  [](const Context& c) {
+                                                    Pose p;
+                                                    p.xyz = belief(c).arm(to_int(c.param(0))).belt_target;
+                                                    return p;
+                                                  },
+                                                  o));
+  regrasp.push_back(step([](const Context& c) -> Step {
+    const Belief& b = belief(c);
+    const int id = handoff_part(b, b.arm(to_int(c.param(0))).belt_target,
+                                slot_of(b, slot_ref(c)).product.type);
+    if (id) return Subtask{Task{"pick_from", {c.param(0), id}}, {}};
+    return Fail{"re-grasp: part not found"};
+  }));
+  return {
+      claim_arms([](const Context& c) { return std::vector<int>{1, 2}; }, kit_owner, o),
+      assign<Belief>("slot.flips += 1",
+                     [](Belief& b, const Context& c) { ++slot_of(b, slot_ref(c)).flips; }),
+      clear_hands_of_kit(),
+      get_part_for_flip(o),
+      if_(needs_regrasp, std::move(regrasp)),
+      subtask("hand_over", {param(0), param(1)}),
+  };
 }
 
 }  // namespace
@@ -57,35 +152,34 @@ void register_transfer(MethodLibrary& lib, const Options& o) {
               claim_arms([](const Context& c) { return std::vector<int>{1, 2}; }, kit_owner, o),
               clear_hands_of_kit(),
               get_part_for_slot(),
-              assign<Belief>("hand-off spot",
-                             [](Belief& b, const Context& c) {
-                               Eigen::Vector3d spot;
-                               if (!handoff_spot(b, &spot))
-                                 spot = Eigen::Vector3d(L::kBinX, L::kBinY[3], L::kBinFloorZ);
-                               // scratch for the release
-                               b.arm(to_int(c.param(0))).belt_target = spot;
-                             }),
           },
-          cat(release_steps([](const Context& c) { return to_int(c.param(0)); },
-                            [](const Context& c) {
-                              Pose p;
-                              p.xyz = belief(c).arm(to_int(c.param(0))).belt_target;
-                              return p;
-                            },
-                            o),
-              {
-                  motion([](const Context& c) { return to_int(c.param(0)); },
-                         [](const Context& c) { return cmd::move_home(to_int(c.param(0))); }),
-                  step([](const Context& c) -> Step {
-                    // The part we just put down at the spot.
-                    const Belief& b = belief(c);
-                    const int id = handoff_part(b, b.arm(to_int(c.param(0))).belt_target,
-                                                slot_of(b, slot_ref(c)).product.type);
-                    if (id) return Subtask{Task{"pick_from", {c.param(1), id}}, {}};
-                    return Fail{"hand-off part not found"};
-                  }),
-                  subtask("place_part", {param(1), arg(0), arg(1), arg(2)}),
-              }))),
+          relay_through_spot(0, 1, o))),
+      .finally = release_arms(kit_owner)});
+  // An upside-down target: the giver fetches the part, hands it over to the tray's arm, which
+  // then holds it by its underside and places it so (flip.cpp).
+  lib.add(MethodTemplate{
+      .name = "m_flip",
+      .task = "transfer",
+      .parameters = {"giver", "receiver"},
+      .params = [](const Task&, const State&) { return std::vector<Values>{{1, 2}, {2, 1}}; },
+      .applicable = applicable<Belief>([=](const Task& t, const Values& p, const Belief& b) {
+        return can_flip(b, task_slot(t), to_int(p[0]), to_int(p[1]), o);
+      }),
+      .body = program(
+          cat(fetch_and_hand_over(o), {subtask("place_part", {param(1), arg(0), arg(1), arg(2)})})),
+      .finally = release_arms(kit_owner)});
+  // An upside-down target whose parts only the tray's arm fetches: it picks the part and hands
+  // it to the other arm, which puts it down upside down at a hand-off spot; the tray's arm picks
+  // it up there (by its underside, now on top) and places it.
+  lib.add(MethodTemplate{
+      .name = "m_flip_relay",
+      .task = "transfer",
+      .parameters = {"arm", "helper"},
+      .params = [](const Task&, const State&) { return std::vector<Values>{{1, 2}, {2, 1}}; },
+      .applicable = applicable<Belief>([=](const Task& t, const Values& p, const Belief& b) {
+        return can_flip_relay(b, task_slot(t), to_int(p[0]), to_int(p[1]), o);
+      }),
+      .body = program(cat(fetch_and_hand_over(o), relay_through_spot(1, 0, o))),
       .finally = release_arms(kit_owner)});
 }
 
