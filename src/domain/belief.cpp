@@ -222,6 +222,12 @@ void Belief::mark_released(int arm, const Pose& pose) {
 
 namespace {
 
+/// The cup's pose of arm `index` (0, 1) at joints `q` (forward kinematics of proprioception).
+Eigen::Isometry3d cup_pose(std::size_t index, const std::array<double, 7>& q) {
+  static const motion::ArmKinematics kin[2] = {motion::ArmKinematics(0), motion::ArmKinematics(1)};
+  return kin[index].tcp_pose(Eigen::Map<const motion::ArmConfig>(q.data()));
+}
+
 /// The held part's pose in the cup's TCP frame (z out of the cup, into the part), from what the
 /// arm believes: upright under a cup pointing down at yaw phi, the part's yaw is phi + delta
 /// (delta = held_yaw - grip_yaw) and R_rel = Rx(pi) Rz(delta); held by its underside, R_rel =
@@ -244,12 +250,9 @@ void Belief::mark_handed_over(int giver, int receiver) {
   ArmBelief& r = arms_.at(receiver - 1);
   BeliefPart* p = find(g.held);
   if (!p) return;
-  static const motion::ArmKinematics kin[2] = {motion::ArmKinematics(0), motion::ArmKinematics(1)};
-  const auto tcp = [&](int arm) {
-    return kin[arm - 1].tcp_pose(Eigen::Map<const motion::ArmConfig>(arms_.at(arm - 1).q.data()));
-  };
-  const Eigen::Isometry3d world = tcp(giver) * held_in_tcp(g, L::part_height(p->type));
-  const Eigen::Isometry3d rel = tcp(receiver).inverse() * world;
+  const Eigen::Isometry3d world =
+      cup_pose(giver - 1, g.q) * held_in_tcp(g, L::part_height(p->type));
+  const Eigen::Isometry3d rel = cup_pose(receiver - 1, r.q).inverse() * world;
   const Eigen::Matrix3d& R = rel.linear();
   r.held = p->id;
   r.releasing = false;
@@ -356,10 +359,7 @@ void Belief::observe_camera(const sim::SensorReport& r) {
         if (rel.head<2>().norm() > 0.1 || rel.z() > 0.0 || rel.z() < -0.1) continue;
         // The cup turns during transits (joint-space paths, move_home): the part is seen in the
         // cup's yaw now (forward kinematics of the measured joints), not the grasp's yaw.
-        static const motion::ArmKinematics kin[2] = {motion::ArmKinematics(0),
-                                                     motion::ArmKinematics(1)};
-        const Eigen::Matrix3d R =
-            kin[i].tcp_pose(Eigen::Map<const motion::ArmConfig>(a.q.data())).linear();
+        const Eigen::Matrix3d R = cup_pose(i, a.q).linear();
         if (R(2, 2) > -0.995) continue;  // cup tilted (> ~0.1 rad): the xy offset is ill-defined
         const double cup_yaw = std::atan2(R(1, 0), R(0, 0));
         const double c = std::cos(-cup_yaw), s = std::sin(-cup_yaw);

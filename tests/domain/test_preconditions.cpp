@@ -235,8 +235,7 @@ TEST(Preconditions, HandOverFromAGivingArmToAnEmptyOne) {
   b.set_arm(2, true, {}, Eigen::Vector3d::Zero());
   EXPECT_FALSE(can_hand_over(b, 1, 2)) << "the receiver grips something";
   // Midway between the rails' ends, where both arms reach with their links apart.
-  EXPECT_DOUBLE_EQ(handover_point(1).y(), 0.0);
-  EXPECT_DOUBLE_EQ(handover_point(2).y(), 0.0);
+  EXPECT_DOUBLE_EQ(handover_point().y(), 0.0);
 }
 
 TEST(Preconditions, PartsByWhereTheyAre) {

@@ -45,8 +45,12 @@ struct Cell {
     return c;
   }
 
-  explicit Cell(PlatformOptions po = {}, std::uint64_t world_seed = 1) {
-    cell = shared_cell();
+  explicit Cell(PlatformOptions po = {}, std::uint64_t world_seed = 1)
+      : Cell(shared_cell(), std::move(po), world_seed) {}
+
+  /// The same over another cell (other parts).
+  Cell(sim::Cell c, PlatformOptions po, std::uint64_t world_seed = 1) {
+    cell = std::move(c);
     trial.time_limit = 1000;
     sim::WorldOptions wo;
     wo.seed = world_seed;

@@ -5,11 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "raekit/exec/platform.hpp"
-#include "raekit/exec/run_loop.hpp"
-#include "raekit/sim/layout.hpp"
-#include "raekit/sim/scene.hpp"
-#include "raekit/sim/world.hpp"
+#include "exec_helpers.hpp"
 
 using namespace raekit;
 using namespace raekit::exec;
@@ -21,28 +17,14 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct PulleyCell {
-  sim::Cell cell;
-  orders::Trial trial;
-  std::unique_ptr<sim::World> world;
-  std::unique_ptr<CellPlatform> platform;
-  std::unique_ptr<RunLoop> loop;
-
-  explicit PulleyCell(const Eigen::Vector3d& at) {
-    sim::PartSpec p;
-    p.name = "pulley_part_1";
-    p.type = "pulley_part";
-    p.pose.xyz = at;
-    cell = sim::build_cell({p});
-    trial.time_limit = 1000;
-    world = std::make_unique<sim::World>(cell.model, cell.parts, trial, sim::WorldOptions{});
-    platform = std::make_unique<CellPlatform>(*world, PlatformOptions{});
-    loop = std::make_unique<RunLoop>(*world, *platform);
-  }
-  acting::CommandStatus run(const Command& c, double max_seconds = 60.0) {
-    return loop->wait_for(platform->start(c), max_seconds);
-  }
-};
+/// The exec tests' cell with one pulley lying at `at`.
+exectest::Cell pulley_cell(const Eigen::Vector3d& at) {
+  sim::PartSpec p;
+  p.name = "pulley_part_1";
+  p.type = "pulley_part";
+  p.pose.xyz = at;
+  return exectest::Cell(sim::build_cell({p}), PlatformOptions{});
+}
 
 }  // namespace
 
@@ -59,7 +41,7 @@ TEST_P(ExecHandOverSlow, APulleyHandedOverIsPlacedUpsideDown) {
   const int g = GetParam().giver, r = 3 - g;
   // The part in the giver's middle bin (bin 4 for arm1, bin 3 for arm2).
   const Eigen::Vector3d bin(L::kBinX, L::kBinY[g == 1 ? 3 : 2], L::kBinFloorZ);
-  PulleyCell c(bin);
+  exectest::Cell c = pulley_cell(bin);
   const double h = L::kPulleyHeight, m = L::kCupMargin;
   // The hand-over: the part's axis along y; arm1 is at +y of arm2. y: from the giver towards
   // the receiver... reversed: the giver's cup points along -y (arm1) or +y (arm2).

@@ -120,11 +120,11 @@ struct SlotRef {
 [[nodiscard]] bool can_be_handed_over(const std::string& type);
 /// m_hand_over(giver, receiver): two arms, the giver holds a part, the receiver's cup is empty.
 [[nodiscard]] bool can_hand_over(const Belief& b, int giver, int receiver);
-/// Where the cups meet in a hand-over from `giver` (1..2): midway between the rails' ends, over
+/// Where the cups meet in a hand-over, either way: midway between the rails' ends, over
 /// the gap between bins 3 and 4, the part's axis along the rail (y). Over the giver's middle bin
 /// (so that a part lost there falls into a bin) the receiver reached from the far end of its
 /// rail, its links within the arm margin of the giver's (ARIAC qual_a_3: every advance refused).
-[[nodiscard]] Eigen::Vector3d handover_point(int giver);
+[[nodiscard]] Eigen::Vector3d handover_point();
 /// fill_slot's wait for an arm: no transfer method applies, but one would if the arms other
 /// kits claim were free (so the slot waits instead of failing a transfer).
 [[nodiscard]] bool transfer_waits_for_arm(const Belief& b, const SlotRef& r,

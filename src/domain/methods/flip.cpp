@@ -44,7 +44,13 @@ Eigen::Vector3d cup_rpy(const Eigen::Vector3d& axis, double turn = 0.0) {
 /// pulley's rim on the advance (ExecHandOverSlow: unexpected contact), so not that one.
 constexpr std::array<double, 3> kTurns = {0.0, std::numbers::pi / 2, -std::numbers::pi / 2};
 
-double held_height(const Belief& b, int arm) { return top_of(held_type(b, arm)); }
+/// A cup's point on the hand-over axis of hand_over(giver `arg(0)`, ...): the giver's (side -1)
+/// on the part's top face, the receiver's (side +1) `gap` short of the part's underside.
+Eigen::Vector3d cup_point(const Context& c, int side, double gap) {
+  const int g = to_int(c.arg(0));
+  const double h = top_of(held_type(belief(c), g));
+  return handover_point() + side * (h / 2 + L::kCupMargin + gap) * giver_axis(g);
+}
 
 /// withdraw(giver, d), its failure left in Context::last.
 acting::Stmt withdraw_giver(double d) {
@@ -81,20 +87,14 @@ void register_flip(MethodLibrary& lib, const Options& o) {
           motion(giver,
                  [](const Context& c) {
                    const int g = to_int(c.arg(0));
-                   const Eigen::Vector3d d = giver_axis(g);
-                   const double h = held_height(belief(c), g);
-                   return cmd::move_tool(g, handover_point(g) - (h / 2 + L::kCupMargin) * d,
-                                         cup_rpy(d));
+                   return cmd::move_tool(g, cup_point(c, -1, 0.0), cup_rpy(giver_axis(g)));
                  }),
           // The receiver faces it from the other side, short of the underside.
           motion(receiver,
                  [](const Context& c) {
-                   const int g = to_int(c.arg(0));
-                   const Eigen::Vector3d d = giver_axis(g);
-                   const double h = held_height(belief(c), g);
-                   return cmd::move_tool(
-                       to_int(c.arg(1)), handover_point(g) + (h / 2 + L::kCupMargin + kMeetGap) * d,
-                       cup_rpy(-d, kTurns.at(static_cast<std::size_t>(to_int(c.param(0))))));
+                   const double turn = kTurns.at(static_cast<std::size_t>(to_int(c.param(0))));
+                   return cmd::move_tool(to_int(c.arg(1)), cup_point(c, 1, kMeetGap),
+                                         cup_rpy(-giver_axis(to_int(c.arg(0))), turn));
                  }),
           suction_on(receiver),
           motion(receiver,

@@ -194,11 +194,20 @@ bool arm_reaches_slot_of(const Belief& b, const SlotRef& r, int arm) {
 
 namespace {
 
+/// Arm 1..2 can get a part of `type`: it fetches one now, or can wait for one on the belt.
+bool can_get(const Belief& b, int arm, const std::string& type, const MethodOptions& o) {
+  return !fetchable(b, arm, type, o).empty() || belt_awaitable(b, arm, type, o);
+}
+
+/// Both arms are free for the slot's kit (arm_free_for).
+bool arms_free_for_slot(const Belief& b, const SlotRef& r, int a1, int a2) {
+  const std::string owner = slot_owner(b, r);
+  return arm_free_for(b, a1, owner) && arm_free_for(b, a2, owner);
+}
+
 /// m_direct(arm) whoever holds the arm.
 bool direct_possible(const Belief& b, const SlotRef& r, int arm, const MethodOptions& o) {
-  const std::string& type = slot_of(b, r).product.type;
-  return arm_reaches_slot_of(b, r, arm) &&
-         (!fetchable(b, arm, type, o).empty() || belt_awaitable(b, arm, type, o));
+  return arm_reaches_slot_of(b, r, arm) && can_get(b, arm, slot_of(b, r).product.type, o);
 }
 
 /// m_relay(from, to) whoever holds the arms.
@@ -212,29 +221,28 @@ bool relay_possible(const Belief& b, const SlotRef& r, int from, int to, const M
   return false;
 }
 
+/// A flip between two arms could serve the slot: flips on, the target upside down, the part
+/// type thick enough for two cups, two different arms.
+bool flip_applies(const Slot& sl, int a1, int a2, const MethodOptions& o) {
+  return o.flip_tries >= 1 && sl.product.flipped() && a1 != a2 &&
+         can_be_handed_over(sl.product.type);
+}
+
 /// m_flip(giver, receiver) whoever holds the arms.
 bool flip_possible(const Belief& b, const SlotRef& r, int giver, int receiver,
                    const MethodOptions& o) {
   const Slot& sl = slot_of(b, r);
-  if (o.flip_tries < 1 || !sl.product.flipped() || giver == receiver ||
-      !can_be_handed_over(sl.product.type))
-    return false;
-  return arm_reaches_slot_of(b, r, receiver) &&
-         (!fetchable(b, giver, sl.product.type, o).empty() ||
-          belt_awaitable(b, giver, sl.product.type, o));
+  return flip_applies(sl, giver, receiver, o) && arm_reaches_slot_of(b, r, receiver) &&
+         can_get(b, giver, sl.product.type, o);
 }
 
 /// m_flip_relay(arm, helper) whoever holds the arms.
 bool flip_relay_possible(const Belief& b, const SlotRef& r, int arm, int helper,
                          const MethodOptions& o) {
   const Slot& sl = slot_of(b, r);
-  if (o.flip_tries < 1 || !sl.product.flipped() || arm == helper ||
-      !can_be_handed_over(sl.product.type))
-    return false;
+  if (!flip_applies(sl, arm, helper, o)) return false;
   if (flip_possible(b, r, helper, arm, o)) return false;  // the plain flip does it
-  return arm_reaches_slot_of(b, r, arm) &&
-         (!fetchable(b, arm, sl.product.type, o).empty() ||
-          belt_awaitable(b, arm, sl.product.type, o)) &&
+  return arm_reaches_slot_of(b, r, arm) && can_get(b, arm, sl.product.type, o) &&
          handoff_spot(b, nullptr);
 }
 
@@ -248,16 +256,12 @@ bool any_flip_possible(const Belief& b, const SlotRef& r, const MethodOptions& o
 }  // namespace
 
 bool can_flip(const Belief& b, const SlotRef& r, int giver, int receiver, const MethodOptions& o) {
-  const std::string owner = slot_owner(b, r);
-  return arm_free_for(b, giver, owner) && arm_free_for(b, receiver, owner) &&
-         flip_possible(b, r, giver, receiver, o);
+  return arms_free_for_slot(b, r, giver, receiver) && flip_possible(b, r, giver, receiver, o);
 }
 
 bool can_flip_relay(const Belief& b, const SlotRef& r, int arm, int helper,
                     const MethodOptions& o) {
-  const std::string owner = slot_owner(b, r);
-  return arm_free_for(b, arm, owner) && arm_free_for(b, helper, owner) &&
-         flip_relay_possible(b, r, arm, helper, o);
+  return arms_free_for_slot(b, r, arm, helper) && flip_relay_possible(b, r, arm, helper, o);
 }
 
 bool flip_wanted(const Belief& b, const SlotRef& r, const MethodOptions& o) {
@@ -274,8 +278,7 @@ bool can_hand_over(const Belief& b, int giver, int receiver) {
   return g.held != 0 && g.gripping && r.held == 0 && !r.gripping;
 }
 
-Eigen::Vector3d handover_point(int giver) {
-  (void)giver;  // the same point both ways
+Eigen::Vector3d handover_point() {
   return {L::kBinX, 0.0, kHandoverZ};
 }
 
@@ -285,9 +288,8 @@ bool can_transfer_direct(const Belief& b, const SlotRef& r, int arm, const Metho
 }
 
 bool can_relay(const Belief& b, const SlotRef& r, int from, int to, const MethodOptions& o) {
-  const std::string owner = slot_owner(b, r);
-  return arm_free_for(b, from, owner) && arm_free_for(b, to, owner) &&
-         relay_possible(b, r, from, to, o) && !flip_wanted(b, r, o);
+  return arms_free_for_slot(b, r, from, to) && relay_possible(b, r, from, to, o) &&
+         !flip_wanted(b, r, o);
 }
 
 bool transfer_waits_for_arm(const Belief& b, const SlotRef& r, const MethodOptions& o) {

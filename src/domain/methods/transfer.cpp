@@ -23,35 +23,47 @@ Stmt clear_hands_of_kit() {
   });
 }
 
-/// The relay's second half: arm `param(putter)` puts its part down at a free hand-off spot in bin
-/// 3 or 4 and goes home; arm `param(taker)` picks it up there and places it in the slot
-/// (m_relay: the fetching arm puts; m_flip_relay: the helper that turned the part over).
-std::vector<Stmt> relay_through_spot(std::size_t putter, std::size_t taker, const Options& o) {
+/// Arm `param(putter)` puts its part down at a free hand-off spot in bin 3 or 4 (kept in its
+/// ArmBelief::belt_target, scratch for the steps that follow).
+std::vector<Stmt> put_down_at_spot(std::size_t putter, const Options& o) {
   using namespace acting;
   IntOf put = [putter](const Context& c) { return to_int(c.param(putter)); };
   std::vector<Stmt> s = {assign<Belief>("hand-off spot", [put](Belief& b, const Context& c) {
     Eigen::Vector3d spot;
     if (!handoff_spot(b, &spot)) spot = Eigen::Vector3d(L::kBinX, L::kBinY[3], L::kBinFloorZ);
-    b.arm(put(c)).belt_target = spot;  // scratch for the release
+    b.arm(put(c)).belt_target = spot;
   })};
-  s = cat(std::move(s), release_steps(put,
-                                      [put](const Context& c) {
-                                        Pose p;
-                                        p.xyz = belief(c).arm(put(c)).belt_target;
-                                        return p;
-                                      },
-                                      o));
-  return cat(std::move(s),
+  return cat(std::move(s), release_steps(put,
+                                         [put](const Context& c) {
+                                           Pose p;
+                                           p.xyz = belief(c).arm(put(c)).belt_target;
+                                           return p;
+                                         },
+                                         o));
+}
+
+/// Arm `param(taker)` picks up the part of the slot's type that arm `param(putter)` put down at
+/// its hand-off spot (put_down_at_spot).
+Stmt pick_up_from_spot(std::size_t putter, std::size_t taker) {
+  return acting::step([putter, taker](const Context& c) -> Step {
+    const Belief& b = belief(c);
+    const int id = handoff_part(b, b.arm(to_int(c.param(putter))).belt_target,
+                                slot_of(b, slot_ref(c)).product.type);
+    if (id) return Subtask{Task{"pick_from", {c.param(taker), id}}, {}};
+    return acting::Fail{"hand-off part not found"};
+  });
+}
+
+/// The relay's second half: arm `param(putter)` puts its part down at a hand-off spot and goes
+/// home; arm `param(taker)` picks it up there and places it in the slot (m_relay: the fetching
+/// arm puts; m_flip_relay: the helper that turned the part over).
+std::vector<Stmt> relay_through_spot(std::size_t putter, std::size_t taker, const Options& o) {
+  using namespace acting;
+  IntOf put = [putter](const Context& c) { return to_int(c.param(putter)); };
+  return cat(put_down_at_spot(putter, o),
              {
                  motion(put, [put](const Context& c) { return cmd::move_home(put(c)); }),
-                 step([put, taker](const Context& c) -> Step {
-                   // The part we just put down at the spot.
-                   const Belief& b = belief(c);
-                   const int id = handoff_part(b, b.arm(put(c)).belt_target,
-                                               slot_of(b, slot_ref(c)).product.type);
-                   if (id) return Subtask{Task{"pick_from", {c.param(taker), id}}, {}};
-                   return Fail{"hand-off part not found"};
-                 }),
+                 pick_up_from_spot(putter, taker),
                  subtask("place_part", {param(taker), arg(0), arg(1), arg(2)}),
              });
 }
@@ -86,26 +98,8 @@ bool needs_regrasp(const Context& c) {
 /// over to arm `param(1)` (hand_over, flip.cpp), which then holds it by its underside.
 std::vector<Stmt> fetch_and_hand_over(const Options& o) {
   using namespace acting;
-  IntOf giver = [](const Context& c) { return to_int(c.param(0)); };
-  std::vector<Stmt> regrasp = {assign<Belief>("re-grasp spot", [](Belief& b, const Context& c) {
-    Eigen::Vector3d spot;
-    if (!handoff_spot(b, &spot)) spot = Eigen::Vector3d(L::kBinX, L::kBinY[3], L::kBinFloorZ);
-    b.arm(to_int(c.param(0))).belt_target = spot;  // scratch for the release
-  })};
-  regrasp = cat(std::move(regrasp), release_steps(giver,
-                                                  [](const Context& c) {
-                                                    Pose p;
-                                                    p.xyz = belief(c).arm(to_int(c.param(0))).belt_target;
-                                                    return p;
-                                                  },
-                                                  o));
-  regrasp.push_back(step([](const Context& c) -> Step {
-    const Belief& b = belief(c);
-    const int id = handoff_part(b, b.arm(to_int(c.param(0))).belt_target,
-                                slot_of(b, slot_ref(c)).product.type);
-    if (id) return Subtask{Task{"pick_from", {c.param(0), id}}, {}};
-    return Fail{"re-grasp: part not found"};
-  }));
+  std::vector<Stmt> regrasp = put_down_at_spot(0, o);
+  regrasp.push_back(pick_up_from_spot(0, 0));
   return {
       claim_arms([](const Context& c) { return std::vector<int>{1, 2}; }, kit_owner, o),
       assign<Belief>("slot.flips += 1",
