@@ -185,6 +185,7 @@ void Belief::mark_held(int arm, int id) {
     p->arm = arm;
     p->bin = p->agv = 0;
     p->reserved = true;
+    p->pick_tries = 0;  // gripped: the picks that count are those since it was last held
   }
 }
 

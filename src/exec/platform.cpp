@@ -23,6 +23,12 @@ using motion::ArmConfig;
 
 namespace {
 
+/// s a motion that starts with its arm's links touching something may go on touching it (it
+/// moves away from where an unexpected contact stopped the last motion; without this, every
+/// motion after such a stop failed at once and the arm never moved again: ARIAC qual_b_1, a
+/// receiver's link4 against the pulley it was to take).
+constexpr double kLeaveContact = 1.0;
+
 /// A bad argument: start() turns it into a failed status.
 struct BadArgs : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -128,6 +134,10 @@ struct CellPlatform::Process {
   bool meet = false;
   double timeout = 0;
   double travel = 0;
+  /// The arm's links touched something when the motion started (the last one stopped on an
+  /// unexpected contact): contacts are allowed until they first clear or kLeaveContact passes,
+  /// so that the arm can move away from where it was stopped.
+  double leave_contact_until = -1;
   ArmConfig last_ref = ArmConfig::Zero();
   double error_since = -1;
   // suction, wait, sense, deliver
@@ -262,6 +272,8 @@ const motion::TrajectoryLimits& CellPlatform::transit_limits(int arm) const {
 
 void CellPlatform::start_arm_motion(Process& p, motion::Trajectory traj) {
   p.traj = std::move(traj);
+  if (geoms_.contacts(world_.data(), p.arm).links > 0)
+    p.leave_contact_until = world_.time() + kLeaveContact;
   p.timeout = p.traj.duration() * opts_.timeout_factor + opts_.timeout_extra;
   p.last_ref = p.traj.waypoints().front();
   arm_cmd_[p.arm] = p.id;
@@ -712,7 +724,8 @@ void CellPlatform::step_motion(Process& p) {
   const ArmConfig q = measured_config(world_, arm);
   const double T = p.traj.duration();
   const auto contacts = geoms_.contacts(world_.data(), arm);
-  if (contacts.links > 0) {
+  if (contacts.links == 0) p.leave_contact_until = -1;  // clear: any new contact stops it
+  if (contacts.links > 0 && now > p.leave_contact_until) {
     hold(arm, q);
     finish(p, false, fmt::format("unexpected contact: {}", contacts.link_other));
     return;

@@ -47,6 +47,7 @@ class FakeCellPlatform : public acting::Platform {
       s.reason = reason_.count(c.name) ? reason_[c.name] : c.name + ": scripted failure";
     } else if (c.name == "suction") {
       const int arm = static_cast<int>(c.args[0].as_int());
+      suction_[arm] = c.args[1].as_int() == 1;
       if (c.args[1].as_int() == 1) {
         if (touched_.count(arm) && no_grip_ == 0 && !blocked_[arm]) gripping_[arm] = true;
         if (touched_.count(arm) && no_grip_ > 0) {
@@ -59,15 +60,23 @@ class FakeCellPlatform : public acting::Platform {
       }
       s.result = {gripping_[arm] ? 1 : 0};
       sync(arm);
-    } else if (c.name == "approach") {
-      touched_.insert(static_cast<int>(c.args[0].as_int()));
-      s.result = {1};
-    } else if (c.name == "move_above" || c.name == "retreat") {
+    } else if (c.name == "approach" || c.name == "advance") {
       const int arm = static_cast<int>(c.args[0].as_int());
-      if (c.name == "retreat") touched_.erase(arm);
-      if (c.name == "move_above") tcp_[arm] = Eigen::Vector3d(c.args[1].as_double(),
-                                                               c.args[2].as_double(),
-                                                               c.args[3].as_double());
+      touched_.insert(arm);
+      s.result = {1};
+      // An advance with suction on grips what it touches (a hand-over's receiver).
+      if (c.name == "advance" && suction_[arm] && !blocked_[arm]) gripping_[arm] = true;
+      sync(arm);
+    } else if (c.name == "move_above" || c.name == "retreat" || c.name == "move_tool" ||
+               c.name == "withdraw" || c.name == "move_home") {
+      const int arm = static_cast<int>(c.args[0].as_int());
+      if (c.name != "move_above" && c.name != "move_tool") touched_.erase(arm);
+      if (c.name == "move_above" || c.name == "move_tool")
+        tcp_[arm] = Eigen::Vector3d(c.args[1].as_double(), c.args[2].as_double(),
+                                    c.args[3].as_double());
+      if (c.name == "move_home") tcp_[arm] = Eigen::Vector3d(0.0, arm == 1 ? 1.0 : -1.0, 1.4);
+      // withdraw: straight back along the cup's axis, 0.3 m or so: away from where it was.
+      if (c.name == "withdraw") tcp_[arm] += Eigen::Vector3d(0, arm == 1 ? 0.3 : -0.3, 0);
       if (drop_ && gripping_[arm] && c.name == "move_above") {
         drop_ = false;
         gripping_[arm] = false;
@@ -101,6 +110,7 @@ class FakeCellPlatform : public acting::Platform {
   std::vector<Run> runs_;
   std::map<std::string, int> fail_;
   std::map<int, bool> gripping_;
+  std::map<int, bool> suction_;
   std::map<int, bool> blocked_;  ///< lost a part with suction on: no grip until suction off
   std::map<int, Eigen::Vector3d> tcp_;
   std::set<int> touched_;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -15,6 +16,7 @@
 #include "raekit/domain/recoveries.hpp"
 #include "raekit/domain/run.hpp"
 #include "raekit/domain/trace.hpp"
+#include "raekit/sim/footprint.hpp"
 
 using namespace raekit;
 using namespace raekit::domain;
@@ -124,7 +126,7 @@ TEST_F(Methods, ReleaseHereNeverOverATray) {
 // part not found" when the search radius was 3 cm).
 TEST_F(Methods, TheHandOffPartIsFoundOffTheSpot) {
   Eigen::Vector3d spot;
-  ASSERT_TRUE(handoff_spot(b, &spot));
+  ASSERT_TRUE(handoff_spot(b, "gear_part", &spot));
   const Pose far = in_bin(4, 0.2, 0.2);  // another gear in the bin, 0.28 m from the spot
   b.add_part("gear_part", far, Where::Bin, 4);
   EXPECT_EQ(handoff_part(b, spot, "gear_part"), 0);
@@ -137,6 +139,51 @@ TEST_F(Methods, TheHandOffPartIsFoundOffTheSpot) {
   EXPECT_EQ(handoff_part(b, spot, "gear_part"), id);
 }
 
+// The hand-off spot is the one with the widest gap to the believed parts. ARIAC qual_b_1's bins 3
+// and 4 hold 2x2 grids of piston rods turned by -pi/4, centred 2.5 cm off the bin's centre:
+// there a gear's spot is 0.141 m from the nearest rod's centre, "not free" to the earlier fixed
+// 0.14 m radius once a believed pose was a millimetre off, and the gear's relay had no spot.
+TEST_F(Methods, TheHandOffSpotHasTheWidestGap) {
+  Eigen::Vector3d spot;
+  ASSERT_TRUE(handoff_spot(b, "gear_part", &spot));
+  EXPECT_NEAR((spot - in_bin(4).xyz).norm(), 0.0, 1e-9) << "empty bins: bin 4's centre";
+  std::vector<sim::Placed> rods;
+  for (int bin : {3, 4})
+    for (double dx : {-0.15, 0.1})
+      for (double dy : {-0.15, 0.1}) {
+        const Pose p = in_bin(bin, dx - 0.003, dy + 0.002, -std::numbers::pi / 4);
+        b.add_part("piston_rod_part", p, Where::Bin, bin);
+        if (bin == 4)
+          rods.push_back({sim::footprint("piston_rod_part"), p.xyz.x(), p.xyz.y(), p.rpy.z()});
+      }
+  auto gap = [&](const std::string& type, const Eigen::Vector3d& at) {
+    double g = 1.0;
+    for (const sim::Placed& r : rods)
+      g = std::min(g, sim::clearance({sim::footprint(type), at.x(), at.y(), 0}, r));
+    return g;
+  };
+  ASSERT_TRUE(handoff_spot(b, "gear_part", &spot));
+  EXPECT_GE(gap("gear_part", spot), 0.05) << "a gear has room for 5 cm in bin 4";
+  EXPECT_LT((spot - in_bin(4).xyz).head<2>().norm(), 0.1);
+  // A pulley (0.1125 m in radius) overlaps two rods' ends near the grid's centre: the best spot
+  // is the least overlap, within the 2.5 cm that is still picked.
+  ASSERT_TRUE(handoff_spot(b, "pulley_part", &spot));
+  const Eigen::Vector3d grid_centre = in_bin(4, -0.028, -0.023).xyz;
+  EXPECT_LT((spot - grid_centre).head<2>().norm(), 0.06);
+  EXPECT_GT(gap("pulley_part", spot), -0.025);
+  for (double dx : {-0.02, 0.0, 0.02})
+    for (double dy : {-0.02, 0.0, 0.02})
+      EXPECT_LE(gap("pulley_part", grid_centre + Eigen::Vector3d(dx, dy, 0)),
+                gap("pulley_part", spot) + 1e-9);
+  // A gasket, turned any way, covers a disc of its half diagonal (0.106 m), and a grid of disks
+  // every 10 cm leaves no room for anything.
+  for (int bin : {3, 4})
+    for (double dx : {-0.2, -0.1, 0.0, 0.1, 0.2})
+      for (double dy : {-0.2, -0.1, 0.0, 0.1, 0.2})
+        b.add_part("disk_part", in_bin(bin, dx, dy), Where::Bin, bin);
+  EXPECT_FALSE(handoff_spot(b, "gear_part", nullptr));
+}
+
 TEST_F(Methods, RelayOnlyWhenTheTrayArmCannotFetchThePart) {
   b.announce(order("o", {product("p0", "gear_part", 0, 0)}));
   b.kits[0].agv = 1;
@@ -147,9 +194,33 @@ TEST_F(Methods, RelayOnlyWhenTheTrayArmCannotFetchThePart) {
   EXPECT_EQ(v, (std::vector<std::string>{"m_direct(1)", "m_relay(2, 1)"}));
   // No free hand-off spot in bins 3 and 4: no relay.
   for (int bin : {3, 4})
-    for (double dx : {-0.2, 0.0, 0.2})
-      for (double dy : {-0.2, 0.0, 0.2}) b.add_part("disk_part", in_bin(bin, dx, dy), Where::Bin, bin);
+    for (double dx : {-0.2, -0.1, 0.0, 0.1, 0.2})
+      for (double dy : {-0.2, -0.1, 0.0, 0.1, 0.2})
+        b.add_part("disk_part", in_bin(bin, dx, dy), Where::Bin, bin);
   EXPECT_EQ(inst("transfer", {"o", 0, 0}), std::vector<std::string>{"m_direct(1)"});
+}
+
+// A stray lying upright on a tray (dropped there, or placed off its target) is the one part
+// get_part takes while it is there; an upside-down one, or one whose pick was tried, is an
+// ordinary candidate.
+TEST_F(Methods, AStrayOnATrayIsTakenFirst) {
+  const int bin = b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  const int belt = b.add_part("gear_part", at(L::kBeltX, 3.0, L::kBeltTopZ), Where::Belt);
+  const Eigen::Vector3d t = L::tray_origin(1);
+  const int stray = b.add_part("gear_part", at(t.x() + 0.1, t.y(), L::kTrayZ), Where::Tray, 1);
+  EXPECT_TRUE(stray_to_take_first(b, 1, "gear_part", {}));
+  EXPECT_EQ(inst("get_part", {1, "gear_part"}),
+            std::vector<std::string>{fmt::format("m_from_tray({})", stray)});
+  EXPECT_FALSE(stray_to_take_first(b, 1, "disk_part", {})) << "another type";
+  b.find(stray)->pick_tries = 1;
+  EXPECT_FALSE(stray_to_take_first(b, 1, "gear_part", {})) << "its pick was tried: maybe not pickable";
+  b.find(stray)->pick_tries = 0;
+  b.find(stray)->pose.rpy = Eigen::Vector3d(std::numbers::pi, 0, 0);
+  EXPECT_FALSE(stray_to_take_first(b, 1, "gear_part", {}));
+  EXPECT_EQ(inst("get_part", {1, "gear_part"}),
+            (std::vector<std::string>{fmt::format("m_from_tray({})", stray),
+                                      fmt::format("m_from_bin({})", bin),
+                                      fmt::format("m_from_belt({})", belt)}));
 }
 
 TEST_F(Methods, OneGetPartInstancePerCandidate) {
@@ -423,6 +494,47 @@ TEST(MethodsOnFakePlatform, NotEnoughPartsDeliversWhatItHas) {
   EXPECT_EQ(r.b.kits[0].slots[1].state, SlotState::Lost);
   ASSERT_EQ(r.b.notes.size(), 1u);
   EXPECT_NE(r.b.notes[0].find("no good part"), std::string::npos) << r.b.notes[0];
+}
+
+// A flip whose first hand-over is refused (the advance stopped) is made in another turn: the
+// receiver starts its first hand-over from home, and in Retry lets go and withdraws from the
+// part before the giver presents it again (it is still at the hand-over: the giver's pose would
+// be in collision with it), not home (a transit past the giver).
+TEST(MethodsOnFakePlatform, ARefusedHandOverIsMadeInAnotherTurn) {
+  FakeRun r;
+  r.b.announce(order("o", {product("p0", "pulley_part", 0.1, 0.0, 0, 3.14159)}));
+  r.b.add_part("pulley_part", in_bin(4), Where::Bin, 4);
+  r.platform.fail_next("advance", 1, "advance: unexpected contact: arm2_link4 touches pulley");
+  r.run("o");
+  // The fake platform has no joints, so where the part sits under the receiver's cup after the
+  // hand-over is not modelled here (ExecHandOverSlow and DomainChallengesSlow.Flipped check it
+  // in the physics): this test follows the commands.
+  EXPECT_TRUE(r.success) << r.reason;
+  const auto& cmds = r.platform.started;
+  auto first = [&](const std::string& prefix, std::size_t from = 0) {
+    for (std::size_t i = from; i < cmds.size(); ++i)
+      if (cmds[i].rfind(prefix, 0) == 0) return i;
+    return cmds.size();
+  };
+  const std::size_t adv = first("advance(");
+  ASSERT_LT(adv, cmds.size());
+  const std::string receiver = cmds[adv].substr(8, 1);
+  const std::size_t stand_off = first("move_tool(" + receiver);
+  const std::size_t home = first("move_home(" + receiver);
+  EXPECT_LT(home, stand_off) << "from home to its first stand-off";
+  const std::size_t withdraw = first("withdraw(" + receiver, adv);
+  const std::size_t again = first("advance(", adv + 1);
+  ASSERT_LT(again, cmds.size()) << "a second hand-over";
+  EXPECT_LT(withdraw, again);
+  EXPECT_EQ(cmds[withdraw], "withdraw(" + receiver + ", 0.3)");
+  EXPECT_EQ(first("move_home(" + receiver, adv), first("move_home(" + receiver, again))
+      << "not home between the two";
+  const std::string giver = receiver == "1" ? "2" : "1";
+  EXPECT_LT(first("withdraw(" + giver + ", 0.3)", again), cmds.size())
+      << "the second hand-over went through: the giver let go and withdrew";
+  const auto turns = r.trace.grep("m_hand_over(");
+  ASSERT_FALSE(turns.empty());
+  EXPECT_NE(turns.front().find("m_hand_over(0)"), std::string::npos) << "unturned first";
 }
 
 // A flipped target keeps its presence point and the bonus when its part lies upright (ARIAC's

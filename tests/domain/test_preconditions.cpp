@@ -238,6 +238,21 @@ TEST(Preconditions, HandOverFromAGivingArmToAnEmptyOne) {
   EXPECT_DOUBLE_EQ(handover_point().y(), 0.0);
 }
 
+// m_hand_over(turn): unturned first; the turned ones only in Retry, with the receiver still at
+// the hand-over where the unturned one was refused.
+TEST(Preconditions, HandOverTurnsUnturnedFirst) {
+  Belief b;
+  b.set_arm(2, false, {}, Eigen::Vector3d(L::kBinX, -1.0, 1.2));
+  EXPECT_FALSE(receiver_at_handover(b, 2));
+  EXPECT_TRUE(hand_over_turn_applies(b, 2, 0));
+  EXPECT_FALSE(hand_over_turn_applies(b, 2, 1));
+  EXPECT_FALSE(hand_over_turn_applies(b, 2, 2));
+  // Its cup 6 cm short of a pulley's underside at the point: a refused advance left it there.
+  b.set_arm(2, false, {}, handover_point() - Eigen::Vector3d(0, 0.035 + 0.004 + 0.06, 0));
+  EXPECT_TRUE(receiver_at_handover(b, 2));
+  for (int turn : {0, 1, 2}) EXPECT_TRUE(hand_over_turn_applies(b, 2, turn)) << turn;
+}
+
 TEST(Preconditions, PartsByWhereTheyAre) {
   Belief b;
   MethodOptions o;

@@ -111,3 +111,26 @@ INSTANTIATE_TEST_SUITE_P(Spots, ExecHandOverSlow,
                                            HandOverCase{1, {-0.3, 0.0, 1.25}, 0.7, 0.0},
                                            HandOverCase{2, {-0.3, 0.0, 1.25}, -1.2, -kPi / 2},
                                            HandOverCase{2, {-0.3, 0.0, 1.25}, -1.2, kPi / 2}));
+
+// An arm stopped by an unexpected contact of one of its links can move away: a motion that
+// starts touching may touch for its first second, until the contact clears. Before, every
+// motion after such a stop failed at once, and the arm never moved again (ARIAC qual_b_1: a
+// receiver's fourth link against the pulley it was to take). A new contact still stops it.
+TEST(ExecContactSlow, AMotionThatStartsTouchingMayMoveAway) {
+  const Eigen::Vector3d bin(L::kBinX, L::kBinY[3], L::kBinFloorZ);
+  exectest::Cell c = pulley_cell(bin);
+  // The cup sideways (pointing along -y) 0.2 m short of the pulley's centre, its wrist over the
+  // pulley: going down, a link meets the pulley's top before the cup meets anything.
+  const Eigen::Vector3d beside(bin.x(), bin.y() - 0.2, 1.0);
+  auto st = c.run(cmd::move_tool(1, beside, {kPi / 2, 0, 0}));
+  ASSERT_EQ(st.state, CommandState::done) << st.reason;
+  st = c.run(cmd::descend_to(1, 0.8));
+  ASSERT_EQ(st.state, CommandState::failed);
+  EXPECT_NE(st.reason.find("unexpected contact: arm1_link"), std::string::npos) << st.reason;
+  st = c.run(cmd::retreat(1, 0.15));
+  EXPECT_EQ(st.state, CommandState::done) << st.reason;
+  // Clear of it, the next touch stops the arm again.
+  st = c.run(cmd::descend_to(1, 0.8));
+  EXPECT_EQ(st.state, CommandState::failed);
+  EXPECT_NE(st.reason.find("unexpected contact: arm1_link"), std::string::npos) << st.reason;
+}

@@ -13,7 +13,7 @@
 
 #include "raekit/common/error.hpp"
 #include "raekit/domain/reach.hpp"
-#include "raekit/gen/footprint.hpp"
+#include "raekit/sim/footprint.hpp"
 #include "raekit/gen/generate.hpp"
 #include "raekit/metrics/achievable.hpp"
 #include "raekit/orders/instances.hpp"
@@ -490,15 +490,15 @@ TEST(Generate, TrayTargetsFitTheTrayAndDoNotOverlap) {
     for (std::uint64_t seed = 0; seed < 20; ++seed) {
       const Parsed& p = make(prof, seed);
       for (const auto& o : p.t.orders) {
-        std::vector<gen::Placed> placed;
+        std::vector<sim::Placed> placed;
         for (const auto& prod : o.products) {
-          const gen::Placed c{gen::footprint(prod.type), prod.pose.xyz.x(), prod.pose.xyz.y(),
+          const sim::Placed c{sim::footprint(prod.type), prod.pose.xyz.x(), prod.pose.xyz.y(),
                               prod.pose.rpy.z()};
-          EXPECT_TRUE(gen::inside(c, -L::kTraySizeX / 2, L::kTraySizeX / 2, -L::kTraySizeY / 2,
+          EXPECT_TRUE(sim::inside(c, -L::kTraySizeX / 2, L::kTraySizeX / 2, -L::kTraySizeY / 2,
                                   L::kTraySizeY / 2, 0.005))
               << p.g.file_name << " " << o.id << " " << prod.name;
           for (const auto& q : placed)
-            EXPECT_FALSE(gen::overlap(c, q, 0.015))
+            EXPECT_FALSE(sim::overlap(c, q, 0.015))
                 << p.g.file_name << " " << o.id << " " << prod.name;
           placed.push_back(c);
         }
@@ -510,7 +510,7 @@ TEST(Generate, BinPartsFitTheBinsApartWithoutClamping) {
   for (const std::string prof : {"stress", "ariac2019-finals", "easy"})
     for (std::uint64_t seed = 0; seed < 20; ++seed) {
       const Parsed& p = make(prof, seed);
-      std::map<int, std::vector<gen::Placed>> bins;
+      std::map<int, std::vector<sim::Placed>> bins;
       for (const auto& part : p.parts) {
         if (part.source == PartInstance::Source::Belt) continue;
         Pose in_bin = part.pose;
@@ -524,39 +524,54 @@ TEST(Generate, BinPartsFitTheBinsApartWithoutClamping) {
           in_bin.xyz -= L::bin_corner(bin);
           EXPECT_NEAR(in_bin.xyz.z(), 0.0, 1e-9);
         }
-        const gen::Placed c{gen::footprint(part.type), in_bin.xyz.x(), in_bin.xyz.y(),
+        const sim::Placed c{sim::footprint(part.type), in_bin.xyz.x(), in_bin.xyz.y(),
                             in_bin.rpy.z()};
-        EXPECT_TRUE(gen::inside(c, 0, L::kBinSize, 0, L::kBinSize, 0.01))
+        EXPECT_TRUE(sim::inside(c, 0, L::kBinSize, 0, L::kBinSize, 0.01))
             << p.g.file_name << " " << part.name;
         // sim::in_bin would clamp a part on the wall; none is.
         if (part.source == PartInstance::Source::Bin) {
           EXPECT_TRUE(sim::in_bin(part.type, part.pose).xyz.isApprox(part.pose.xyz)) << part.name;
         }
         for (const auto& q : bins[bin])
-          EXPECT_FALSE(gen::overlap(c, q, 0.01)) << p.g.file_name << " " << part.name;
+          EXPECT_FALSE(sim::overlap(c, q, 0.01)) << p.g.file_name << " " << part.name;
         bins[bin].push_back(c);
       }
     }
 }
 
 TEST(Footprint, DiscsAndBoxes) {
-  const gen::Footprint gear = gen::footprint("gear_part"), rod = gen::footprint("piston_rod_part");
+  const sim::Footprint gear = sim::footprint("gear_part"), rod = sim::footprint("piston_rod_part");
   EXPECT_TRUE(gear.disc());
   EXPECT_FALSE(rod.disc());
-  EXPECT_THROW((void)gen::footprint("bolt"), std::invalid_argument);
+  EXPECT_THROW((void)sim::footprint("bolt"), std::invalid_argument);
   const double r = L::kGearRadius;
-  EXPECT_TRUE(gen::overlap({gear, 0, 0, 0}, {gear, 2 * r - 0.001, 0, 0}, 0));
-  EXPECT_FALSE(gen::overlap({gear, 0, 0, 0}, {gear, 2 * r + 0.001, 0, 0}, 0));
-  EXPECT_TRUE(gen::overlap({gear, 0, 0, 0}, {gear, 2 * r + 0.001, 0, 0}, 0.01));
+  EXPECT_TRUE(sim::overlap({gear, 0, 0, 0}, {gear, 2 * r - 0.001, 0, 0}, 0));
+  EXPECT_FALSE(sim::overlap({gear, 0, 0, 0}, {gear, 2 * r + 0.001, 0, 0}, 0));
+  EXPECT_TRUE(sim::overlap({gear, 0, 0, 0}, {gear, 2 * r + 0.001, 0, 0}, 0.01));
   // A rod (0.059 x 0.161) along y beside another: apart by x; turned by pi/2 they meet.
-  EXPECT_FALSE(gen::overlap({rod, 0, 0, 0}, {rod, 0.07, 0, 0}, 0));
-  EXPECT_TRUE(gen::overlap({rod, 0, 0, 0}, {rod, 0.07, 0, std::numbers::pi / 2}, 0));
+  EXPECT_FALSE(sim::overlap({rod, 0, 0, 0}, {rod, 0.07, 0, 0}, 0));
+  EXPECT_TRUE(sim::overlap({rod, 0, 0, 0}, {rod, 0.07, 0, std::numbers::pi / 2}, 0));
   // A disc by a box's corner: the separating axis of the boxes alone would not tell.
   const double c = L::kPistonRodX / 2 + r * 0.75, d = L::kPistonRodY / 2 + r * 0.75;
-  EXPECT_FALSE(gen::overlap({gear, c, d, 0}, {rod, 0, 0, 0}, 0));
-  const Eigen::Vector2d h = gen::half_extents(rod, std::numbers::pi / 2);
+  EXPECT_FALSE(sim::overlap({gear, c, d, 0}, {rod, 0, 0, 0}, 0));
+  // clearance: the gap overlap() tests, measured.
+  EXPECT_NEAR(sim::clearance({gear, 0, 0, 0}, {gear, 0.1, 0, 0}), 0.1 - 2 * r, 1e-12);
+  EXPECT_NEAR(sim::clearance({gear, 0.1, 0, 0}, {rod, 0, 0, 0}), 0.1 - L::kPistonRodX / 2 - r,
+              1e-12);
+  EXPECT_NEAR(sim::clearance({gear, c, d, 0}, {rod, 0, 0, 0}),
+              std::hypot(c - L::kPistonRodX / 2, d - L::kPistonRodY / 2) - r, 1e-12);
+  EXPECT_NEAR(sim::clearance({gear, 0, 0.01, 0}, {rod, 0, 0, 0}), -L::kPistonRodX / 2 - r, 1e-12)
+      << "centre inside the box: as deep as its nearest side";
+  // Turned by pi/2 the rod's long side faces x.
+  EXPECT_NEAR(sim::clearance({gear, 0.1, 0, 0}, {rod, 0, 0, std::numbers::pi / 2}),
+              0.1 - L::kPistonRodY / 2 - r, 1e-12);
+  for (double g : {-0.01, 0.0, 0.01}) {
+    const sim::Placed a{gear, 0.05, 0.09, 0}, b{rod, 0, 0, 0.3};
+    EXPECT_EQ(sim::overlap(a, b, g), sim::clearance(a, b) < g) << g;
+  }
+  const Eigen::Vector2d h = sim::half_extents(rod, std::numbers::pi / 2);
   EXPECT_NEAR(h.x(), L::kPistonRodY / 2, 1e-12);
   EXPECT_NEAR(h.y(), L::kPistonRodX / 2, 1e-12);
-  EXPECT_TRUE(gen::inside({gear, 0.1, 0.1, 0}, 0, 0.6, 0, 0.6, 0.05));
-  EXPECT_FALSE(gen::inside({gear, 0.05, 0.1, 0}, 0, 0.6, 0, 0.6, 0.05));
+  EXPECT_TRUE(sim::inside({gear, 0.1, 0.1, 0}, 0, 0.6, 0, 0.6, 0.05));
+  EXPECT_FALSE(sim::inside({gear, 0.05, 0.1, 0}, 0, 0.6, 0, 0.6, 0.05));
 }

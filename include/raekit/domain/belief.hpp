@@ -63,6 +63,7 @@ struct BeliefPart {
   bool ours = false;       ///< placed on a tray by us (we know which slot it fills)
   int discard_tries = 0;   ///< m_throw_away started on it
   bool left = false;       ///< a tray part we could not remove (discard failed): left there
+  int pick_tries = 0;      ///< picks of it started since it was last held (pick_steps)
 };
 
 /// What an arm knows about itself (proprioception) and what it holds (our own actions).

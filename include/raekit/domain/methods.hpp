@@ -112,11 +112,15 @@ void note_unfinished_kits(Belief& b);
 /// expects one within `o.await_belt_within`.
 [[nodiscard]] bool belt_awaitable(const Belief& b, int arm, const std::string& type,
                                   const MethodOptions& o = {});
-/// A free hand-off spot in bin 3 or 4 reachable by both arms (no believed part within 0.14 m).
-[[nodiscard]] bool handoff_spot(const Belief& b, Eigen::Vector3d* spot);
+/// A spot in bin 4 or 3, reachable by both arms, where a part of `type` can be put down (a
+/// relay's hand-off, a re-grasp): its footprint, turned any way, 8 cm inside the bin's walls,
+/// with the widest gap to the footprints of the believed parts not held (5 cm or more counts
+/// the same; then bin 4 first, nearest the bin's centre); none when the best overlaps a part by
+/// more than 2.5 cm.
+[[nodiscard]] bool handoff_spot(const Belief& b, const std::string& type, Eigen::Vector3d* spot);
 /// The part of `type` a relay put down at `spot`: the nearest one in a bin within 0.10 m, or 0.
-/// The spot is 0.14 m clear of other parts, and the part lands off it by its offset under the
-/// cup, which is unknown (up to the cup radius) after a belt grasp that no camera saw.
+/// The spot keeps a gap to other parts, and the part lands off it by its offset under the cup,
+/// which is unknown (up to the cup radius) after a belt grasp that no camera saw.
 [[nodiscard]] int handoff_part(const Belief& b, const Eigen::Vector3d& spot,
                                const std::string& type);
 /// AGVs 1..2 allowed by a destination ("agv1", "agv2", "any").

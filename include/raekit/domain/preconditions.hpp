@@ -120,6 +120,15 @@ struct SlotRef {
 [[nodiscard]] bool can_be_handed_over(const std::string& type);
 /// m_hand_over(giver, receiver): two arms, the giver holds a part, the receiver's cup is empty.
 [[nodiscard]] bool can_hand_over(const Belief& b, int giver, int receiver);
+/// The receiver's cup is at the hand-over (within 0.25 m of handover_point): a hand-over in one
+/// turn was refused there, and Retry is choosing the next.
+[[nodiscard]] bool receiver_at_handover(const Belief& b, int receiver);
+/// m_hand_over(turn): the receiver's unturned cup (turn 0) first; the turned ones only in Retry,
+/// after it was refused (receiver_at_handover). Turned by +-pi/2 the receiver's fourth link
+/// passes the pulley's rim within a few millimetres: it touched it (unexpected contact), or the
+/// held part's box met it in the planner's model afterwards, on 2 of 5 qual_b_1 seeds, where
+/// the unturned hand-over succeeded.
+[[nodiscard]] bool hand_over_turn_applies(const Belief& b, int receiver, int turn);
 /// Where the cups meet in a hand-over, either way: midway between the rails' ends, over
 /// the gap between bins 3 and 4, the part's axis along the rail (y). Over the giver's middle bin
 /// (so that a part lost there falls into a bin) the receiver reached from the far end of its
@@ -140,6 +149,14 @@ struct SlotRef {
 /// known faulty, and in the arm's reach.
 [[nodiscard]] bool can_take(const Belief& b, int arm, int part, Where where,
                             const MethodOptions& o);
+/// A stray of `type` that `arm` can fetch from a tray (dropped there, or placed off its target so
+/// that the slot's check did not find it), lying upright, no pick of it tried since it was last
+/// held. While one exists, get_part takes it (m_from_tray) and no other: it is the nearest part,
+/// and one left on a slot's spot is in the way of every part placed there (ARIAC qual_b_1: a
+/// pulley dropped or placed off its target, then a belt pulley fetched instead and pressed onto
+/// it until the place failed twice).
+[[nodiscard]] bool stray_to_take_first(const Belief& b, int arm, const std::string& type,
+                                       const MethodOptions& o);
 /// m_pick_bin: the known part is in a bin or a stray on a tray (the relay's hand-off).
 [[nodiscard]] bool pickable_from_bin(const Belief& b, int part);
 /// m_pick_belt: the known part is on the belt.

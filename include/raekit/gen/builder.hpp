@@ -13,11 +13,19 @@
 
 #include "raekit/gen/challenges.hpp"
 #include "raekit/gen/draft.hpp"
-#include "raekit/gen/footprint.hpp"
 #include "raekit/gen/profiles.hpp"
 #include "raekit/gen/rng.hpp"
+#include "raekit/sim/footprint.hpp"
 
 namespace raekit::gen::detail {
+
+// Footprints are the cell's (sim/footprint.hpp): the agent lays out hand-off spots with them too.
+using sim::Footprint;
+using sim::footprint;
+using sim::half_extents;
+using sim::inside;
+using sim::overlap;
+using sim::Placed;
 
 /// The tray is 0.5 x 0.7 m (sim/layout.hpp); targets keep kTrayEdge to its rim and kTargetGap
 /// between each other.

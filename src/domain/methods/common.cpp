@@ -257,6 +257,7 @@ std::vector<Stmt> pick_steps(IntOf arm_of, IntOf part_of, bool belt, const Optio
     if (!p) return;
     p->reserved = true;
     p->reserved_by = arm_of(c);
+    ++p->pick_tries;
     if (belt) {
       const Eigen::Vector3d x = b.predicted(*p);
       b.arm(arm_of(c)).belt_target =

@@ -63,6 +63,19 @@ bool failed_last(const Context& c) {
   return c.last && c.last->state == acting::CommandState::failed;
 }
 
+/// withdraw(receiver, d), its failure left in Context::last.
+acting::Stmt withdraw_receiver(double d) {
+  return acting::step([d](const Context& c) -> Step {
+    return acting::TryCommand{cmd::withdraw(to_int(c.arg(1)), d)};
+  });
+}
+
+/// The receiver is at the hand-over (receiver_at_handover): a hand-over in another turn failed
+/// and Retry is here with the next.
+bool receiver_still_there(const Context& c) {
+  return receiver_at_handover(belief(c), to_int(c.arg(1)));
+}
+
 }  // namespace
 
 void register_flip(MethodLibrary& lib, const Options& o) {
@@ -78,10 +91,23 @@ void register_flip(MethodLibrary& lib, const Options& o) {
         for (std::size_t k = 0; k < kTurns.size(); ++k) v.push_back({static_cast<int>(k)});
         return v;
       },
-      .applicable = applicable<Belief>([](const Task& t, const Values&, const Belief& b) {
-        return can_hand_over(b, int_arg(t, 0), int_arg(t, 1));
+      .applicable = applicable<Belief>([](const Task& t, const Values& p, const Belief& b) {
+        return can_hand_over(b, int_arg(t, 0), int_arg(t, 1)) &&
+               hand_over_turn_applies(b, int_arg(t, 1), to_int(p[0]));
       }),
       .body = program({
+          // After a refused advance (Retry, next turn) the receiver still faces the part, and
+          // the giver's presenting motion below is "unreachable: all IK solutions in collision"
+          // with it (ARIAC qual_b_1 seeds 4 and 5: both other turns refused so): it lets go and
+          // backs away along its axis. Not home: that transit passes the giver within the arm
+          // margin (arm conflict); its next stand-off is a hand-over motion, which may.
+          // Otherwise it starts from home, before the giver comes: its stand-off is solved
+          // nearest where it starts, and coming from another task it faced the part in a
+          // posture whose fourth link met the pulley's rim (qual_b_1 seed 4, every turn).
+          if_(receiver_still_there,
+              {suction_off(receiver), withdraw_receiver(kGiverWithdraw),
+               if_(failed_last, {withdraw_receiver(kGiverWithdraw / 2)})},
+              {motion(receiver, [](const Context& c) { return cmd::move_home(to_int(c.arg(1))); })}),
           // The giver presents the part: its top face on the cup, the part's centre at the
           // hand-over point.
           motion(giver,

@@ -20,7 +20,9 @@ void register_pick(MethodLibrary& lib, const Options& o) {
       .name = "m_await_belt",
       .task = "get_part",
       .applicable = applicable<Belief>([=](const Task& t, const Values&, const Belief& b) {
-        return belt_awaitable(b, int_arg(t, 0), t.args.at(1).as_string(), o);
+        const std::string& type = t.args.at(1).as_string();
+        return belt_awaitable(b, int_arg(t, 0), type, o) &&
+               !stray_to_take_first(b, int_arg(t, 0), type, o);
       }),
       .body = program({
           assign<Belief>("await since := now",
@@ -58,15 +60,17 @@ void register_pick(MethodLibrary& lib, const Options& o) {
           return out;
         }),
         .applicable = applicable<Belief>([=](const Task& t, const Values& p, const Belief& b) {
-          return can_take(b, int_arg(t, 0), to_int(p[0]), where, o);
+          const int arm = int_arg(t, 0);
+          return can_take(b, arm, to_int(p[0]), where, o) &&
+                 (where == Where::Tray || !stray_to_take_first(b, arm, t.args.at(1).as_string(), o));
         }),
         .body = program(pick_steps(arm0, part0, where == Where::Belt, o))};
   };
   // A part the cameras see on a tray that we did not put there (dropped, or placed off its
-  // target so that the slot's check did not find it): re-pick it first. It is the nearest part,
-  // and one left on the slot's spot is in the way of every other part placed there (ARIAC
-  // final_01 with both arms at work: a second gasket pressed onto the first until the place
-  // timed out).
+  // target so that the slot's check did not find it): re-picked first, and while one lying
+  // upright can be, the other methods do not apply (stray_to_take_first). One left on the slot's
+  // spot is in the way of every other part placed there (ARIAC final_01 with both arms at work:
+  // a second gasket pressed onto the first until the place timed out).
   lib.add(from("m_from_tray", Where::Tray));
   lib.add(from("m_from_bin", Where::Bin));
   lib.add(from("m_from_belt", Where::Belt));

@@ -217,7 +217,7 @@ bool relay_possible(const Belief& b, const SlotRef& r, int from, int to, const M
   // Worth it only for a part the tray's arm cannot fetch itself.
   const auto mine = fetchable(b, to, type, o);
   for (int id : fetchable(b, from, type, o))
-    if (std::find(mine.begin(), mine.end(), id) == mine.end()) return handoff_spot(b, nullptr);
+    if (std::find(mine.begin(), mine.end(), id) == mine.end()) return handoff_spot(b, type, nullptr);
   return false;
 }
 
@@ -243,7 +243,7 @@ bool flip_relay_possible(const Belief& b, const SlotRef& r, int arm, int helper,
   if (!flip_applies(sl, arm, helper, o)) return false;
   if (flip_possible(b, r, helper, arm, o)) return false;  // the plain flip does it
   return arm_reaches_slot_of(b, r, arm) && can_get(b, arm, sl.product.type, o) &&
-         handoff_spot(b, nullptr);
+         handoff_spot(b, sl.product.type, nullptr);
 }
 
 bool any_flip_possible(const Belief& b, const SlotRef& r, const MethodOptions& o) {
@@ -280,6 +280,14 @@ bool can_hand_over(const Belief& b, int giver, int receiver) {
 
 Eigen::Vector3d handover_point() {
   return {L::kBinX, 0.0, kHandoverZ};
+}
+
+bool receiver_at_handover(const Belief& b, int receiver) {
+  return (b.arm(receiver).tcp - handover_point()).norm() < 0.25;
+}
+
+bool hand_over_turn_applies(const Belief& b, int receiver, int turn) {
+  return turn == 0 || receiver_at_handover(b, receiver);
 }
 
 bool can_transfer_direct(const Belief& b, const SlotRef& r, int arm, const MethodOptions& o) {
@@ -329,6 +337,18 @@ std::vector<int> fetchable_at(const Belief& b, int arm, const std::string& type,
 bool can_take(const Belief& b, int arm, int part, Where where, const MethodOptions& o) {
   const BeliefPart* p = b.find(part);
   return p && p->where == where && !p->reserved && !p->faulty && arm_reaches_part(b, arm, *p, o);
+}
+
+bool stray_to_take_first(const Belief& b, int arm, const std::string& type,
+                         const MethodOptions& o) {
+  // An upside-down stray is not taken first: held by its underside it would be placed upside
+  // down on an upright target. Nor one whose pick was tried: it may not be pickable where it
+  // lies (on its edge, under another part), and the bins' parts are then as good.
+  for (int id : fetchable_at(b, arm, type, Where::Tray, o)) {
+    const BeliefPart* p = b.find(id);
+    if (!upside_down(p->pose) && p->pick_tries == 0) return true;
+  }
+  return false;
 }
 
 bool pickable_from_bin(const Belief& b, int part) {

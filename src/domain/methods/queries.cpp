@@ -6,6 +6,7 @@
 
 #include "common.hpp"
 #include "raekit/domain/reach.hpp"
+#include "raekit/sim/footprint.hpp"
 
 namespace raekit::domain {
 
@@ -101,26 +102,72 @@ bool belt_awaitable(const Belief& b, int arm, const std::string& type, const Met
   return belt_expects(b, type, o);
 }
 
-bool handoff_spot(const Belief& b, Eigen::Vector3d* spot) {
+namespace {
+
+/// What a part put down at a hand-off spot may cover: its footprint turned any way (the cup
+/// releases it at whatever yaw it holds it), i.e. the disc around its footprint.
+sim::Footprint put_down_cover(const std::string& type) {
+  const sim::Footprint f = sim::footprint(type);
+  return f.disc() ? f : sim::Footprint{std::hypot(f.hx, f.hy), 0, 0};
+}
+
+}  // namespace
+
+bool handoff_spot(const Belief& b, const std::string& type, Eigen::Vector3d* spot) {
+  const sim::Footprint cover = put_down_cover(type);
+  // Candidate points every 1.25 cm over bins 4 and 3, the part's edge at least kWall from the
+  // walls (the held part and the wrist clear them: a gear 1 cm from a wall and a disk 5 cm from
+  // the wall on the arms' side were "unreachable: all IK solutions in collision", ARIAC qual_b_1
+  // and sample_interruption2). A candidate's clearance is its gap to the nearest believed part not held,
+  // counted up to kEnough (wider is no better); the widest wins, then bin 4 before bin 3, then
+  // the nearest its bin's centre. Taking the widest (not the first wide enough) keeps the
+  // choice stable when believed poses are a few millimetres off. At worst (kWorst) a wide
+  // part's rim rests on a flat neighbour's end, and is still picked: ARIAC qual_b_1's flip
+  // relays put a pulley (0.1125 m in radius) in a 2x2 grid of piston rods turned by -pi/4,
+  // where the best spot overlaps two rods' ends by 1.6 cm; its relays succeed on seeds 1-5.
+  constexpr double kStep = 0.0125, kWall = 0.08, kEnough = 0.05, kWorst = -0.025;
+  struct Best {
+    double clear = -1e9, centre = 0;
+    int order = 0;
+    Eigen::Vector3d p;
+  } best;
+  bool found = false;
+  int order = 0;
   for (int bin : {4, 3}) {
-    for (double dx : {0.0, -0.15, 0.15}) {
-      for (double dy : {0.0, -0.15, 0.15}) {
-        const Eigen::Vector3d p(L::kBinX + dx, L::kBinY[bin - 1] + dy, L::kBinFloorZ);
-        bool free = true;
-        for (const auto& q : b.parts()) {
-          if (q.where == Where::Held) continue;
-          if ((b.predicted(q) - p).head<2>().norm() < 0.14) free = false;
-        }
-        if (!free) continue;
+    ++order;
+    const Eigen::Vector3d centre(L::kBinX, L::kBinY[bin - 1], L::kBinFloorZ);
+    const double half = L::kBinSize / 2;
+    std::vector<sim::Placed> near;  // the believed parts in or by the bin
+    for (const auto& q : b.parts()) {
+      if (q.where == Where::Held) continue;
+      const Eigen::Vector3d at = b.predicted(q);
+      if ((at - centre).head<2>().cwiseAbs().maxCoeff() > half + 0.25) continue;
+      near.push_back({sim::footprint(q.type), at.x(), at.y(), q.pose.rpy.z()});
+    }
+    const int n = static_cast<int>(std::lround(L::kBinSize / kStep));
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; j <= n; ++j) {
+        const Eigen::Vector3d p = centre + Eigen::Vector3d(i * kStep - half, j * kStep - half, 0);
+        const sim::Placed c{cover, p.x(), p.y(), 0};
+        if (!sim::inside(c, centre.x() - half, centre.x() + half, centre.y() - half,
+                         centre.y() + half, kWall))
+          continue;
+        double clear = kEnough;
+        for (const sim::Placed& q : near) clear = std::min(clear, sim::clearance(c, q));
+        const double off = (p - centre).head<2>().norm();
+        const bool better = clear > best.clear + 1e-9 ||
+                            (std::abs(clear - best.clear) <= 1e-9 &&
+                             (order < best.order || (order == best.order && off < best.centre)));
+        if (clear < kWorst || !better) continue;
         const Eigen::Vector3d top = p + Eigen::Vector3d(0, 0, 0.08);
-        if (can_reach(1, top, 0.12) && can_reach(2, top, 0.12)) {
-          if (spot) *spot = p;
-          return true;
-        }
+        if (!can_reach(1, top, 0.12) || !can_reach(2, top, 0.12)) continue;
+        best = {clear, off, order, p};
+        found = true;
       }
     }
   }
-  return false;
+  if (found && spot) *spot = best.p;
+  return found;
 }
 
 int handoff_part(const Belief& b, const Eigen::Vector3d& spot, const std::string& type) {

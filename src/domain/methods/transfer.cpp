@@ -30,7 +30,9 @@ std::vector<Stmt> put_down_at_spot(std::size_t putter, const Options& o) {
   IntOf put = [putter](const Context& c) { return to_int(c.param(putter)); };
   std::vector<Stmt> s = {assign<Belief>("hand-off spot", [put](Belief& b, const Context& c) {
     Eigen::Vector3d spot;
-    if (!handoff_spot(b, &spot)) spot = Eigen::Vector3d(L::kBinX, L::kBinY[3], L::kBinFloorZ);
+    const BeliefPart* held = b.find(b.arm(put(c)).held);
+    if (!held || !handoff_spot(b, held->type, &spot))
+      spot = Eigen::Vector3d(L::kBinX, L::kBinY[3], L::kBinFloorZ);
     b.arm(put(c)).belt_target = spot;
   })};
   return cat(std::move(s), release_steps(put,

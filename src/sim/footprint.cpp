@@ -1,4 +1,4 @@
-#include "raekit/gen/footprint.hpp"
+#include "raekit/sim/footprint.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 
 #include "raekit/sim/layout.hpp"
 
-namespace raekit::gen {
+namespace raekit::sim {
 
-namespace L = sim::layout;
+namespace L = layout;
 
 Footprint footprint(const std::string& type) {
   if (type == "gear_part") return {L::kGearRadius, 0, 0};
@@ -64,10 +64,21 @@ bool overlap(const Placed& a, const Placed& b, double gap) {
   return true;
 }
 
+double clearance(const Placed& disc, const Placed& other) {
+  const Eigen::Vector2d d(disc.x - other.x, disc.y - other.y);
+  if (other.f.disc()) return d.norm() - disc.f.radius - other.f.radius;
+  // The disc's centre in the box frame, folded into its first quadrant: q < 0 inside on an axis.
+  const Axes a = axes(other.yaw);
+  const Eigen::Vector2d q(std::abs(d.dot(a.u)) - other.f.hx, std::abs(d.dot(a.v)) - other.f.hy);
+  const double outside = q.cwiseMax(0.0).norm();
+  const double inside_depth = std::min(std::max(q.x(), q.y()), 0.0);
+  return outside + inside_depth - disc.f.radius;
+}
+
 bool inside(const Placed& p, double x0, double x1, double y0, double y1, double margin) {
   const Eigen::Vector2d h = half_extents(p.f, p.yaw);
   return p.x - h.x() >= x0 + margin && p.x + h.x() <= x1 - margin && p.y - h.y() >= y0 + margin &&
          p.y + h.y() <= y1 - margin;
 }
 
-}  // namespace raekit::gen
+}  // namespace raekit::sim
