@@ -85,7 +85,6 @@ Where Belief::locate(const Eigen::Vector3d& p, int* index) {
 
 namespace {
 
-/// Height of the resting surface under a located point.
 /// The lowest point of a part's axis: its origin, or for a part lying upside down the end of
 /// its axis (the origin is at the bottom face, which is then on top).
 Eigen::Vector3d resting_point(const Pose& w, const std::string& type) {
@@ -93,6 +92,7 @@ Eigen::Vector3d resting_point(const Pose& w, const std::string& type) {
   return w.xyz + w.rotation().col(2) * L::part_height(type);
 }
 
+/// Height of the resting surface under a located point.
 double surface_z(Where w) {
   switch (w) {
     case Where::Bin: return L::kBinFloorZ;

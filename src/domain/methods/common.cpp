@@ -77,6 +77,12 @@ Stmt suction_on(IntOf arm_of) {
   return command([=](const Context& c) { return cmd::suction(arm_of(c), true); });
 }
 
+std::vector<Stmt> release_grip(IntOf arm_of) {
+  return {acting::assign<Belief>(
+              "releasing", [=](Belief& b, const Context& c) { b.arm(arm_of(c)).releasing = true; }),
+          suction_off(arm_of)};
+}
+
 std::string kit_owner(const Context& c) {
   // Never throws: a finally update may run after the kit was replaced (an update's abort).
   const Kit* k = belief(c).kit(c.arg(0).as_string(), to_int(c.arg(1)));
@@ -400,10 +406,7 @@ std::vector<Stmt> release_steps(IntOf arm_of, std::function<Pose(const Context&)
     return cmd::descend_to(arm_of(c), t.xyz.z() + top_of(held_type(belief(c), arm_of(c))) +
                                           L::kCupMargin + o.place_gap);
   }));
-  s.push_back(assign<Belief>("releasing", [=](Belief& b, const Context& c) {
-    b.arm(arm_of(c)).releasing = true;
-  }));
-  s.push_back(suction_off(arm_of));
+  for (Stmt& r : release_grip(arm_of)) s.push_back(std::move(r));
   s.push_back(assign<Belief>("part := released", [=](Belief& b, const Context& c) {
     b.mark_released(arm_of(c), target_of(c));
   }));

@@ -101,6 +101,9 @@ using OwnerOf = std::function<std::string(const Context&)>;
 /// suction(arm_of(c), off / on).
 [[nodiscard]] Stmt suction_off(IntOf arm_of);
 [[nodiscard]] Stmt suction_on(IntOf arm_of);
+/// The arm lets go of its part on purpose: releasing (the grip's loss is expected, not a drop),
+/// then suction off. What the belief makes of the part after is the caller's.
+[[nodiscard]] std::vector<Stmt> release_grip(IntOf arm_of);
 /// The type of the part arm `arm` holds ("" when none is believed).
 [[nodiscard]] std::string held_type(const Belief& b, int arm);
 /// Height of a part's top above its origin.

@@ -9,15 +9,6 @@ namespace raekit::domain::methods {
 
 namespace {
 
-/// The let-go of a discard, wherever it happens (the event on the way, or at the transit's
-/// end): suction off, the part released on purpose.
-std::vector<Stmt> let_go_steps(IntOf arm_of) {
-  using namespace acting;
-  return {assign<Belief>("releasing",
-                         [=](Belief& b, const Context& c) { b.arm(arm_of(c)).releasing = true; }),
-          command([=](const Context& c) { return cmd::suction(arm_of(c), false); })};
-}
-
 /// discard(agv, part)'s claim key: the kit on the tray's AGV.
 std::string tray_owner(const Context& c) { return arm_owner(to_int(c.arg(0))); }
 
@@ -67,7 +58,7 @@ void register_discard(MethodLibrary& lib, const Options& o) {
                   // No let-go on the way (e.g. a rollout without the run loop): let go here,
                   // over the area's far side.
                   if_([](const Context& c) { return belief(c).arm(to_int(c.param(0))).held != 0; },
-                      let_go_steps(arm_param)),
+                      release_grip(arm_param)),
                   assign<Belief>("part thrown away",
                                  [](Belief& b, const Context& c) {
                                    const int id = to_int(c.arg(1));
@@ -116,7 +107,7 @@ void register_discard(MethodLibrary& lib, const Options& o) {
   lib.add(MethodTemplate{
       .name = "m_let_go",
       .task = "let_go",
-      .body = program(cat(let_go_steps(arm_arg),
+      .body = program(cat(release_grip(arm_arg),
                           {assign<Belief>("thrown away", [](Belief& b, const Context& c) {
                             ArmBelief& a = b.arm(to_int(c.arg(0)));
                             b.mark_discarded(to_int(c.arg(0)));

@@ -52,22 +52,15 @@ Eigen::Vector3d cup_point(const Context& c, int side, double gap) {
   return handover_point() + side * (h / 2 + L::kCupMargin + gap) * giver_axis(g);
 }
 
-/// withdraw(giver, d), its failure left in Context::last.
-acting::Stmt withdraw_giver(double d) {
-  return acting::step([d](const Context& c) -> Step {
-    return acting::TryCommand{cmd::withdraw(to_int(c.arg(0)), d)};
+/// withdraw(arm_of(c), d), its failure left in Context::last (a shorter one may follow).
+acting::Stmt try_withdraw(IntOf arm_of, double d) {
+  return acting::step([arm_of, d](const Context& c) -> Step {
+    return acting::TryCommand{cmd::withdraw(arm_of(c), d)};
   });
 }
 
 bool failed_last(const Context& c) {
   return c.last && c.last->state == acting::CommandState::failed;
-}
-
-/// withdraw(receiver, d), its failure left in Context::last.
-acting::Stmt withdraw_receiver(double d) {
-  return acting::step([d](const Context& c) -> Step {
-    return acting::TryCommand{cmd::withdraw(to_int(c.arg(1)), d)};
-  });
 }
 
 /// The receiver is at the hand-over (receiver_at_handover): a hand-over in another turn failed
@@ -105,8 +98,8 @@ void register_flip(MethodLibrary& lib, const Options& o) {
           // nearest where it starts, and coming from another task it faced the part in a
           // posture whose fourth link met the pulley's rim (qual_b_1 seed 4, every turn).
           if_(receiver_still_there,
-              {suction_off(receiver), withdraw_receiver(kGiverWithdraw),
-               if_(failed_last, {withdraw_receiver(kGiverWithdraw / 2)})},
+              {suction_off(receiver), try_withdraw(receiver, kGiverWithdraw),
+               if_(failed_last, {try_withdraw(receiver, kGiverWithdraw / 2)})},
               {motion(receiver, [](const Context& c) { return cmd::move_home(to_int(c.arg(1))); })}),
           // The giver presents the part: its top face on the cup, the part's centre at the
           // hand-over point.
@@ -131,9 +124,7 @@ void register_flip(MethodLibrary& lib, const Options& o) {
                       [](const Context& c) { return cmd::withdraw(to_int(c.arg(1)), kMeetGap); }),
                fail("hand-over: the receiver's cup did not grip")}),
           // Both cups hold it: the giver lets go.
-          assign<Belief>("giver releasing",
-                         [](Belief& b, const Context& c) { b.arm(to_int(c.arg(0))).releasing = true; }),
-          suction_off(giver),
+          seq(release_grip(giver)),
           assign<Belief>("receiver holds the part",
                          [](Belief& b, const Context& c) {
                            b.mark_handed_over(to_int(c.arg(0)), to_int(c.arg(1)));
@@ -144,8 +135,9 @@ void register_flip(MethodLibrary& lib, const Options& o) {
           // position is next to the receiver's part (arm conflict); the receiver leaves first.
           // The hand-over is done whatever this costs: a line the arm cannot follow all the way
           // (a joint jump near its reach) is tried shorter, then left to the next motion's plan.
-          withdraw_giver(kGiverWithdraw), if_(failed_last, {withdraw_giver(kGiverWithdraw / 2)}),
-          if_(failed_last, {withdraw_giver(kGiverWithdraw / 4)}),
+          try_withdraw(giver, kGiverWithdraw),
+          if_(failed_last, {try_withdraw(giver, kGiverWithdraw / 2)}),
+          if_(failed_last, {try_withdraw(giver, kGiverWithdraw / 4)}),
       })});
   (void)o;
 }

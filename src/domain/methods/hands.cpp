@@ -12,9 +12,8 @@ namespace {
 /// cameras, or lost).
 std::vector<Stmt> drop_here(int arm) {
   using namespace acting;
-  return {assign<Belief>("releasing", [=](Belief& b, const Context&) { b.arm(arm).releasing = true; }),
-          command(cmd::suction(arm, false)),
-          assign<Belief>("dropped", [=](Belief& b, const Context&) { b.mark_discarded(arm); })};
+  return cat(release_grip([arm](const Context&) { return arm; }),
+             {assign<Belief>("dropped", [=](Belief& b, const Context&) { b.mark_discarded(arm); })});
 }
 
 /// clear_hands(owner)'s owner: its argument, "" (no kit: only unclaimed arms) without one.

@@ -2,6 +2,7 @@
 // reach, what can be fetched, the hand-off spot, AGVs, the discard area.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <utility>
 
 #include "common.hpp"
@@ -127,14 +128,12 @@ bool handoff_spot(const Belief& b, const std::string& type, Eigen::Vector3d* spo
   // where the best spot overlaps two rods' ends by 1.6 cm; its relays succeed on seeds 1-5.
   constexpr double kStep = 0.0125, kWall = 0.08, kEnough = 0.05, kWorst = -0.025;
   struct Best {
-    double clear = -1e9, centre = 0;
-    int order = 0;
+    double clear, centre;
+    int bin;
     Eigen::Vector3d p;
-  } best;
-  bool found = false;
-  int order = 0;
+  };
+  std::optional<Best> best;
   for (int bin : {4, 3}) {
-    ++order;
     const Eigen::Vector3d centre(L::kBinX, L::kBinY[bin - 1], L::kBinFloorZ);
     const double half = L::kBinSize / 2;
     std::vector<sim::Placed> near;  // the believed parts in or by the bin
@@ -155,19 +154,19 @@ bool handoff_spot(const Belief& b, const std::string& type, Eigen::Vector3d* spo
         double clear = kEnough;
         for (const sim::Placed& q : near) clear = std::min(clear, sim::clearance(c, q));
         const double off = (p - centre).head<2>().norm();
-        const bool better = clear > best.clear + 1e-9 ||
-                            (std::abs(clear - best.clear) <= 1e-9 &&
-                             (order < best.order || (order == best.order && off < best.centre)));
+        // Bin 4 comes first, so a tie from bin 3 never wins; within a bin, the nearer its centre.
+        const bool better = !best || clear > best->clear + 1e-9 ||
+                            (std::abs(clear - best->clear) <= 1e-9 && bin == best->bin &&
+                             off < best->centre);
         if (clear < kWorst || !better) continue;
         const Eigen::Vector3d top = p + Eigen::Vector3d(0, 0, 0.08);
         if (!can_reach(1, top, 0.12) || !can_reach(2, top, 0.12)) continue;
-        best = {clear, off, order, p};
-        found = true;
+        best = Best{clear, off, bin, p};
       }
     }
   }
-  if (found && spot) *spot = best.p;
-  return found;
+  if (best && spot) *spot = best->p;
+  return best.has_value();
 }
 
 int handoff_part(const Belief& b, const Eigen::Vector3d& spot, const std::string& type) {

@@ -117,6 +117,10 @@ std::vector<Stmt> fetch_and_hand_over(const Options& o) {
 
 void register_transfer(MethodLibrary& lib, const Options& o) {
   using namespace acting;
+  // The two-arm methods' parameters: (1, 2) and (2, 1).
+  const auto both_ways = [](const Task&, const State&) {
+    return std::vector<Values>{{1, 2}, {2, 1}};
+  };
   lib.add(MethodTemplate{
       .name = "m_direct",
       .task = "transfer",
@@ -139,7 +143,7 @@ void register_transfer(MethodLibrary& lib, const Options& o) {
       .name = "m_relay",
       .task = "transfer",
       .parameters = {"from", "to"},
-      .params = [](const Task&, const State&) { return std::vector<Values>{{1, 2}, {2, 1}}; },
+      .params = both_ways,
       .applicable = applicable<Belief>([=](const Task& t, const Values& p, const Belief& b) {
         return can_relay(b, task_slot(t), to_int(p[0]), to_int(p[1]), o);
       }),
@@ -157,7 +161,7 @@ void register_transfer(MethodLibrary& lib, const Options& o) {
       .name = "m_flip",
       .task = "transfer",
       .parameters = {"giver", "receiver"},
-      .params = [](const Task&, const State&) { return std::vector<Values>{{1, 2}, {2, 1}}; },
+      .params = both_ways,
       .applicable = applicable<Belief>([=](const Task& t, const Values& p, const Belief& b) {
         return can_flip(b, task_slot(t), to_int(p[0]), to_int(p[1]), o);
       }),
@@ -171,7 +175,7 @@ void register_transfer(MethodLibrary& lib, const Options& o) {
       .name = "m_flip_relay",
       .task = "transfer",
       .parameters = {"arm", "helper"},
-      .params = [](const Task&, const State&) { return std::vector<Values>{{1, 2}, {2, 1}}; },
+      .params = both_ways,
       .applicable = applicable<Belief>([=](const Task& t, const Values& p, const Belief& b) {
         return can_flip_relay(b, task_slot(t), to_int(p[0]), to_int(p[1]), o);
       }),
