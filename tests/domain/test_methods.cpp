@@ -891,6 +891,65 @@ TEST(MethodsOnFakePlatform, APickNextToTheOtherArmsSpotWaitsUntilItLeaves) {
   EXPECT_FALSE(r.b.arm(1).work_y.has_value()) << "done there after the retreat";
 }
 
+// Issue 18: an arm that waits for a spot holds none of its own meanwhile. Two arms each waiting
+// for the spot the other had claimed before waited until the time limit (ARIAC qual_a_3 seed 5:
+// arm1's claim from a failed approach, arm2 placing a stocked part next to it: 400 s).
+TEST(MethodsOnFakePlatform, AnArmWaitingForASpotGivesUpTheSpotItHad) {
+  FakeRun r;
+  r.b.announce(order("o", {product("p0", "gear_part", 0.1, 0.1)}, {"agv1"}));
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  r.b.kits[0].agv = 1;
+  r.b.arm(1).work_y = L::kBinY[5];        // left over from a pick that failed
+  r.b.arm(2).work_y = L::kBinY[4] - 0.3;  // arm2 works 0.3 m from the gear
+  std::vector<bool> arm1_had_spot;
+  r.platform.on_done = [&](const acting::Command& c) {
+    if (c.name != "wait") return;
+    arm1_had_spot.push_back(r.b.arm(1).work_y.has_value());
+    if (arm1_had_spot.size() == 3) r.b.arm(2).work_y.reset();
+  };
+  r.run_task(acting::Task{"fill_slot", {std::string("o"), 0, 0}});
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_EQ(arm1_had_spot, std::vector<bool>(3, false));
+}
+
+// Issue 18: waits have deadlines. A spot the other arm never leaves fails the pick after
+// spot_wait_max s of waiting, not at the time limit.
+TEST(MethodsOnFakePlatform, AWaitForASpotEndsAtItsDeadline) {
+  MethodOptions o;
+  o.spot_wait_max = 5.0;
+  FakeRun r;
+  r.lib = make_library(o);
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  r.b.arm(2).work_y = L::kBinY[4] - 0.3;
+  r.run_task(kGetGear1);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.reason.find("the other arm works there"), std::string::npos) << r.reason;
+  // 0.5 s waits while the engine's clock (0.1 s a step here) passes 5 s.
+  const auto waits = std::count(r.platform.started.begin(), r.platform.started.end(),
+                                std::string("wait(0.5)"));
+  EXPECT_GE(waits, 5);
+  EXPECT_LE(waits, 60);
+  EXPECT_LT(r.b.time(), 20.0);
+}
+
+// A pick that fails leaves the part's spot: the claim would keep the other arm away while this
+// arm tries something else. A pick that grips keeps it (the arm is still there).
+TEST(MethodsOnFakePlatform, AFailedPickLeavesItsSpot) {
+  FakeRun r;
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  r.platform.fail_next("approach", 50);
+  r.run_task(kGetGear1);
+  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.trace.grep("work spot").empty());
+  EXPECT_FALSE(r.b.arm(1).work_y.has_value());
+
+  FakeRun ok;
+  ok.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  ok.run_task(kGetGear1);
+  ASSERT_TRUE(ok.success) << ok.reason;
+  EXPECT_TRUE(ok.b.arm(1).work_y.has_value());
+}
+
 // Issue 19: clear_hands of one kit claims a free arm it clears, so that the other kit cannot
 // send it elsewhere meanwhile (its commands failed "arm 1 is busy" and cost it slots).
 TEST(MethodsOnFakePlatform, ClearingAFreeArmClaimsItForTheClearing) {

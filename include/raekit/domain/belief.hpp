@@ -101,6 +101,8 @@ struct ArmBelief {
   /// The y of the spot the arm works at (claim_spot: a part it picks, a place it puts one);
   /// none when it is done there (after a place's retreat, or when its transfer ended).
   std::optional<double> work_y;
+  /// Sim time the arm started waiting for a work spot (claim_spot), for the wait's deadline.
+  double spot_wait_since = 0.0;
 };
 
 /// A belt part seen for the first time: when it was on the belt's start (its sighting moved back at

@@ -49,6 +49,10 @@ struct MethodOptions {
   /// m in y kept between the spots where the two arms work at once (claim_spot): closer, the
   /// links and the held parts of arms picking side by side in the middle bins touch.
   double arm_spacing = 0.8;
+  /// s an arm waits at most for the other arm to leave a work spot near the one it needs
+  /// (claim_spot); then the method fails (Retry) instead of waiting for the time limit. A
+  /// backstop: the waits the protocol allows last a transfer (about 30 s) or a belt part's wait.
+  double spot_wait_max = 120.0;
   /// An order's kits on both AGVs are built at once, each by the arm on its side (concurrent
   /// build_kit stacks); false: one kit after the other.
   bool kits_at_once = true;

@@ -137,11 +137,36 @@ acting::Finally release_arms(OwnerOf owner_of) {
 Stmt claim_spot(IntOf arm_of, std::function<double(const Context&)> y_of, const Options& o) {
   using namespace acting;
   auto near = [=](const Context& c) { return near_other_spot(belief(c), arm_of(c), y_of(c), o); };
+  auto may_wait = [=](const Context& c) {
+    const Belief& b = belief(c);
+    return !out_of_time(b, o) && b.time() - b.arm(arm_of(c)).spot_wait_since < o.spot_wait_max;
+  };
   return seq({
-      wait_while_blocked(near, "the other arm works there", o),
+      if_(near,
+          {// An arm that waits for a spot has left its last one (a failed pick's, or the part
+           // it just picked: it is on its way with it): that claim would only hold up the other
+           // arm, and two arms each waiting for the other's old spot wait for ever (ARIAC
+           // qual_a_3 seed 5: arm1's claim from a failed approach against arm2's place of a
+           // stocked part, 400 s to the time limit).
+           assign<Belief>("leave the last spot; spot wait since := now",
+                          [=](Belief& b, const Context& c) {
+                            ArmBelief& a = b.arm(arm_of(c));
+                            a.work_y.reset();
+                            a.spot_wait_since = b.time();
+                          }),
+           while_([=](const Context& c) { return near(c) && may_wait(c); },
+                  {command(cmd::wait(0.5))}),
+           if_(near, {fail("the other arm works there")})}),
       assign<Belief>("work spot",
                      [=](Belief& b, const Context& c) { b.arm(arm_of(c)).work_y = y_of(c); }),
   });
+}
+
+acting::Finally leave_spot_unless_gripping(IntOf arm_of) {
+  return [arm_of = std::move(arm_of)](acting::State& s, const Context& c) {
+    ArmBelief& a = acting::state_as<Belief>(s).arm(arm_of(c));
+    if (!a.gripping) a.work_y.reset();
+  };
 }
 
 Stmt leave_spot(IntOf arm_of) {

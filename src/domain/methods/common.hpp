@@ -82,13 +82,18 @@ using OwnerOf = std::function<std::string(const Context&)>;
 [[nodiscard]] acting::Finally release_arms(OwnerOf owner_of);
 /// Wait (0.5 s at a time, while there is time) until the other arm works at no spot within
 /// o.arm_spacing (in y) of `y_of(c)`, then make it arm `arm_of(c)`'s work spot (ArmBelief::
-/// work_y). Fails when time runs out first. Two arms at work at once so never pick or place side
+/// work_y). While it waits it has no spot of its own. Fails when time runs out first or after
+/// o.spot_wait_max s of waiting. Two arms at work at once so never pick or place side
 /// by side (the platform's clearance checks would refuse or stop them, and two arms next to each
 /// other could each block the other's way out).
 [[nodiscard]] Stmt claim_spot(IntOf arm_of, std::function<double(const Context&)> y_of,
                               const Options& o);
 /// Arm `arm_of(c)` is done at its work spot.
 [[nodiscard]] Stmt leave_spot(IntOf arm_of);
+/// A finally update for a pick: an arm that ends it without a part (the pick failed) is done at
+/// the part's spot, which its claim would otherwise keep from the other arm while this arm
+/// tries something else (a belt part's wait, another bin).
+[[nodiscard]] acting::Finally leave_spot_unless_gripping(IntOf arm_of);
 /// An arm motion that waits and tries again (0.5 s, up to 20 times) when the platform refuses it
 /// for the other arm's committed motion ("arm conflict") or stops it for coming too close to the
 /// other arm ("arm proximity"): with both arms at work those are passing, not failures of the

@@ -64,7 +64,8 @@ void register_pick(MethodLibrary& lib, const Options& o) {
           return can_take(b, arm, to_int(p[0]), where, o) &&
                  (where == Where::Tray || !stray_to_take_first(b, arm, t.args.at(1).as_string(), o));
         }),
-        .body = program(pick_steps(arm0, part0, where == Where::Belt, o))};
+        .body = program(pick_steps(arm0, part0, where == Where::Belt, o)),
+        .finally = leave_spot_unless_gripping(arm0)};
   };
   // A part the cameras see on a tray that we did not put there (dropped, or placed off its
   // target so that the slot's check did not find it): re-picked first, and while one lying
@@ -82,7 +83,8 @@ void register_pick(MethodLibrary& lib, const Options& o) {
         .applicable = applicable<Belief>([=](const Task& t, const Values&, const Belief& b) {
           return pickable(b, int_arg(t, 1));
         }),
-        .body = program(pick_steps(arm0, part_arg, belt, o))};
+        .body = program(pick_steps(arm0, part_arg, belt, o)),
+        .finally = leave_spot_unless_gripping(arm0)};
   };
   lib.add(pick_known("m_pick_bin", pickable_from_bin, false));
   lib.add(pick_known("m_pick_belt", pickable_from_belt, true));
