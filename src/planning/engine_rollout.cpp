@@ -1,5 +1,6 @@
 #include "raekit/planning/engine_rollout.hpp"
 
+#include <functional>
 #include <stdexcept>
 
 #include "raekit/acting/engine.hpp"
@@ -13,12 +14,16 @@ void EngineRolloutOptions::validate() const {
 namespace {
 
 /// The first root choice goes to the candidate; a root Retry marks the candidate failed; every
-/// other choice is the fallback's (ArbitrarySelector seeded with the rollout's seed).
+/// other choice is the nested policy's when the request has one (UPOM), else the fallback's
+/// (ArbitrarySelector seeded with the rollout's seed).
 class ForcedFirstSelector final : public acting::MethodSelector {
  public:
   ForcedFirstSelector(const acting::MethodInstance& candidate, std::uint64_t seed,
-                      bool retry_candidate)
-      : candidate_(candidate), fallback_(seed), retry_candidate_(retry_candidate) {}
+                      bool retry_candidate, NestedPolicy* nested)
+      : candidate_(candidate), fallback_(seed), retry_candidate_(retry_candidate),
+        nested_(nested) {}
+  /// What the rollout has spent so far, for the nested policy (set once the engine exists).
+  void set_cost(std::function<double()> cost) { cost_ = std::move(cost); }
 
   std::size_t choose(const acting::Task& task,
                      const std::vector<acting::MethodInstance>& candidates,
@@ -35,6 +40,7 @@ class ForcedFirstSelector final : public acting::MethodSelector {
       candidate_failed_ = true;
       return 0;
     }
+    if (nested_) return nested_->choose(task, candidates, state, context, cost_ ? cost_() : 0.0);
     return fallback_.choose(task, candidates, state, context);
   }
 
@@ -50,6 +56,8 @@ class ForcedFirstSelector final : public acting::MethodSelector {
   const acting::MethodInstance& candidate_;
   ArbitrarySelector fallback_;
   bool retry_candidate_;
+  NestedPolicy* nested_;
+  std::function<double()> cost_;
   bool forced_ = false;
   bool not_applicable_ = false;
   bool candidate_failed_ = false;
@@ -79,13 +87,20 @@ RolloutFn make_engine_rollout(const acting::MethodLibrary& library, PlatformFact
     acting::State& state = *request.state;
     SimulatedPlatform sim = factory(state, request);
     if (!sim.platform) throw std::runtime_error("make_engine_rollout: factory gave no platform");
-    ForcedFirstSelector selector(request.method, request.seed, options.retry_candidate);
+    NestedPolicy* nested = request.nested.get();
+    ForcedFirstSelector selector(request.method, request.seed, options.retry_candidate, nested);
     acting::EngineOptions eo;
     eo.max_depth = request.depth;
     acting::Engine engine(library, *sim.platform, selector, state, eo);
     FailureListener failures(selector);
     engine.add_listener(failures);
     const acting::StackId id = engine.post_task(request.task);
+    auto stack_cost = [&engine, id] {
+      for (const auto& s : engine.agenda())
+        if (s.id == id) return s.cost;
+      return 0.0;
+    };
+    if (nested) selector.set_cost(stack_cost);
 
     RolloutOutcome out;
     std::string broken;  // why the platform cannot go on (sim.broken)
@@ -101,14 +116,20 @@ RolloutFn make_engine_rollout(const acting::MethodLibrary& library, PlatformFact
       ++steps;
       if (sim.advance) sim.advance();
       if (sim.broken) broken = sim.broken();
-      if (selector.stop() || !broken.empty()) break;
+      if (selector.stop() || !broken.empty() || (nested && nested->cut())) break;
     }
     out.sim_time = now();
     if (!broken.empty()) {
       out.success = false;
       out.reason = broken;
-      for (const auto& s : engine.agenda())
-        if (s.id == id) out.cost = s.cost;
+      out.cost = stack_cost();
+      engine.abort(id, "rollout ended");
+    } else if (nested && nested->cut() && !selector.stop() && !engine.outcome(id)) {
+      // The depth cut: neither success nor failure; the policy values it (cost + cost to go).
+      out.cut = true;
+      out.reason = "cut at the depth limit";
+      out.cost = stack_cost();
+      if (options.cost_to_go) out.cost_to_go = options.cost_to_go(request.task, state);
       engine.abort(id, "rollout ended");
     } else if (const auto o = engine.outcome(id); o && !selector.stop()) {
       out.success = o->success;
@@ -119,10 +140,7 @@ RolloutFn make_engine_rollout(const acting::MethodLibrary& library, PlatformFact
                                                                 : selector.failure())
                    : out.truncated ? "truncated at the horizon"
                                    : "unfinished";
-      for (const auto& s : engine.agenda()) {
-        if (s.id == id) out.cost = s.cost;
-      }
-      if (o) out.cost = o->cost;
+      out.cost = o ? o->cost : stack_cost();
       out.success = false;
       engine.abort(id, "rollout ended");
     }

@@ -1,7 +1,8 @@
 #pragma once
 /// A generic RAE-Plan rollout: a second acting::Engine over the cloned state, with the domain's
 /// MethodLibrary, a simulated Platform built per rollout, and ArbitrarySelector(rollout seed) for
-/// the nested choices (the fallback selector). The first choice for the task is forced to the
+/// the nested choices (the fallback selector), or the request's NestedPolicy when it has one
+/// (UPOM), which may also cut the rollout short. The first choice for the task is forced to the
 /// candidate being evaluated; the rollout runs it to its end, its failure, the depth limit or the
 /// horizon.
 #include <cstddef>
@@ -45,6 +46,10 @@ struct EngineRolloutOptions {
   /// failure: the candidate itself is evaluated. When true, the nested engine retries the task
   /// with other methods (chosen by the fallback selector), estimating "this method first".
   bool retry_candidate = false;
+  /// A domain estimate of the cost still to go for `task` (the rollout's root task) in `state`,
+  /// called only when a nested policy cuts the rollout (UPOM's heuristic at the depth cut).
+  /// Empty: 0.
+  std::function<double(const acting::Task& task, const acting::State& state)> cost_to_go = {};
 
   /// Throws std::invalid_argument when max_steps is 0.
   void validate() const;

@@ -29,6 +29,24 @@
 
 namespace raekit::planning {
 
+class WorkerPool;  // the rollout workers (src/planning/worker_pool.hpp)
+
+/// The nested choices of a rollout when they are not RAE's arbitrary ones: UPOM's tree policy
+/// (planning/upom.hpp). One object per rollout, used on the worker that runs it only.
+class NestedPolicy {
+ public:
+  virtual ~NestedPolicy() = default;
+  /// The index into `candidates` (never empty) for a choice below the rollout's root choice;
+  /// `cost` is what the rollout has spent so far.
+  [[nodiscard]] virtual std::size_t choose(const acting::Task& task,
+                                           const std::vector<acting::MethodInstance>& candidates,
+                                           const acting::State& state,
+                                           const acting::ChoiceContext& context, double cost) = 0;
+  /// True once the rollout is to stop where it is (a depth cut): checked after every engine step.
+  /// The method chosen at the cut is pushed but the rollout ends before it runs a step.
+  [[nodiscard]] virtual bool cut() const = 0;
+};
+
 /// What one rollout is asked to simulate: refine `task` with `method` on `state` (a clone, owned
 /// by the rollout: mutate it freely).
 struct RolloutRequest {
@@ -47,6 +65,8 @@ struct RolloutRequest {
   /// Which pool worker runs it (0..threads-1), for per-worker resources (e.g. one World each).
   /// A rollout's outcome must not depend on it.
   std::size_t worker = 0;
+  /// The nested choices (empty: ArbitrarySelector(seed), RAE-Plan's). Set by UPOM.
+  std::shared_ptr<NestedPolicy> nested;
 };
 
 /// What one rollout found.
@@ -56,6 +76,12 @@ struct RolloutOutcome {
   double sim_time = 0.0;  ///< simulated seconds the rollout covered
   bool truncated = false; ///< stopped at the depth/horizon before the method ended
   std::string reason;     ///< why it failed ("" on success), for traces and debugging
+  /// The nested policy cut the rollout (RolloutRequest::nested): neither success nor failure,
+  /// `cost` is what it spent up to the cut.
+  bool cut = false;
+  /// At a cut: the rollout's domain estimate of the cost still to go from where it stopped
+  /// (EngineRolloutOptions::cost_to_go; 0 without one).
+  double cost_to_go = 0.0;
 };
 
 /// A rollout: must be callable concurrently from several threads (one request per call).
@@ -199,12 +225,11 @@ class RaePlanSelector final : public acting::MethodSelector {
   [[nodiscard]] std::uint64_t seed() const { return seed_; }
 
  private:
-  class Pool;
   RolloutFn rollout_;
   RaePlanOptions options_;
   std::uint64_t seed_;
   ArbitrarySelector fallback_;
-  std::unique_ptr<Pool> pool_;
+  std::unique_ptr<WorkerPool> pool_;
   std::function<void(const DecisionRecord&)> on_decision_;
   std::vector<DecisionRecord> records_;
   PlanningStats stats_;
