@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "raekit/common/random.hpp"
-#include "worker_pool.hpp"
+#include "rollout_batch.hpp"
 
 namespace raekit::planning {
 
@@ -89,22 +89,13 @@ std::size_t RaePlanSelector::choose(const acting::Task& task,
                                     const std::vector<acting::MethodInstance>& candidates,
                                     const acting::State& state,
                                     const acting::ChoiceContext& context) {
-  using Clock = std::chrono::steady_clock;
-  if (candidates.size() <= 1) {
-    ++stats_.trivial_decisions;
-    return 0;
-  }
-  if (options_.plan_task && !options_.plan_task(task)) {
-    ++stats_.unplanned;
-    return fallback_.pick(context.decision, candidates.size());
-  }
+  using Clock = DecisionClock;
+  if (const auto c = shortcut_choice(task, candidates.size(), context, options_.plan_task,
+                                     fallback_, stats_))
+    return *c;
   const auto t0 = Clock::now();
   DecisionRecord rec;
-  rec.decision = context.decision;
-  rec.stack = context.stack;
-  rec.depth = context.depth;
-  rec.retry = context.retry;
-  rec.task = task.to_string();
+  fill_decision(rec, task, context);
 
   const std::size_t n = candidates.size();
   std::size_t evaluated = options_.breadth == 0 ? n : std::min(n, options_.breadth);
@@ -114,50 +105,27 @@ std::size_t RaePlanSelector::choose(const acting::Task& task,
     evaluated = std::min(evaluated, options_.max_rollouts);
     samples = std::max<std::size_t>(1, options_.max_rollouts / evaluated);
   }
-  const auto deadline =
-      options_.decision_budget_s > 0.0
-          ? t0 + std::chrono::duration_cast<Clock::duration>(
-                     std::chrono::duration<double>(options_.decision_budget_s))
-          : Clock::time_point::max();
+  const auto deadline = decision_deadline(t0, options_.decision_budget_s);
 
   // Requests are prepared on this thread (State::clone and body copies need not be thread-safe).
   const std::size_t jobs = evaluated * samples;
-  std::vector<RolloutRequest> requests(jobs);
+  std::vector<RolloutRequest> requests;
+  requests.reserve(jobs);
   for (std::size_t c = 0; c < evaluated; ++c) {
     for (std::size_t s = 0; s < samples; ++s) {
-      RolloutRequest& r = requests[c * samples + s];
-      r.task = task;
-      r.candidate = c;
-      r.sample = s;
-      r.method = candidates[c];
-      r.state = state.clone();
-      r.seed = rollout_seed(seed_, context.decision, c, s);
-      r.decision = context.decision;
-      r.depth = options_.depth;
-      r.horizon_s = options_.horizon_s;
-      r.deadline = deadline;
+      requests.push_back(make_request(task, candidates[c], c, s, state,
+                                      rollout_seed(seed_, context.decision, c, s),
+                                      context.decision, options_.depth, options_.horizon_s,
+                                      deadline));
     }
   }
-  std::vector<std::optional<RolloutOutcome>> results(jobs);
-  std::vector<std::exception_ptr> errors(jobs);
   std::atomic<bool> skipped{false};
   const bool strict = options_.strict_budget && options_.decision_budget_s > 0.0;
-  pool_->run(jobs, [&](std::size_t i, std::size_t worker) {
-    if (strict && Clock::now() >= deadline) {
-      skipped.store(true);
-      return;
-    }
-    try {
-      requests[i].worker = worker;
-      results[i] = rollout_(requests[i]);
-    } catch (...) {
-      errors[i] = std::current_exception();
-    }
-    requests[i].state.reset();  // free the clone on the worker
+  const auto results = run_requests(*pool_, rollout_, requests, [&] {
+    if (!strict || Clock::now() < deadline) return false;
+    skipped.store(true);
+    return true;
   });
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
 
   // Aggregate in (candidate, sample) order: the sums, hence the choice, are thread-independent.
   rec.estimates.resize(n);

@@ -9,7 +9,7 @@
 #include <unordered_map>
 
 #include "raekit/common/random.hpp"
-#include "worker_pool.hpp"
+#include "rollout_batch.hpp"
 
 namespace raekit::planning {
 
@@ -217,28 +217,15 @@ std::size_t UpomSelector::choose(const acting::Task& task,
                                  const std::vector<acting::MethodInstance>& candidates,
                                  const acting::State& state,
                                  const acting::ChoiceContext& context) {
-  using Clock = std::chrono::steady_clock;
-  if (candidates.size() <= 1) {
-    ++stats_.trivial_decisions;
-    return 0;
-  }
-  if (options_.plan_task && !options_.plan_task(task)) {
-    ++stats_.unplanned;
-    return fallback_.pick(context.decision, candidates.size());
-  }
+  using Clock = DecisionClock;
+  if (const auto c = shortcut_choice(task, candidates.size(), context, options_.plan_task,
+                                     fallback_, stats_))
+    return *c;
   const auto t0 = Clock::now();
-  const auto deadline =
-      options_.decision_budget_s > 0.0
-          ? t0 + std::chrono::duration_cast<Clock::duration>(
-                     std::chrono::duration<double>(options_.decision_budget_s))
-          : Clock::time_point::max();
+  const auto deadline = decision_deadline(t0, options_.decision_budget_s);
   const bool strict = options_.strict_budget && options_.decision_budget_s > 0.0;
   UpomDecisionRecord rec;
-  rec.decision = context.decision;
-  rec.stack = context.stack;
-  rec.depth = context.depth;
-  rec.retry = context.retry;
-  rec.task = task.to_string();
+  fill_decision(rec, task, context);
 
   const std::size_t n = candidates.size();
   std::vector<std::string> names(n);
@@ -274,7 +261,8 @@ std::size_t UpomSelector::choose(const acting::Task& task,
       sums[c] = roots[c].sum;
       parent += visits[c];
     }
-    std::vector<RolloutRequest> requests(size);
+    std::vector<RolloutRequest> requests;
+    requests.reserve(size);
     std::vector<std::shared_ptr<UctPolicy>> policies(size);
     std::vector<std::size_t> in_batch(n, 0);  // rollouts of this batch under each candidate
     for (std::size_t i = 0; i < size; ++i) {
@@ -285,32 +273,13 @@ std::size_t UpomSelector::choose(const acting::Task& task,
       // none of the batch has seen: the frozen tree cannot tell them apart otherwise.
       policies[i] = std::make_shared<UctPolicy>(tree, root_keys[c], options_.depth,
                                                 options_.exploration, in_batch[c]++);
-      RolloutRequest& r = requests[i];
-      r.task = task;
-      r.candidate = c;
-      r.sample = first + i;
-      r.method = candidates[c];
-      r.state = state.clone();
-      r.seed = upom_rollout_seed(seed_, context.decision, first + i);
-      r.decision = context.decision;
-      r.depth = options_.max_stack;
-      r.horizon_s = options_.horizon_s;
-      r.deadline = deadline;
-      r.nested = policies[i];
+      requests.push_back(make_request(task, candidates[c], c, first + i, state,
+                                      upom_rollout_seed(seed_, context.decision, first + i),
+                                      context.decision, options_.max_stack, options_.horizon_s,
+                                      deadline));
+      requests.back().nested = policies[i];
     }
-    std::vector<std::optional<RolloutOutcome>> results(size);
-    std::vector<std::exception_ptr> errors(size);
-    pool_->run(size, [&](std::size_t i, std::size_t worker) {
-      try {
-        requests[i].worker = worker;
-        results[i] = rollout_(requests[i]);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-      requests[i].state.reset();  // free the clone on the worker
-    });
-    for (const auto& e : errors)
-      if (e) std::rethrow_exception(e);
+    const auto results = run_requests(*pool_, rollout_, requests);
 
     // Backpropagation in rollout-index order: the tree, hence the next batch, is
     // thread-independent. A node's value is the utility of the rest of the rollout from it.

@@ -105,7 +105,9 @@ TEST(Upom, FindsTheOptimumANestedArbitraryChoiceHidesWithFewerRollouts) {
   ASSERT_EQ(u.arms.size(), 4u);
   for (const auto& a : u.arms) {
     EXPECT_DOUBLE_EQ(a.value, a.method == "u_fast()" ? 1.0 : 0.05) << a.method;
-    if (a.method != "u_fast()") EXPECT_LT(2 * a.visits, u.arms[2].visits) << a.method;
+    if (a.method != "u_fast()") {
+      EXPECT_LT(2 * a.visits, u.arms[2].visits) << a.method;
+    }
   }
   EXPECT_EQ(u.arms[2].method, "u_fast()");  // arms in the order first chosen
   EXPECT_EQ(upom.stats().decisions, 1u);

@@ -1,0 +1,97 @@
+#pragma once
+/// What RAE-Plan and UPOM do alike around a decision's rollouts (private to the planning
+/// module): the shortcut choices, the deadline, the request, and running a batch on the pool.
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "raekit/planning/rae_plan.hpp"
+#include "worker_pool.hpp"
+
+namespace raekit::planning {
+
+using DecisionClock = std::chrono::steady_clock;
+
+/// The choice made without rollouts, if any: the single candidate (a trivial decision), or RAE's
+/// (`fallback` at the decision) for a task `plan_task` does not plan; counted in `stats`.
+inline std::optional<std::size_t> shortcut_choice(
+    const acting::Task& task, std::size_t candidates, const acting::ChoiceContext& context,
+    const std::function<bool(const acting::Task&)>& plan_task, const ArbitrarySelector& fallback,
+    PlanningStats& stats) {
+  if (candidates <= 1) {
+    ++stats.trivial_decisions;
+    return 0;
+  }
+  if (plan_task && !plan_task(task)) {
+    ++stats.unplanned;
+    return fallback.pick(context.decision, candidates);
+  }
+  return std::nullopt;
+}
+
+/// The wall-clock deadline of a decision started at `t0` with `budget_s` seconds (0: none).
+inline DecisionClock::time_point decision_deadline(DecisionClock::time_point t0, double budget_s) {
+  if (budget_s <= 0.0) return DecisionClock::time_point::max();
+  return t0 + std::chrono::duration_cast<DecisionClock::duration>(
+                  std::chrono::duration<double>(budget_s));
+}
+
+/// The decision fields every record has (DecisionRecord, UpomDecisionRecord).
+template <class Record>
+void fill_decision(Record& rec, const acting::Task& task, const acting::ChoiceContext& context) {
+  rec.decision = context.decision;
+  rec.stack = context.stack;
+  rec.depth = context.depth;
+  rec.retry = context.retry;
+  rec.task = task.to_string();
+}
+
+/// A request for a rollout of candidate `candidate` (`method`) on a clone of `state`. Made on
+/// the engine's thread: State::clone and body copies need not be thread-safe.
+inline RolloutRequest make_request(const acting::Task& task, const acting::MethodInstance& method,
+                                   std::size_t candidate, std::size_t sample,
+                                   const acting::State& state, std::uint64_t seed,
+                                   std::uint64_t decision, std::size_t depth, double horizon_s,
+                                   DecisionClock::time_point deadline) {
+  RolloutRequest r;
+  r.task = task;
+  r.candidate = candidate;
+  r.sample = sample;
+  r.method = method;
+  r.state = state.clone();
+  r.seed = seed;
+  r.decision = decision;
+  r.depth = depth;
+  r.horizon_s = horizon_s;
+  r.deadline = deadline;
+  return r;
+}
+
+/// Runs every request on the pool; outcome i is request i's, empty where `skip()` (checked as a
+/// rollout would start) said not to run it. An exception thrown by a rollout is rethrown, the
+/// first in request order, once all have finished.
+inline std::vector<std::optional<RolloutOutcome>> run_requests(
+    WorkerPool& pool, const RolloutFn& rollout, std::vector<RolloutRequest>& requests,
+    const std::function<bool()>& skip = {}) {
+  std::vector<std::optional<RolloutOutcome>> results(requests.size());
+  std::vector<std::exception_ptr> errors(requests.size());
+  pool.run(requests.size(), [&](std::size_t i, std::size_t worker) {
+    if (skip && skip()) return;
+    try {
+      requests[i].worker = worker;
+      results[i] = rollout(requests[i]);
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+    requests[i].state.reset();  // free the clone on the worker
+  });
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  return results;
+}
+
+}  // namespace raekit::planning
