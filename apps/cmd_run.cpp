@@ -1,4 +1,4 @@
-// `raekit run ORDER [--engine rae|rae-plan] [--seed N] [--out result.json] [--trace trace.jsonl]
+// `raekit run ORDER [--engine rae|rae-plan|upom] [--seed N] [--out result.json] [--trace trace.jsonl]
 // [--quiet] [--max-time S] [--frames DIR] [--video out.mp4] [--fps N] [--camera NAME|all]
 // [--size WxH] [--no-ghosts] [--tray-shots DIR] [--threads N --samples K --breadth B --horizon S --depth D --budget S
 // --strict-budget --max-rollouts N --utility U --no-belt-prior --drop-prior P]`: one run of RAE
@@ -36,6 +36,13 @@ struct RunArgs {
   raekit::render::RecorderOptions rec;
   std::string size = "640x480";
   std::vector<std::string> params;  ///< --param NAME=VALUE, set through the engine's ParamSet
+  /// Flags shared by the planning engines (--threads, --depth, ...) as (flag, param, value):
+  /// set through the chosen engine's ParamSet when it declares the parameter (rae-plan's are
+  /// also bound to RunOptions::plan directly; upom's live in RunOptions::upom).
+  struct Alias {
+    std::string flag, param, value;
+  };
+  std::vector<Alias> aliases;
   bool no_ghosts = false;           ///< --no-ghosts: frames without target ghosts
   std::string tray_shots;           ///< --tray-shots DIR: a PNG of each tray at each delivery
 };
@@ -43,11 +50,30 @@ struct RunArgs {
 /// The size of a tray shot: portrait, like the tray (0.5 x 0.7 m) under its tray{N}_top camera.
 constexpr int kTrayShotWidth = 240, kTrayShotHeight = 360;
 
+/// Records a flag shared by the planning engines, to be set through the engine's parameters.
+void add_alias(RunArgs& a, const char* flag, const char* param, const std::string& value) {
+  a.aliases.push_back({flag, param, value});
+}
+/// A CLI11 `each` callback recording flag `flag` as parameter `param`.
+std::function<void(const std::string&)> alias_of(std::shared_ptr<RunArgs> a, const char* flag,
+                                                 const char* param) {
+  return [a = std::move(a), flag, param](const std::string& v) { add_alias(*a, flag, param, v); };
+}
+
 /// The engine's declared parameters set from --param (InputError naming a bad one: exit 2,
 /// before the cell is built).
 void apply_params(RunArgs& a) {
-  if (a.params.empty()) return;
+  if (a.opts.plan.strict_budget) add_alias(a, "--strict-budget", "strict_budget", "true");
+  if (a.params.empty() && a.aliases.empty()) return;
   const raekit::ParamSet ps = a.opts.engine_params();
+  for (const auto& al : a.aliases) {
+    if (!ps.has(al.param)) continue;  // an engine without it ignores the flag (rae)
+    try {
+      ps.set(al.param, al.value);
+    } catch (const std::invalid_argument& e) {
+      throw raekit::InputError(al.flag, 0, fmt::format("engine {}: {}", a.opts.engine, e.what()));
+    }
+  }
   for (const auto& p : a.params) {
     try {
       ps.set(p);
@@ -229,7 +255,7 @@ RAEKIT_COMMAND(
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<RunArgs>();
       sub.add_option("ORDER", a->opts.order, "Order file (ARIAC trial YAML)")->required();
-      sub.add_option("--engine", a->opts.engine, "Method selector (rae, rae-plan)")
+      sub.add_option("--engine", a->opts.engine, "Method selector (rae, rae-plan, upom; `raekit engines`)")
           ->capture_default_str();
       sub.add_option("--seed", a->opts.seed, "Seed of the world, sensors, planner and selector")
           ->capture_default_str()
@@ -261,8 +287,12 @@ RAEKIT_COMMAND(
                      "to the result's artifacts.tray_shots)");
       // Look-ahead options of planning engines (rae-plan); other engines ignore them.
       auto& p = a->opts.plan;
-      sub.add_option("--threads", p.threads, "rae-plan: rollout worker threads (default: cores)")
-          ->check(raekit::app::at_least(1));
+      // The flags rae-plan and upom share: bound to RunOptions::plan and also applied through
+      // the chosen engine's parameters (apply_params), which is how upom gets them.
+      sub.add_option("--threads", p.threads,
+                     "rae-plan, upom: rollout worker threads (default: cores)")
+          ->check(raekit::app::at_least(1))
+          ->each(alias_of(a, "--threads", "threads"));
       sub.add_option("--samples", p.samples, "rae-plan: rollouts per candidate method (k)")
           ->capture_default_str()
           ->check(raekit::app::at_least(1));
@@ -273,17 +303,23 @@ RAEKIT_COMMAND(
       sub.add_option("--horizon", p.horizon_s,
                      "rae-plan: simulated seconds per rollout (0 = to the method's end)")
           ->capture_default_str()
-          ->check(raekit::app::finite_non_negative());
-      sub.add_option("--depth", p.depth, "rae-plan: refinement depth limit of a rollout")
+          ->check(raekit::app::finite_non_negative())
+          ->each(alias_of(a, "--horizon", "horizon"));
+      sub.add_option("--depth", p.depth,
+                     "rae-plan: refinement depth limit of a rollout; upom: refinements before "
+                     "the cut (d_max)")
           ->capture_default_str()
-          ->check(raekit::app::at_least(1));
+          ->check(raekit::app::at_least(1))
+          ->each(alias_of(a, "--depth", "depth"));
       sub.add_option("--budget", p.decision_budget_s,
                      "rae-plan: wall seconds per decision (0 = none; reported unless "
                      "--strict-budget)")
           ->capture_default_str()
-          ->check(raekit::app::finite_non_negative());
+          ->check(raekit::app::finite_non_negative())
+          ->each(alias_of(a, "--budget", "budget"));
       sub.add_flag("--strict-budget", p.strict_budget,
-                   "rae-plan: past the budget, take RAE's choice (results then depend on load)");
+                   "rae-plan: past the budget, take RAE's choice; upom: start no batch (results "
+                   "then depend on load)");
       sub.add_option("--max-rollouts", p.max_rollouts,
                      "rae-plan: deterministic cap on rollouts per decision (0 = none)")
           ->capture_default_str()
@@ -333,13 +369,45 @@ RAEKIT_COMMAND(
       sub.add_option_function<std::string>(
              "--utility",
              [a](const std::string& u) {
+               // rae-plan's names set RunOptions::plan; upom's (efficiency, success) reach
+               // upom through its parameters; a name neither knows is refused here.
+               if (u == "efficiency" || u == "success") {
+                 add_alias(*a, "--utility", "utility", u);
+                 return;
+               }
                try {
                  a->opts.plan.utility = raekit::planning::utility_from_string(u);
                } catch (const std::invalid_argument& e) {
-                 throw CLI::ValidationError("--utility", e.what());
+                 throw CLI::ValidationError(
+                     "--utility", std::string(e.what()) + "; upom: efficiency or success");
+               }
+               add_alias(*a, "--utility", "utility", u);
+             },
+             "rae-plan: success_then_efficiency (default) or expected_efficiency; upom: "
+             "efficiency (default) or success");
+      // UPOM's own (docs/upom.md); other engines ignore them.
+      auto& u = a->opts.upom;
+      sub.add_option("--rollouts", u.rollouts, "upom: rollouts per decision (n_ro)")
+          ->capture_default_str()
+          ->check(raekit::app::at_least(1));
+      sub.add_option("--exploration", u.exploration,
+                     "upom: UCB1 constant C (values scaled by the node's best mean)")
+          ->capture_default_str()
+          ->check(raekit::app::finite_non_negative());
+      sub.add_option("--batch", u.batch,
+                     "upom: rollouts run against the same tree (the determinism unit)")
+          ->capture_default_str()
+          ->check(raekit::app::at_least(1));
+      sub.add_option_function<std::string>(
+             "--heuristic",
+             [a](const std::string& h) {
+               try {
+                 a->opts.upom.heuristic = raekit::planning::upom_heuristic_from_string(h);
+               } catch (const std::invalid_argument& e) {
+                 throw CLI::ValidationError("--heuristic", e.what());
                }
              },
-             "rae-plan: success_then_efficiency (default) or expected_efficiency");
+             "upom: the value at the depth cut: none (default) or cost-to-go");
       sub.add_option("--param", a->params,
                      "An engine parameter NAME=VALUE (repeatable), as the engine declares it "
                      "(`raekit engines` lists them); the flags above are its aliases");

@@ -83,27 +83,73 @@ class DecisionOutcomes final : public acting::Listener {
   std::map<std::pair<acting::StackId, std::size_t>, std::uint64_t> open_;  ///< -> decision
 };
 
-EngineSelector make_rae_plan(const SelectorContext& c) {
+nlohmann::json to_json(const planning::UpomDecisionRecord& r) {
+  nlohmann::json cands = nlohmann::json::array();
+  for (const auto& e : r.estimates) {
+    // rae-plan's fields (rollouts = visits) and UCT's: visits and the mean utility (value).
+    cands.push_back({{"method", e.method},
+                     {"evaluated", e.visits > 0},
+                     {"rollouts", e.visits},
+                     {"visits", e.visits},
+                     {"value", e.value},
+                     {"success", e.success_rate},
+                     {"cost", e.mean_cost},
+                     {"efficiency", e.efficiency},
+                     {"cuts", e.cuts},
+                     {"truncated", e.truncated},
+                     {"sim_time", e.mean_sim_time},
+                     {"failure", e.failure}});
+  }
+  nlohmann::json nodes = nlohmann::json::array();
+  for (const auto& n : r.nodes) {
+    nlohmann::json arms = nlohmann::json::array();
+    for (const auto& a : n.arms)
+      arms.push_back({{"method", a.method}, {"visits", a.visits}, {"value", a.value}});
+    nodes.push_back({{"task", n.task}, {"at", n.at}, {"visits", n.visits}, {"arms", arms}});
+  }
+  return {{"engine", "upom"},
+          {"decision", r.decision},
+          {"stack", r.stack},
+          {"depth", r.depth},
+          {"retry", r.retry},
+          {"task", r.task},
+          {"candidates", std::move(cands)},
+          {"nodes", std::move(nodes)},
+          {"nodes_total", r.nodes_total},
+          {"chosen", r.chosen},
+          {"method", r.estimates.at(r.chosen).method},
+          {"rollouts", r.rollouts},
+          {"batches", r.batches},
+          {"wall_s", r.wall_s},
+          {"budget_hit", r.budget_hit},
+          {"fell_back", r.fell_back}};
+}
+
+/// A whole order or kit does not end within a rollout's horizon (max_sim_s): every candidate
+/// would be truncated, i.e. tie. Their choices are RAE's; all the others are planned.
+bool planned_kitting_task(const acting::Task& t) {
+  return t.name != "fulfil_order" && t.name != "build_kit";
+}
+
+/// The kitting rollouts of a planning engine, from the belief (never the run's World).
+planning::RolloutFn kitting_rollout_of(const SelectorContext& c, const std::string& engine) {
   if (!c.cell || !c.trial || !c.library)
-    throw InputError("engine", 0, "rae-plan needs the cell, the trial and the method library");
+    throw InputError("engine", 0, engine + " needs the cell, the trial and the method library");
   KittingRolloutOptions ro;  // rollouts use the run's library (built with c.methods)
   ro.world.sample_arrivals = c.rollout_arrivals;
   ro.world.world.sleep = c.sleep;
   ro.world.drop_region_prior = c.drop_region_prior;
-  planning::RaePlanOptions po = c.plan;
-  if (!po.plan_task) {
-    // A whole order or kit does not end within a rollout's horizon (max_sim_s): every
-    // candidate would be truncated, i.e. tie. Their choices are RAE's; all the others are planned.
-    po.plan_task = [](const acting::Task& t) {
-      return t.name != "fulfil_order" && t.name != "build_kit";
-    };
-  }
-  auto sel = std::make_unique<planning::RaePlanSelector>(
-      make_kitting_rollout(c.cell->model, c.cell->parts, *c.trial, *c.library, ro), po, c.seed);
-  planning::RaePlanSelector* raw = sel.get();
+  return make_kitting_rollout(c.cell->model, c.cell->parts, *c.trial, *c.library, ro);
+}
+
+/// The EngineSelector of a planning selector `sel` (RaePlanSelector or UpomSelector): its
+/// counters, its decisions traced as "plan_decision" and their outcomes as "plan_outcome".
+template <class Selector>
+EngineSelector planning_engine(std::unique_ptr<Selector> sel, const SelectorContext& c) {
+  Selector* raw = sel.get();
   EngineSelector e;
   auto outcomes = std::make_shared<DecisionOutcomes>(c.trace);
-  raw->set_on_decision([trace = c.trace, outcomes](const planning::DecisionRecord& r) {
+  raw->set_on_decision([trace = c.trace, outcomes](const auto& r) {
     outcomes->planned(r.decision);
     if (trace) trace("plan_decision", to_json(r));
   });
@@ -119,18 +165,41 @@ EngineSelector make_rae_plan(const SelectorContext& c) {
   return e;
 }
 
+EngineSelector make_rae_plan(const SelectorContext& c) {
+  planning::RaePlanOptions po = c.plan;
+  if (!po.plan_task) po.plan_task = planned_kitting_task;
+  return planning_engine(
+      std::make_unique<planning::RaePlanSelector>(kitting_rollout_of(c, "rae-plan"), po, c.seed),
+      c);
+}
+
+EngineSelector make_upom(const SelectorContext& c) {
+  planning::UpomOptions uo = c.upom;
+  if (!uo.plan_task) uo.plan_task = planned_kitting_task;
+  return planning_engine(
+      std::make_unique<planning::UpomSelector>(kitting_rollout_of(c, "upom"), uo, c.seed), c);
+}
+
 struct Entry {
   SelectorFactory factory;
   EngineInfo info;
 };
 
 /// rae-plan's parameters: the look-ahead's own (RaePlanOptions) and the rollouts' priors.
-void declare_rae_plan(ParamSet& ps, const EngineParamTargets& t) {
-  t.plan->declare_params(ps);
+void declare_rollout_priors(ParamSet& ps, const EngineParamTargets& t) {
   ps.declare("belt_prior", "rollouts sample future belt arrivals from the belief's belt prior",
              *t.rollout_arrivals);
   ps.declare("drop_prior", "probability that a spot where a grip was lost is a drop region",
              *t.drop_region_prior);
+}
+void declare_rae_plan(ParamSet& ps, const EngineParamTargets& t) {
+  t.plan->declare_params(ps);
+  declare_rollout_priors(ps, t);
+}
+/// upom's parameters: UpomOptions' and the same rollout priors.
+void declare_upom(ParamSet& ps, const EngineParamTargets& t) {
+  t.upom->declare_params(ps);
+  declare_rollout_priors(ps, t);
 }
 
 std::map<std::string, Entry>& registry() {
@@ -149,7 +218,13 @@ std::map<std::string, Entry>& registry() {
        {make_rae_plan,
         {"RAE-Plan: at each choice, candidate methods simulated in rollouts from the belief; "
          "the best by success, then efficiency, is executed",
-         declare_rae_plan}}}};
+         declare_rae_plan}}},
+      {"upom",
+       {make_upom,
+        {"UPOM: at each choice, UCT over the refinement tree in rollouts from the belief: "
+         "methods chosen by UCB1 at the root and at every nested choice; the best mean is "
+         "executed (docs/upom.md)",
+         declare_upom}}}};
   return r;
 }
 std::mutex& registry_mutex() {
@@ -196,7 +271,7 @@ ParamSet engine_params(const std::string& name, const EngineParamTargets& target
   const EngineInfo info = engine_info(name);
   ParamSet ps;
   if (info.params) {
-    if (!targets.plan || !targets.rollout_arrivals || !targets.drop_region_prior)
+    if (!targets.plan || !targets.rollout_arrivals || !targets.drop_region_prior || !targets.upom)
       throw std::invalid_argument("engine_params: every target must be set");
     info.params(ps, targets);
   }

@@ -17,6 +17,45 @@ void KittingRolloutOptions::validate() const {
   if (!std::isfinite(max_sim_s) || max_sim_s <= 0.0) {
     throw std::invalid_argument("KittingRolloutOptions: max_sim_s must be finite and > 0");
   }
+  if (!std::isfinite(transfer_cost) || transfer_cost < 0.0) {
+    throw std::invalid_argument("KittingRolloutOptions: transfer_cost must be finite and >= 0");
+  }
+}
+
+double kitting_cost_to_go(const acting::Task& task, const Belief& belief, double transfer_cost) {
+  auto slot_cost = [&](const Slot& sl) {
+    if (sl.state != SlotState::Pending) return 0.0;
+    for (int a = 1; a <= 2; ++a) {
+      const BeliefPart* held = belief.arm(a).held > 0 ? belief.find(belief.arm(a).held) : nullptr;
+      if (held && held->type == sl.product.type) return 0.5 * transfer_cost;
+    }
+    return transfer_cost;
+  };
+  auto kit_cost = [&](const Kit& k) {
+    double h = 0.0;
+    for (const Slot& sl : k.slots) h += slot_cost(sl);
+    return h;
+  };
+  const auto& args = task.args;
+  if (task.name == "fulfil_order" && !args.empty() && args[0].is_string()) {
+    double h = 0.0;
+    for (const Kit& k : belief.kits)
+      if (k.live_for(args[0].as_string())) h += kit_cost(k);
+    return h;
+  }
+  // The first (order, shipment[, slot]) run of arguments naming a kit of the belief.
+  for (std::size_t j = 0; j + 1 < args.size(); ++j) {
+    if (!args[j].is_string() || !args[j + 1].is_int()) continue;
+    const Kit* k = belief.kit(args[j].as_string(), static_cast<int>(args[j + 1].as_int()));
+    if (!k) continue;
+    if (j + 2 < args.size() && args[j + 2].is_int()) {
+      const auto slot = args[j + 2].as_int();
+      if (slot < 0 || static_cast<std::size_t>(slot) >= k->slots.size()) return 0.0;
+      return slot_cost(k->slots[static_cast<std::size_t>(slot)]);
+    }
+    return kit_cost(*k);
+  }
+  return 0.0;
 }
 
 sim::BeliefSnapshot snapshot_of(const Belief& belief, double horizon_s) {
@@ -159,6 +198,12 @@ planning::RolloutFn make_kitting_rollout(sim::ModelPtr model, sim::PartRegistry 
     return sim;
   };
   planning::EngineRolloutOptions eo = options.engine;
+  if (!eo.cost_to_go) {
+    eo.cost_to_go = [cost = options.transfer_cost](const acting::Task& task,
+                                                   const acting::State& state) {
+      return kitting_cost_to_go(task, acting::state_as<Belief>(state), cost);
+    };
+  }
   const double period = options.world.world.control_period;
   eo.max_steps = std::min<std::size_t>(
       eo.max_steps, static_cast<std::size_t>(std::ceil(options.max_sim_s / period)) + 1);

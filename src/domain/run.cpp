@@ -48,7 +48,7 @@ nlohmann::json PhysicsOptions::to_json() const {
 }
 
 ParamSet RunOptions::engine_params() {
-  return domain::engine_params(engine, {&plan, &rollout_arrivals, &drop_region_prior});
+  return domain::engine_params(engine, {&plan, &rollout_arrivals, &drop_region_prior, &upom});
 }
 
 void RunOptions::validate() const {
@@ -64,6 +64,7 @@ void RunOptions::validate() const {
   methods.validate();
   try {
     plan.validate();
+    upom.validate();
   } catch (const std::invalid_argument& e) {
     throw InputError("run", 0, e.what());
   }
@@ -654,6 +655,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   sctx.trial = &trial;
   sctx.methods = &opt.methods;
   sctx.plan = opt.plan;
+  sctx.upom = opt.upom;
   sctx.rollout_arrivals = opt.rollout_arrivals;
   sctx.sleep = opt.physics.sleep;
   sctx.drop_region_prior = opt.drop_region_prior;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,21 @@ inline std::vector<nlohmann::json> read_trace(const std::string& path) {
   std::string line;
   while (std::getline(in, line)) out.push_back(nlohmann::json::parse(line));
   return out;
+}
+
+/// A planning engine's decisions in a trace: the plan_decision and plan_outcome events by
+/// decision index.
+struct PlannedDecisions {
+  std::map<std::uint64_t, nlohmann::json> decided, happened;
+};
+inline PlannedDecisions planned_decisions(const std::vector<nlohmann::json>& trace) {
+  PlannedDecisions p;
+  for (const auto& e : trace) {
+    if (e.value("k", "") != "event") continue;
+    if (e["event"] == "plan_decision") p.decided[e["decision"].get<std::uint64_t>()] = e;
+    if (e["event"] == "plan_outcome") p.happened[e["decision"].get<std::uint64_t>()] = e;
+  }
+  return p;
 }
 
 inline std::string describe(const metrics::RunResult& r) {

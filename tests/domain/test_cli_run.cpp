@@ -158,3 +158,55 @@ TEST(RunCliSlow, PlanningOptionsReachTheResult) {
   EXPECT_EQ(q["cost"], r["cost"]);
   EXPECT_EQ(q["planned_decisions"], r["planned_decisions"]);
 }
+
+// upom's options: its own flags, the shared ones (--threads, --depth, --utility, ...) and
+// --param; bad values are refused before the cell is built (exit 2, the option named).
+TEST(RunCli, BadUpomOptionsAreBadInput) {
+  for (const auto& [args, needle] :
+       {std::pair<std::string, std::string>{"--engine upom --utility expected_efficiency",
+                                            "unknown utility 'expected_efficiency'"},
+        {"--engine upom --utility best", "--utility"},
+        {"--engine upom --param rollouts=0", "rollouts must be at least 1"},
+        {"--engine upom --param heuristic=zero", "unknown heuristic 'zero'"},
+        {"--engine upom --heuristic zero", "--heuristic"},
+        {"--engine upom --rollouts 0", "--rollouts"},
+        {"--engine upom --batch 0", "--batch"},
+        {"--engine upom --exploration -1", "--exploration"},
+        {"--engine upom --param samples=2", "unknown parameter samples (known: rollouts"}}) {
+    const Outcome o = run_err("run " + kDefault + " --quiet " + args);
+    EXPECT_EQ(o.code, 2) << args << ": " << o.err;
+    EXPECT_NE(o.err.find(needle), std::string::npos) << args << ": " << o.err;
+  }
+  // rae-plan's own utility names stay rae-plan's; rae ignores both.
+  const Outcome o = run_err("run " + kDefault + " --quiet --engine rae-plan --utility success");
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_NE(o.err.find("unknown utility 'success'"), std::string::npos) << o.err;
+}
+
+// The upom options reach the planner: the short run of PlanningOptionsReachTheResult (one
+// planned get_part decision) with 3 rollouts, by flags and by --param alike.
+TEST(RunCliSlow, UpomOptionsReachTheResult) {
+  const auto out = std::filesystem::temp_directory_path() / "raekit_cli_upom.json";
+  nlohmann::json first;
+  for (const std::string args :
+       {"--threads 1 --rollouts 3 --depth 8 --utility success --heuristic cost-to-go",
+        "--param threads=1 --param rollouts=3 --param depth=8 --param utility=success "
+        "--param heuristic=cost-to-go"}) {
+    std::filesystem::remove(out);
+    const Outcome o = run_err("run " + kDefault + " --engine upom --max-time 2 --seed 4 --quiet "
+                              "--out " + out.string() + " " + args);
+    ASSERT_EQ(o.code, 0) << o.err;
+    std::ifstream in(out);
+    const auto r = nlohmann::json::parse(in);
+    EXPECT_EQ(r["engine"], "upom");
+    EXPECT_EQ(r["rollouts"].get<int>(), 3) << r.dump();
+    EXPECT_EQ(r["planned_decisions"].get<int>(), 1) << r.dump();
+    EXPECT_GT(r["planning_time"].get<double>(), 0.0);
+    if (first.is_null()) {
+      first = r;
+    } else {
+      EXPECT_EQ(r["cost"], first["cost"]);
+      EXPECT_EQ(r["sim_time"], first["sim_time"]);
+    }
+  }
+}

@@ -25,6 +25,7 @@
 #include "raekit/orders/parse.hpp"
 #include "raekit/sim/belief_world.hpp"
 #include "raekit/sim/scene.hpp"
+#include "domain/slow_helpers.hpp"
 
 using namespace raekit;
 using namespace raekit::domain;
@@ -356,12 +357,7 @@ TEST(RaePlanKittingSlow, TraceHasDecisionsAndTheirOutcomes) {
   EXPECT_GT(r.rollouts, 0);
   EXPECT_GT(r.planning_time, 0.0);
   EXPECT_GT(r.decisions, 0);
-  std::map<std::uint64_t, nlohmann::json> decided, happened;
-  for (const auto& e : read_jsonl(path)) {
-    if (e.value("k", "") != "event") continue;
-    if (e["event"] == "plan_decision") decided[e["decision"].get<std::uint64_t>()] = e;
-    if (e["event"] == "plan_outcome") happened[e["decision"].get<std::uint64_t>()] = e;
-  }
+  auto [decided, happened] = domain::testing::planned_decisions(read_jsonl(path));
   ASSERT_FALSE(decided.empty());
   for (const auto& [d, e] : decided) {
     ASSERT_GE(e["candidates"].size(), 2u);

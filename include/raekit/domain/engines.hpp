@@ -1,8 +1,10 @@
 #pragma once
 /// The method selectors `raekit run --engine NAME` can use, by name: a small registry so that
 /// another engine (e.g. "rae-plan") is added without touching the domain's code. "rae" (RAE's
-/// arbitrary choice, planning::ArbitrarySelector(seed)) and "rae-plan" (planning::RaePlanSelector
-/// over domain::make_kitting_rollout, options from SelectorContext::plan) are built in.
+/// arbitrary choice, planning::ArbitrarySelector(seed)), "rae-plan" (planning::RaePlanSelector
+/// over domain::make_kitting_rollout, options from SelectorContext::plan) and "upom"
+/// (planning::UpomSelector over the same rollouts, options from SelectorContext::upom) are built
+/// in.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -17,6 +19,7 @@
 #include "raekit/orders/trial.hpp"
 #include "raekit/common/params.hpp"
 #include "raekit/planning/rae_plan.hpp"
+#include "raekit/planning/upom.hpp"
 #include "raekit/sim/scene.hpp"
 
 #include <nlohmann/json.hpp>
@@ -34,6 +37,7 @@ struct SelectorContext {
   const orders::Trial* trial = nullptr;    ///< the trial as loaded (public information only)
   const MethodOptions* methods = nullptr;  ///< the tunables `library` was built with
   planning::RaePlanOptions plan = {};      ///< look-ahead options (--threads, --samples, ...)
+  planning::UpomOptions upom = {};         ///< UPOM's options (--rollouts, --exploration, ...)
   bool rollout_arrivals = true;    ///< rollouts sample belt arrivals (RunOptions)
   bool sleep = false;              ///< rollout worlds let resting parts sleep (RunOptions)
   double drop_region_prior = 0.5;  ///< rollouts' drop-region prior (RunOptions)
@@ -59,6 +63,7 @@ struct EngineParamTargets {
   planning::RaePlanOptions* plan = nullptr;
   bool* rollout_arrivals = nullptr;
   double* drop_region_prior = nullptr;
+  planning::UpomOptions* upom = nullptr;
 };
 /// Declares an engine's parameters in a ParamSet, bound to `targets` (OMPL's ParamSet: each
 /// planner declares its own; `raekit run --param NAME=VALUE` sets them, `raekit engines` lists).

@@ -35,6 +35,10 @@ struct KittingRolloutOptions {
   /// One belief World per pool worker, built once and reset per rollout (World::reset), instead
   /// of a new World per rollout. Same results either way (tested); much cheaper.
   bool reuse_worlds = true;
+  /// UPOM's cost-to-go at a depth cut (kitting_cost_to_go): the mean command cost of one
+  /// transfer, pick to place. 30: the m_direct rollouts measured in docs/rae_plan.md cost
+  /// 20-40.
+  double transfer_cost = 30.0;
 
   /// Throws std::invalid_argument for invalid nested options or a non-positive max_sim_s.
   void validate() const;
@@ -45,6 +49,15 @@ struct KittingRolloutOptions {
 /// arms' measured configurations, the belt prior's arrivals expected within `horizon_s`
 /// (Belief::belt_prior) and the drop spots not refuted (Belief::drop_sightings).
 [[nodiscard]] sim::BeliefSnapshot snapshot_of(const Belief& belief, double horizon_s = 90.0);
+
+/// UPOM's heuristic at a depth cut of a rollout whose root task is `task`: the slots `task` still
+/// has to fill in `belief` times `transfer_cost`, a pending slot whose product type an arm holds
+/// counting half (picked, not placed). A task naming a slot (transfer, fill_slot, place_part:
+/// order, shipment, slot) counts that slot; one naming a kit (build_kit: order, shipment) its
+/// pending slots; fulfil_order(order) those of its live kits; any other task (get_part,
+/// recover_part, ...) 0: nothing of a kit is known to remain for it.
+[[nodiscard]] double kitting_cost_to_go(const acting::Task& task, const Belief& belief,
+                                        double transfer_cost);
 
 /// A RolloutFn for RaePlanSelector over the kitting cell. `model` and `registry` are the shared
 /// cell (sim::Cell), `trial` the public trial; `library` must outlive the function. The state of

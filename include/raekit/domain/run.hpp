@@ -16,6 +16,7 @@
 #include "raekit/domain/methods.hpp"
 #include "raekit/metrics/result.hpp"
 #include "raekit/planning/rae_plan.hpp"
+#include "raekit/planning/upom.hpp"
 #include "raekit/sim/world.hpp"
 
 namespace raekit::domain {
@@ -55,6 +56,7 @@ struct RunOptions {
   int order_retries = 2;      ///< fulfil_order re-posted this many times after a failure
   MethodOptions methods;      ///< tunables of the operational models
   planning::RaePlanOptions plan;  ///< look-ahead options (engines that plan, e.g. "rae-plan")
+  planning::UpomOptions upom;     ///< UPOM's options ("upom"; docs/upom.md)
   /// rae-plan's rollouts sample future belt arrivals from the belief's belt prior (false: nothing
   /// arrives in a rollout; an ablation).
   bool rollout_arrivals = true;
