@@ -175,16 +175,8 @@ std::size_t RaePlanSelector::choose(const acting::Task& task,
     rec.chosen = best;
   }
 
-  ++stats_.decisions;
-  stats_.rollouts += rec.rollouts;
-  stats_.planning_time_s += rec.wall_s;
   if (rec.cap_hit) ++stats_.cap_hits;
-  if (rec.budget_hit) ++stats_.budget_hits;
-  if (rec.fell_back) ++stats_.fallbacks;
-  if (on_decision_) on_decision_(rec);
-  const std::size_t chosen = rec.chosen;
-  if (options_.keep_records) records_.push_back(std::move(rec));
-  return chosen;
+  return conclude_decision(std::move(rec), stats_, on_decision_, options_.keep_records, records_);
 }
 
 }  // namespace raekit::planning

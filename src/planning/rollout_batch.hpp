@@ -7,6 +7,7 @@
 #include <exception>
 #include <functional>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "raekit/planning/rae_plan.hpp"
@@ -92,6 +93,23 @@ inline std::vector<std::optional<RolloutOutcome>> run_requests(
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
   return results;
+}
+
+/// The end of a planned decision: counted in `stats`, reported to `on_decision`, kept in
+/// `records` when `keep`. Returns its choice.
+template <class Record>
+std::size_t conclude_decision(Record rec, PlanningStats& stats,
+                              const std::function<void(const Record&)>& on_decision, bool keep,
+                              std::vector<Record>& records) {
+  ++stats.decisions;
+  stats.rollouts += rec.rollouts;
+  stats.planning_time_s += rec.wall_s;
+  if (rec.budget_hit) ++stats.budget_hits;
+  if (rec.fell_back) ++stats.fallbacks;
+  if (on_decision) on_decision(rec);
+  const std::size_t chosen = rec.chosen;
+  if (keep) records.push_back(std::move(rec));
+  return chosen;
 }
 
 }  // namespace raekit::planning

@@ -376,15 +376,7 @@ std::size_t UpomSelector::choose(const acting::Task& task,
   const auto t1 = Clock::now();
   rec.wall_s = std::chrono::duration<double>(t1 - t0).count();
   rec.budget_hit = options_.decision_budget_s > 0.0 && t1 >= deadline;
-  ++stats_.decisions;
-  stats_.rollouts += rec.rollouts;
-  stats_.planning_time_s += rec.wall_s;
-  if (rec.budget_hit) ++stats_.budget_hits;
-  if (rec.fell_back) ++stats_.fallbacks;
-  if (on_decision_) on_decision_(rec);
-  const std::size_t chosen = rec.chosen;
-  if (options_.keep_records) records_.push_back(std::move(rec));
-  return chosen;
+  return conclude_decision(std::move(rec), stats_, on_decision_, options_.keep_records, records_);
 }
 
 }  // namespace raekit::planning
