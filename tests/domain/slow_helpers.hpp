@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "raekit/domain/run.hpp"
@@ -58,6 +59,18 @@ inline PlannedDecisions planned_decisions(const std::vector<nlohmann::json>& tra
     if (e["event"] == "plan_outcome") p.happened[e["decision"].get<std::uint64_t>()] = e;
   }
   return p;
+}
+
+/// Two runs' reproducible metrics are equal (the wall and planning times aside).
+inline void expect_same_metrics(const metrics::RunResult& a, const metrics::RunResult& b) {
+  EXPECT_EQ(a.score, b.score);
+  EXPECT_EQ(a.success, b.success);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.sim_time, b.sim_time);
+  EXPECT_EQ(a.retries, b.retries);
+  EXPECT_EQ(a.decisions, b.decisions);
+  EXPECT_EQ(a.rollouts, b.rollouts);
+  EXPECT_EQ(a.planned_decisions, b.planned_decisions);
 }
 
 inline std::string describe(const metrics::RunResult& r) {

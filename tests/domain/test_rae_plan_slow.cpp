@@ -384,13 +384,7 @@ TEST(RaePlanKittingSlow, TraceHasDecisionsAndTheirOutcomes) {
 TEST(RaePlanKittingSlow, ResultsDoNotDependOnThreads) {
   const metrics::RunResult a = run("default.yaml", "rae-plan", 2, 1);
   const metrics::RunResult b = run("default.yaml", "rae-plan", 2, 2);
-  EXPECT_EQ(a.score, b.score);
-  EXPECT_EQ(a.success, b.success);
-  EXPECT_EQ(a.cost, b.cost);
-  EXPECT_EQ(a.sim_time, b.sim_time);
-  EXPECT_EQ(a.retries, b.retries);
-  EXPECT_EQ(a.decisions, b.decisions);
-  EXPECT_EQ(a.rollouts, b.rollouts);
+  domain::testing::expect_same_metrics(a, b);
   std::printf("rae-plan default seed 2: wall %.1f s (1 thread) / %.1f s (2 threads), planning "
               "%.1f / %.1f s, %ld rollouts\n",
               a.wall_time, b.wall_time, a.planning_time, b.planning_time, a.rollouts);

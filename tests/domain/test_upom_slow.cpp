@@ -88,16 +88,20 @@ TEST(UpomKitting, CostToGoCountsThePendingSlotsOfTheTask) {
 // Every planned decision is traced with UCT's statistics: each candidate's visits (summing to
 // the rollouts) and mean value, the nested nodes (at most 8, the most visited first) and the
 // outcome of the chosen method; the result's planning counters agree with the trace.
+// orders/uncertain_relay.yaml: its transfer decision (m_direct(2) or m_relay(1, 2)) has nested
+// choices in the rollouts (place_part's m_place / m_place_again, the relay's get_part), unlike
+// default.yaml's decisions, whose rollouts meet none (docs/upom.md, "Measured").
 TEST(UpomKittingSlow, TraceHasVisitsValuesAndNestedNodes) {
   const auto dir = std::filesystem::temp_directory_path() / "raekit_upom";
   std::filesystem::create_directories(dir);
-  const std::string path = (dir / "default_upom.jsonl").string();
-  const metrics::RunResult r = run_upom("default.yaml", 1, 2, path);
+  const std::string path = (dir / "uncertain_relay_upom.jsonl").string();
+  const metrics::RunResult r = run_upom("uncertain_relay.yaml", 1, 2, path);
   auto [decided, happened] = domain::testing::planned_decisions(domain::testing::read_trace(path));
   ASSERT_FALSE(decided.empty());
   EXPECT_EQ(r.planned_decisions, static_cast<long>(decided.size()));
   EXPECT_EQ(r.rollouts, 4 * static_cast<long>(decided.size()));
   bool nested = false;
+  bool transfer_nested = false;  // the transfer decision explored place_part below m_direct(2)
   for (const auto& [d, e] : decided) {
     EXPECT_EQ(e["engine"], "upom");
     EXPECT_EQ(e["rollouts"], 4);
@@ -118,12 +122,15 @@ TEST(UpomKittingSlow, TraceHasVisitsValuesAndNestedNodes) {
       for (const auto& a : n["arms"]) arms += a["visits"].get<std::size_t>();
       EXPECT_EQ(arms, v) << n.dump();
       nested = true;
+      transfer_nested |= e["task"] == "transfer(order_0, 0, 0)" &&
+                         n["task"] == "place_part(2, order_0, 0, 0)";
     }
     ASSERT_TRUE(happened.count(d)) << "no outcome for decision " << d << ": " << e.dump();
     EXPECT_EQ(happened[d]["method"], e["method"]);
   }
   EXPECT_TRUE(nested);  // some rollout made a nested choice among several candidates
-  std::printf("upom default seed 1 (4 rollouts): %s, cost %.1f, sim %.1f s, planning %.1f s, "
+  EXPECT_TRUE(transfer_nested);
+  std::printf("upom uncertain_relay seed 1 (4 rollouts): %s, cost %.1f, sim %.1f s, planning %.1f s, "
               "%zu decisions\n",
               r.success ? "success" : "incomplete", r.cost, r.sim_time, r.planning_time,
               decided.size());
@@ -133,12 +140,5 @@ TEST(UpomKittingSlow, TraceHasVisitsValuesAndNestedNodes) {
 TEST(UpomKittingSlow, ResultsDoNotDependOnThreads) {
   const metrics::RunResult a = run_upom("default.yaml", 2, 1);
   const metrics::RunResult b = run_upom("default.yaml", 2, 2);
-  EXPECT_EQ(a.score, b.score);
-  EXPECT_EQ(a.success, b.success);
-  EXPECT_EQ(a.cost, b.cost);
-  EXPECT_EQ(a.sim_time, b.sim_time);
-  EXPECT_EQ(a.retries, b.retries);
-  EXPECT_EQ(a.decisions, b.decisions);
-  EXPECT_EQ(a.rollouts, b.rollouts);
-  EXPECT_EQ(a.planned_decisions, b.planned_decisions);
+  domain::testing::expect_same_metrics(a, b);
 }
