@@ -2,13 +2,12 @@
 
 #include <atomic>
 #include <cmath>
-#include <condition_variable>
 #include <exception>
-#include <mutex>
 #include <optional>
 #include <stdexcept>
 
 #include "raekit/common/random.hpp"
+#include "rollout_batch.hpp"
 
 namespace raekit::planning {
 
@@ -77,88 +76,11 @@ bool better(const CandidateEstimate& a, const CandidateEstimate& b, Utility util
   return a.efficiency > b.efficiency;
 }
 
-/// A fixed pool of workers running one batch of jobs at a time; run() blocks until the batch is
-/// done. Jobs are claimed in index order, but what a job computes must not depend on who runs it.
-class RaePlanSelector::Pool {
- public:
-  using Job = std::function<void(std::size_t job, std::size_t worker)>;
-
-  explicit Pool(std::size_t threads) {
-    for (std::size_t w = 1; w < threads; ++w) workers_.emplace_back([this, w] { loop(w); });
-  }
-  ~Pool() {
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      stop_ = true;
-    }
-    cv_.notify_all();
-    for (auto& t : workers_) t.join();
-  }
-
-  /// Runs jobs 0..n-1 on the workers and the calling thread (worker 0).
-  void run(std::size_t n, const Job& job) {
-    if (workers_.empty()) {
-      for (std::size_t i = 0; i < n; ++i) job(i, 0);
-      return;
-    }
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      job_ = &job;
-      n_ = n;
-      next_.store(0);
-      active_ = workers_.size();
-      ++generation_;
-    }
-    cv_.notify_all();
-    work(0);
-    std::unique_lock<std::mutex> lock(m_);
-    done_cv_.wait(lock, [this] { return active_ == 0; });
-    job_ = nullptr;
-  }
-
- private:
-  void work(std::size_t worker) {
-    for (;;) {
-      const std::size_t i = next_.fetch_add(1);
-      if (i >= n_) return;
-      (*job_)(i, worker);
-    }
-  }
-  void loop(std::size_t worker) {
-    std::uint64_t seen = 0;
-    for (;;) {
-      {
-        std::unique_lock<std::mutex> lock(m_);
-        cv_.wait(lock, [&] { return stop_ || generation_ != seen; });
-        if (stop_) return;
-        seen = generation_;
-      }
-      work(worker);
-      {
-        std::lock_guard<std::mutex> lock(m_);
-        --active_;
-      }
-      done_cv_.notify_one();
-    }
-  }
-
-  std::vector<std::thread> workers_;
-  std::mutex m_;
-  std::condition_variable cv_;
-  std::condition_variable done_cv_;
-  const Job* job_ = nullptr;
-  std::size_t n_ = 0;
-  std::atomic<std::size_t> next_{0};
-  std::size_t active_ = 0;
-  std::uint64_t generation_ = 0;
-  bool stop_ = false;
-};
-
 RaePlanSelector::RaePlanSelector(RolloutFn rollout, RaePlanOptions options, std::uint64_t seed)
     : rollout_(std::move(rollout)), options_(options), seed_(seed), fallback_(seed) {
   options_.validate();
   if (!rollout_) throw std::invalid_argument("RaePlanSelector: empty rollout function");
-  pool_ = std::make_unique<Pool>(options_.threads);
+  pool_ = std::make_unique<WorkerPool>(options_.threads);
 }
 
 RaePlanSelector::~RaePlanSelector() = default;
@@ -167,22 +89,13 @@ std::size_t RaePlanSelector::choose(const acting::Task& task,
                                     const std::vector<acting::MethodInstance>& candidates,
                                     const acting::State& state,
                                     const acting::ChoiceContext& context) {
-  using Clock = std::chrono::steady_clock;
-  if (candidates.size() <= 1) {
-    ++stats_.trivial_decisions;
-    return 0;
-  }
-  if (options_.plan_task && !options_.plan_task(task)) {
-    ++stats_.unplanned;
-    return fallback_.pick(context.decision, candidates.size());
-  }
+  using Clock = DecisionClock;
+  if (const auto c = shortcut_choice(task, candidates.size(), context, options_.plan_task,
+                                     fallback_, stats_))
+    return *c;
   const auto t0 = Clock::now();
   DecisionRecord rec;
-  rec.decision = context.decision;
-  rec.stack = context.stack;
-  rec.depth = context.depth;
-  rec.retry = context.retry;
-  rec.task = task.to_string();
+  fill_decision(rec, task, context);
 
   const std::size_t n = candidates.size();
   std::size_t evaluated = options_.breadth == 0 ? n : std::min(n, options_.breadth);
@@ -192,50 +105,27 @@ std::size_t RaePlanSelector::choose(const acting::Task& task,
     evaluated = std::min(evaluated, options_.max_rollouts);
     samples = std::max<std::size_t>(1, options_.max_rollouts / evaluated);
   }
-  const auto deadline =
-      options_.decision_budget_s > 0.0
-          ? t0 + std::chrono::duration_cast<Clock::duration>(
-                     std::chrono::duration<double>(options_.decision_budget_s))
-          : Clock::time_point::max();
+  const auto deadline = decision_deadline(t0, options_.decision_budget_s);
 
   // Requests are prepared on this thread (State::clone and body copies need not be thread-safe).
   const std::size_t jobs = evaluated * samples;
-  std::vector<RolloutRequest> requests(jobs);
+  std::vector<RolloutRequest> requests;
+  requests.reserve(jobs);
   for (std::size_t c = 0; c < evaluated; ++c) {
     for (std::size_t s = 0; s < samples; ++s) {
-      RolloutRequest& r = requests[c * samples + s];
-      r.task = task;
-      r.candidate = c;
-      r.sample = s;
-      r.method = candidates[c];
-      r.state = state.clone();
-      r.seed = rollout_seed(seed_, context.decision, c, s);
-      r.decision = context.decision;
-      r.depth = options_.depth;
-      r.horizon_s = options_.horizon_s;
-      r.deadline = deadline;
+      requests.push_back(make_request(task, candidates[c], c, s, state,
+                                      rollout_seed(seed_, context.decision, c, s),
+                                      context.decision, options_.depth, options_.horizon_s,
+                                      deadline));
     }
   }
-  std::vector<std::optional<RolloutOutcome>> results(jobs);
-  std::vector<std::exception_ptr> errors(jobs);
   std::atomic<bool> skipped{false};
   const bool strict = options_.strict_budget && options_.decision_budget_s > 0.0;
-  pool_->run(jobs, [&](std::size_t i, std::size_t worker) {
-    if (strict && Clock::now() >= deadline) {
-      skipped.store(true);
-      return;
-    }
-    try {
-      requests[i].worker = worker;
-      results[i] = rollout_(requests[i]);
-    } catch (...) {
-      errors[i] = std::current_exception();
-    }
-    requests[i].state.reset();  // free the clone on the worker
+  const auto results = run_requests(*pool_, rollout_, requests, [&] {
+    if (!strict || Clock::now() < deadline) return false;
+    skipped.store(true);
+    return true;
   });
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
 
   // Aggregate in (candidate, sample) order: the sums, hence the choice, are thread-independent.
   rec.estimates.resize(n);
@@ -285,16 +175,8 @@ std::size_t RaePlanSelector::choose(const acting::Task& task,
     rec.chosen = best;
   }
 
-  ++stats_.decisions;
-  stats_.rollouts += rec.rollouts;
-  stats_.planning_time_s += rec.wall_s;
   if (rec.cap_hit) ++stats_.cap_hits;
-  if (rec.budget_hit) ++stats_.budget_hits;
-  if (rec.fell_back) ++stats_.fallbacks;
-  if (on_decision_) on_decision_(rec);
-  const std::size_t chosen = rec.chosen;
-  if (options_.keep_records) records_.push_back(std::move(rec));
-  return chosen;
+  return conclude_decision(std::move(rec), stats_, on_decision_, options_.keep_records, records_);
 }
 
 }  // namespace raekit::planning

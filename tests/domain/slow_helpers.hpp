@@ -4,10 +4,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "raekit/domain/run.hpp"
@@ -42,6 +44,33 @@ inline std::vector<nlohmann::json> read_trace(const std::string& path) {
   std::string line;
   while (std::getline(in, line)) out.push_back(nlohmann::json::parse(line));
   return out;
+}
+
+/// A planning engine's decisions in a trace: the plan_decision and plan_outcome events by
+/// decision index.
+struct PlannedDecisions {
+  std::map<std::uint64_t, nlohmann::json> decided, happened;
+};
+inline PlannedDecisions planned_decisions(const std::vector<nlohmann::json>& trace) {
+  PlannedDecisions p;
+  for (const auto& e : trace) {
+    if (e.value("k", "") != "event") continue;
+    if (e["event"] == "plan_decision") p.decided[e["decision"].get<std::uint64_t>()] = e;
+    if (e["event"] == "plan_outcome") p.happened[e["decision"].get<std::uint64_t>()] = e;
+  }
+  return p;
+}
+
+/// Two runs' reproducible metrics are equal (the wall and planning times aside).
+inline void expect_same_metrics(const metrics::RunResult& a, const metrics::RunResult& b) {
+  EXPECT_EQ(a.score, b.score);
+  EXPECT_EQ(a.success, b.success);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.sim_time, b.sim_time);
+  EXPECT_EQ(a.retries, b.retries);
+  EXPECT_EQ(a.decisions, b.decisions);
+  EXPECT_EQ(a.rollouts, b.rollouts);
+  EXPECT_EQ(a.planned_decisions, b.planned_decisions);
 }
 
 inline std::string describe(const metrics::RunResult& r) {

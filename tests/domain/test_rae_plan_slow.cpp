@@ -25,6 +25,7 @@
 #include "raekit/orders/parse.hpp"
 #include "raekit/sim/belief_world.hpp"
 #include "raekit/sim/scene.hpp"
+#include "domain/slow_helpers.hpp"
 
 using namespace raekit;
 using namespace raekit::domain;
@@ -356,12 +357,7 @@ TEST(RaePlanKittingSlow, TraceHasDecisionsAndTheirOutcomes) {
   EXPECT_GT(r.rollouts, 0);
   EXPECT_GT(r.planning_time, 0.0);
   EXPECT_GT(r.decisions, 0);
-  std::map<std::uint64_t, nlohmann::json> decided, happened;
-  for (const auto& e : read_jsonl(path)) {
-    if (e.value("k", "") != "event") continue;
-    if (e["event"] == "plan_decision") decided[e["decision"].get<std::uint64_t>()] = e;
-    if (e["event"] == "plan_outcome") happened[e["decision"].get<std::uint64_t>()] = e;
-  }
+  auto [decided, happened] = domain::testing::planned_decisions(read_jsonl(path));
   ASSERT_FALSE(decided.empty());
   for (const auto& [d, e] : decided) {
     ASSERT_GE(e["candidates"].size(), 2u);
@@ -388,13 +384,7 @@ TEST(RaePlanKittingSlow, TraceHasDecisionsAndTheirOutcomes) {
 TEST(RaePlanKittingSlow, ResultsDoNotDependOnThreads) {
   const metrics::RunResult a = run("default.yaml", "rae-plan", 2, 1);
   const metrics::RunResult b = run("default.yaml", "rae-plan", 2, 2);
-  EXPECT_EQ(a.score, b.score);
-  EXPECT_EQ(a.success, b.success);
-  EXPECT_EQ(a.cost, b.cost);
-  EXPECT_EQ(a.sim_time, b.sim_time);
-  EXPECT_EQ(a.retries, b.retries);
-  EXPECT_EQ(a.decisions, b.decisions);
-  EXPECT_EQ(a.rollouts, b.rollouts);
+  domain::testing::expect_same_metrics(a, b);
   std::printf("rae-plan default seed 2: wall %.1f s (1 thread) / %.1f s (2 threads), planning "
               "%.1f / %.1f s, %ld rollouts\n",
               a.wall_time, b.wall_time, a.planning_time, b.planning_time, a.rollouts);
