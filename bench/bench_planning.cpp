@@ -142,7 +142,7 @@ struct Kitting {
 void BM_KittingRollout(benchmark::State& st) {
   Kitting& k = Kitting::get();
   const planning::RolloutFn fn =
-      domain::make_kitting_rollout(k.cell.model, k.cell.parts, k.trial, k.lib);
+      domain::make_kitting_rollout(k.trial, k.lib);
   auto request = [&](std::uint64_t seed) {
     planning::RolloutRequest r;
     r.task = k.task;
@@ -169,7 +169,7 @@ void BM_KittingDecision(benchmark::State& st) {
   o.samples = 2;
   o.threads = static_cast<std::size_t>(st.range(0));
   planning::RaePlanSelector sel(
-      domain::make_kitting_rollout(k.cell.model, k.cell.parts, k.trial, k.lib), o, 1);
+      domain::make_kitting_rollout(k.trial, k.lib), o, 1);
   acting::ChoiceContext warm;
   warm.decision = 1000;
   (void)sel.choose(k.task, k.cands, k.belief, warm);  // builds the workers' Worlds

@@ -84,9 +84,10 @@ class DecisionOutcomes final : public acting::Listener {
 };
 
 EngineSelector make_rae_plan(const SelectorContext& c) {
-  if (!c.cell || !c.trial || !c.library)
-    throw InputError("engine", 0, "rae-plan needs the cell, the trial and the method library");
+  if (!c.trial || !c.library)
+    throw InputError("engine", 0, "rae-plan needs the trial and the method library");
   KittingRolloutOptions ro;  // rollouts use the run's library (built with c.methods)
+  ro.scene = c.scene;
   ro.world.sample_arrivals = c.rollout_arrivals;
   ro.world.world.sleep = c.sleep;
   ro.world.drop_region_prior = c.drop_region_prior;
@@ -99,7 +100,7 @@ EngineSelector make_rae_plan(const SelectorContext& c) {
     };
   }
   auto sel = std::make_unique<planning::RaePlanSelector>(
-      make_kitting_rollout(c.cell->model, c.cell->parts, *c.trial, *c.library, ro), po, c.seed);
+      make_kitting_rollout(*c.trial, *c.library, ro), po, c.seed);
   planning::RaePlanSelector* raw = sel.get();
   EngineSelector e;
   auto outcomes = std::make_shared<DecisionOutcomes>(c.trace);

@@ -1,9 +1,12 @@
 #include "raekit/domain/rollout.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <mutex>
 #include <stdexcept>
+#include <vector>
 
 #include "raekit/domain/sync.hpp"
 #include "raekit/exec/run_loop.hpp"
@@ -12,6 +15,7 @@ namespace raekit::domain {
 
 void KittingRolloutOptions::validate() const {
   world.validate();
+  scene.validate();
   platform.validate();
   engine.validate();
   if (!std::isfinite(max_sim_s) || max_sim_s <= 0.0) {
@@ -50,6 +54,7 @@ constexpr const char* kBeltCamera = "logical_camera_belt";
 /// One rollout's cell: the belief world (owned, or a pool worker's reused one), its platform and
 /// run loop, destroyed in reverse order.
 struct Cell {
+  std::shared_ptr<const sim::Cell> pool;  ///< the rollout cell the World is built over
   std::unique_ptr<sim::World> owned;
   sim::World* world = nullptr;
   std::unique_ptr<exec::CellPlatform> platform;
@@ -71,53 +76,94 @@ class Forwarding final : public acting::Platform {
   std::shared_ptr<Cell> cell_;
 };
 
-/// One World per pool worker, built on the worker's first rollout and reset for every later one
-/// (a World's mjData costs seconds to allocate; a reset a fraction of that). Only worker w ever
-/// touches slot w; the mutex guards the map itself.
-class WorkerWorlds {
+/// The rollout cells, one per pool capacity, compiled on first use and shared by all workers
+/// (read-only models). Which worker compiles one first changes nothing: a cell is a function of
+/// its capacity and the scene options.
+class PoolCells {
  public:
-  sim::World* slot(std::size_t worker, bool* fresh) {
+  explicit PoolCells(sim::SceneOptions scene) : scene_(std::move(scene)) {}
+  std::shared_ptr<const sim::Cell> get(const sim::PoolCapacity& capacity) {
     std::lock_guard<std::mutex> lock(mutex_);
-    auto& w = worlds_[worker];
-    *fresh = !w;
-    return w.get();
-  }
-  void put(std::size_t worker, std::unique_ptr<sim::World> world) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    worlds_[worker] = std::move(world);
+    auto& c = cells_[capacity];
+    if (!c) c = std::make_shared<const sim::Cell>(sim::build_pool_cell(capacity, scene_));
+    return c;
   }
 
  private:
+  sim::SceneOptions scene_;
   std::mutex mutex_;
-  std::map<std::size_t, std::unique_ptr<sim::World>> worlds_;
+  std::map<sim::PoolCapacity, std::shared_ptr<const sim::Cell>> cells_;
+};
+
+/// Each pool worker's Worlds, one per rollout cell it used last (at most kKept), built on the
+/// first rollout over a cell and reset for every later one (a World's mjData costs a large part
+/// of a rollout to allocate; a reset a fraction of that). More than one, because the pool a
+/// belief needs can go back and forth between two sizes (a belt type's expected arrivals within
+/// the horizon). Which Worlds a worker keeps changes no result: a reset World is bit-identical
+/// to a new one. Only worker w ever touches slot w; the mutex guards the map itself.
+class WorkerWorlds {
+ public:
+  static constexpr std::size_t kKept = 3;
+  /// Worker `worker`'s World over `cell` (marked as used now), or nullptr.
+  sim::World* find(std::size_t worker, const sim::Cell* cell) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (Slot& s : worlds_[worker])
+      if (s.cell.get() == cell) {
+        s.used = ++clock_;
+        return s.world.get();
+      }
+    return nullptr;
+  }
+  /// Keeps `world` (over `cell`) for `worker`, dropping its least recently used one beyond kKept.
+  void put(std::size_t worker, std::shared_ptr<const sim::Cell> cell,
+           std::unique_ptr<sim::World> world) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<Slot>& v = worlds_[worker];
+    if (v.size() >= kKept)
+      v.erase(std::min_element(v.begin(), v.end(),
+                               [](const Slot& a, const Slot& b) { return a.used < b.used; }));
+    v.push_back({std::move(cell), std::move(world), ++clock_});
+  }
+
+ private:
+  struct Slot {
+    std::shared_ptr<const sim::Cell> cell;  ///< the World's model and registry
+    std::unique_ptr<sim::World> world;
+    std::uint64_t used = 0;  ///< clock_ at the last use
+  };
+  std::mutex mutex_;
+  std::uint64_t clock_ = 0;
+  std::map<std::size_t, std::vector<Slot>> worlds_;
 };
 
 }  // namespace
 
-planning::RolloutFn make_kitting_rollout(sim::ModelPtr model, sim::PartRegistry registry,
-                                         orders::Trial trial,
+planning::RolloutFn make_kitting_rollout(orders::Trial trial,
                                          const acting::MethodLibrary& library,
                                          KittingRolloutOptions options) {
   options.validate();
   auto worlds = std::make_shared<WorkerWorlds>();
-  auto factory = [model = std::move(model), registry = std::move(registry),
-                  trial = std::move(trial), options,
-                  worlds](acting::State& state, const planning::RolloutRequest& request) {
+  auto cells = std::make_shared<PoolCells>(options.scene);
+  auto factory = [trial = sim::rollout_trial(trial), options, worlds, cells](
+                     acting::State& state, const planning::RolloutRequest& request) {
     Belief& belief = acting::state_as<Belief>(state);
     sim::BeliefWorldOptions wo = options.world;
     wo.seed = request.seed;
     auto cell = std::make_shared<Cell>();
-    // The belief world: from the cloned belief only (snapshot_of), never from the run's World.
+    // The belief world: from the cloned belief only (snapshot_of), never from the run's World,
+    // over a rollout cell sized from the same snapshot (never from the true parts).
     const sim::BeliefSnapshot snap = snapshot_of(belief, options.max_sim_s);
-    bool fresh = true;
-    sim::World* reused = options.reuse_worlds ? worlds->slot(request.worker, &fresh) : nullptr;
+    const std::shared_ptr<const sim::Cell> pool =
+        cells->get(sim::pool_capacity(snap, wo.sample_arrivals));
+    cell->pool = pool;
+    sim::World* reused = options.reuse_worlds ? worlds->find(request.worker, pool.get()) : nullptr;
     if (reused) {
-      sim::reset_belief_world(*reused, registry, trial, snap, wo);
+      sim::reset_belief_world(*reused, pool->parts, trial, snap, wo);
       cell->world = reused;
     } else {
-      auto w = sim::make_belief_world(model, registry, trial, snap, wo);
+      auto w = sim::make_belief_world(pool->model, pool->parts, trial, snap, wo);
       cell->world = w.get();
-      if (options.reuse_worlds) worlds->put(request.worker, std::move(w));
+      if (options.reuse_worlds) worlds->put(request.worker, pool, std::move(w));
       else cell->owned = std::move(w);
     }
     exec::PlatformOptions po = options.platform;

@@ -650,7 +650,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   sctx.seed = opt.seed;
   sctx.library = &library;
   sctx.time_limit = trial.time_limit;
-  sctx.cell = &cell;
+  sctx.scene = scene;  // the static cell only: `cell` (the true parts) stays the run's
   sctx.trial = &trial;
   sctx.methods = &opt.methods;
   sctx.plan = opt.plan;

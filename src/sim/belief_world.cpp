@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <stdexcept>
 
@@ -47,7 +48,44 @@ orders::Trial rollout_trial(const orders::Trial& trial) {
   t.drops.clear();
   t.blackout.reset();
   t.time_limit = -1.0;
+  // The file's parts (bins, belt schedule, faulty list, spawns) are ground truth: a World does
+  // not read them (the registry is its parts), and a rollout must not carry them either.
+  t.bins.clear();
+  t.belt.clear();
+  t.faulty.clear();
+  t.faulty_locs.clear();
+  t.spawns.clear();
   return t;
+}
+
+PoolCapacity pool_capacity(const BeliefSnapshot& snapshot, bool arrivals) {
+  std::map<std::string, int> need;
+  for (const BelievedPart& p : snapshot.parts) ++need[p.type];
+  if (arrivals)
+    for (const ExpectedBeltPart& a : snapshot.arrivals) ++need[a.type];
+  PoolCapacity cap;
+  for (const auto& [type, n] : need) {
+    int c = 1;
+    while (c < n) c *= 2;
+    cap[type] = c;
+  }
+  return cap;
+}
+
+Cell build_pool_cell(const PoolCapacity& capacity, const SceneOptions& opts) {
+  std::vector<PartSpec> specs;
+  for (const auto& [type, count] : capacity) {
+    if (count < 0)
+      throw std::invalid_argument(fmt::format("pool of {}: negative count {}", type, count));
+    for (int k = 0; k < count; ++k) {
+      PartSpec s;
+      s.name = fmt::format("{}_pool_{}", type, k);
+      s.type = type;  // build_scene throws for an unknown type
+      s.pose = park_pose(static_cast<int>(specs.size()));  // its own staging spot (build_scene)
+      specs.push_back(std::move(s));
+    }
+  }
+  return build_cell(specs, opts);
 }
 
 namespace {
@@ -74,25 +112,25 @@ Prepared prepare(const PartRegistry& registry, const orders::Trial& trial,
   const double prior =
       options.faulty_prior >= 0.0 ? options.faulty_prior : trial.raekit.faulty_fraction;
 
-  // Match believed parts to registry bodies of the same type: the nearest unused spawn pose
-  // (ties: the lowest index), in belief order.
+  // Believed parts take the registry's bodies of their type in belief order (the lowest free
+  // index). Nothing else of a body is read: a pool body has no pose or history to match by, and a
+  // registry with poses (the true cell's) must not steer the pairing either.
   const std::size_t n = registry.parts.size();
   Prepared p;
   p.believed_of.assign(n, -1);
   out.matched.assign(snapshot.parts.size(), -1);
+  // Per type, the next registry index to look at (bodies are taken in index order).
+  std::map<std::string, std::size_t> next;
+  const auto take = [&](const std::string& type) -> int {
+    std::size_t& i = next[type];
+    while (i < n && registry.parts[i].type != type) ++i;
+    if (i >= n) return -1;
+    return static_cast<int>(i++);
+  };
   for (std::size_t b = 0; b < snapshot.parts.size(); ++b) {
-    const BelievedPart& bp = snapshot.parts[b];
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < n; ++i) {
-      const PartEntry& e = registry.parts[i];
-      if (e.type != bp.type || p.believed_of[i] >= 0) continue;
-      const double d = (e.spawn_pose.xyz - bp.pose.xyz).norm();
-      if (d < best) {
-        best = d;
-        out.matched[b] = static_cast<int>(i);
-      }
-    }
+    out.matched[b] = take(snapshot.parts[b].type);
     if (out.matched[b] >= 0) p.believed_of[out.matched[b]] = static_cast<int>(b);
+    else ++out.unplaced;
   }
 
   // Hidden flags from the prior (or what QC told us); nothing spawns later but the sampled
@@ -108,7 +146,12 @@ Prepared prepare(const PartRegistry& registry, const orders::Trial& trial,
       e.faulty = prior > 0.0 && uniform(options.seed, i) < prior;
     }
     out.faulty[i] = e.faulty;
+    // Whatever the registry says of a body's past or future is dropped (a pool body has none;
+    // a registry with a schedule must not leak it): parked unless believed, no spawn, no colour.
+    e.spawn_pose = e.park_pose;
     e.spawn_time = std::numeric_limits<double>::infinity();
+    e.from_belt = false;
+    e.colour.clear();
     e.starts_parked = b < 0;
   }
 
@@ -116,19 +159,17 @@ Prepared prepare(const PartRegistry& registry, const orders::Trial& trial,
   for (const BelievedPart& bp : snapshot.parts) p.holds = p.holds || bp.held_by >= 0;
   const double start = options.settle_s + (p.holds ? kGripSettle : 0.0);
 
-  // Expected belt arrivals onto free bodies of their type (belt bodies first, then the lowest
-  // index), at a time drawn from the prior given that it has not arrived yet.
+  // Expected belt arrivals onto the next free bodies of their type, at a time drawn from the
+  // prior given that it has not arrived yet.
   p.arriving.assign(n, false);
   out.arrivals.assign(snapshot.arrivals.size(), -1.0);
   for (std::size_t j = 0; options.sample_arrivals && j < snapshot.arrivals.size(); ++j) {
     const ExpectedBeltPart& a = snapshot.arrivals[j];
-    int body = -1;
-    for (int pass = 0; pass < 2 && body < 0; ++pass)
-      for (std::size_t i = 0; i < n && body < 0; ++i)
-        if (p.believed_of[i] < 0 && !p.arriving[i] && registry.parts[i].type == a.type &&
-            (pass == 1 || registry.parts[i].from_belt))
-          body = static_cast<int>(i);
-    if (body < 0) continue;
+    const int body = take(a.type);
+    if (body < 0) {
+      ++out.unplaced;
+      continue;
+    }
     double t = -1.0;
     for (int k = 0; k < 8 && t < 0.0; ++k)
       t = a.mean_s + a.sd_s * normal(options.seed, kArrivalStream + 8 * j + k);

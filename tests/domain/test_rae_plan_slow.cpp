@@ -131,8 +131,8 @@ TEST(RaePlanKittingSlow, RolloutRunsInABeliefWorldAndReuseChangesNothing) {
   KittingRolloutOptions fresh_opts;
   fresh_opts.reuse_worlds = false;
   const planning::RolloutFn fresh =
-      make_kitting_rollout(w.cell.model, w.cell.parts, w.trial, lib, fresh_opts);
-  const planning::RolloutFn reused = make_kitting_rollout(w.cell.model, w.cell.parts, w.trial, lib);
+      make_kitting_rollout(w.trial, lib, fresh_opts);
+  const planning::RolloutFn reused = make_kitting_rollout(w.trial, lib);
 
   const planning::RolloutOutcome a = fresh(request(task, cands[0], w.belief, 5));
   EXPECT_TRUE(a.success);
@@ -168,7 +168,7 @@ TEST(RaePlanKittingSlow, ABeltPickByArm1SucceedsInARollout) {
   const acting::Task task{"get_part", {1, std::string("gear_part")}};
   const auto belt = instance_of(lib, task, w.belief, "m_from_belt");
   ASSERT_TRUE(belt) << "the belt gear is not a candidate for arm1 at 24 s";
-  const planning::RolloutFn rollout = make_kitting_rollout(w.cell.model, w.cell.parts, w.trial, lib);
+  const planning::RolloutFn rollout = make_kitting_rollout(w.trial, lib);
   for (std::uint64_t seed : {3u, 4u}) {
     const planning::RolloutOutcome o = rollout(request(task, *belt, w.belief, seed));
     EXPECT_TRUE(o.success) << "seed " << seed << ": " << o.reason;
@@ -193,7 +193,7 @@ TEST(RaePlanKittingSlow, ARolloutOfAwaitBeltCatchesASampledArrival) {
   const acting::Task task{"get_part", {1, std::string("gear_part")}};
   const auto await = instance_of(lib, task, w.belief, "m_await_belt");
   ASSERT_TRUE(await) << "m_await_belt is not a candidate for arm1 at 87 s";
-  const planning::RolloutFn rollout = make_kitting_rollout(w.cell.model, w.cell.parts, w.trial, lib);
+  const planning::RolloutFn rollout = make_kitting_rollout(w.trial, lib);
   std::vector<double> costs;
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     const planning::RolloutOutcome o = rollout(request(task, *await, w.belief, seed));
@@ -219,7 +219,7 @@ TEST(RaePlanKittingSlow, ARolloutOfAwaitBeltCatchesASampledArrival) {
   KittingRolloutOptions off;
   off.world.sample_arrivals = false;
   const planning::RolloutFn blind =
-      make_kitting_rollout(w.cell.model, w.cell.parts, w.trial, lib, off);
+      make_kitting_rollout(w.trial, lib, off);
   const planning::RolloutOutcome o = blind(request(task, *await, w.belief, 1));
   EXPECT_FALSE(o.success);
   EXPECT_NE(o.reason.find("no belt part came"), std::string::npos) << o.reason;
@@ -234,8 +234,7 @@ TEST(RaePlanKittingSlow, ARolloutFindsASampledFaultyPartByQc) {
   ASSERT_FALSE(w.belief.kits.empty());
   Kit& kit = w.belief.kits[0];
   kit.agv = 1;
-  // One of the bin's gears, believed placed in slot 0 (the cell has no spare gear body for a
-  // fifth believed gear).
+  // One of the bin's gears, believed placed in slot 0.
   ASSERT_FALSE(w.belief.parts().empty());
   const int id = w.belief.parts().front().id;
   BeliefPart* part = w.belief.find(id);
@@ -256,7 +255,7 @@ TEST(RaePlanKittingSlow, ARolloutFindsASampledFaultyPartByQc) {
     KittingRolloutOptions ro;
     ro.world.faulty_prior = prior;
     const planning::RolloutFn rollout =
-        make_kitting_rollout(w.cell.model, w.cell.parts, w.trial, lib, ro);
+        make_kitting_rollout(w.trial, lib, ro);
     by_prior[prior] = rollout(request(task, cands[0], w.belief, 7));
     const auto& o = by_prior[prior];
     std::printf("check_part rollout, prior %.0f: success %d cost %.2f sim %.2f s %s\n", prior,
@@ -267,52 +266,71 @@ TEST(RaePlanKittingSlow, ARolloutFindsASampledFaultyPartByQc) {
   EXPECT_GT(by_prior[1.0].cost, 5.0) << "a faulty part is picked and thrown away";
 }
 
-// The belief world comes from the belief only: a part that is truly faulty but that no QC sensor
-// reported is not faulty in the rollout's world (prior 0), and truly present parts the belief
-// does not hold are not there.
+// The belief world comes from the belief only: it is built over a rollout cell sized from the
+// belief (pool_capacity), a part that is truly faulty but that no QC sensor reported is not
+// faulty in the rollout's world (prior 0), and truly present parts the belief does not hold
+// have no body there.
 TEST(RaePlanKittingSlow, PlannerNeverPeeks) {
   Watched w("default.yaml", 1.0);
-  // Ground truth the agent cannot know: every part faulty.
-  sim::PartRegistry truth = w.cell.parts;
-  for (auto& e : truth.parts) e.faulty = true;
   const sim::BeliefSnapshot snap = snapshot_of(w.belief);
   ASSERT_FALSE(snap.parts.empty());
   for (const auto& p : snap.parts) EXPECT_FALSE(p.faulty_known);
+  // The rollout cell: the static cell and pool bodies per believed type, enough for the belief
+  // and fewer than twice as many.
+  const sim::PoolCapacity cap = sim::pool_capacity(snap);
+  std::map<std::string, int> believed;
+  for (const auto& p : snap.parts) ++believed[p.type];
+  for (const auto& [type, n] : believed) {
+    ASSERT_TRUE(cap.count(type)) << type;
+    EXPECT_GE(cap.at(type), n) << type;
+    EXPECT_LT(cap.at(type), 2 * n) << type << ": the next power of two";
+  }
+  EXPECT_EQ(cap.size(), believed.size()) << "no body of a type the belief does not hold";
+  const sim::Cell pool = sim::build_pool_cell(cap);
 
   sim::BeliefWorldOptions o;
   o.faulty_prior = 0.0;
   sim::BeliefWorldInfo info;
-  auto bw = sim::make_belief_world(w.cell.model, truth, w.trial, snap, o, &info);
+  auto bw = sim::make_belief_world(pool.model, pool.parts, w.trial, snap, o, &info);
+  EXPECT_EQ(info.unplaced, 0);
   for (bool f : info.faulty) EXPECT_FALSE(f);
   for (const auto& p : bw->ground_truth().parts) EXPECT_FALSE(p.faulty) << p.name;
+  // Each believed part is where the belief puts it (the true cell's bodies are not there at all).
+  for (std::size_t b = 0; b < snap.parts.size(); ++b) {
+    ASSERT_GE(info.matched[b], 0);
+    const sim::PartEntry& e = pool.parts.parts[info.matched[b]];
+    EXPECT_EQ(e.type, snap.parts[b].type);
+    EXPECT_LT((bw->part_pose(e.name).xyz - snap.parts[b].pose.xyz).norm(), 0.01) << e.name;
+    EXPECT_LT(w.cell.parts.find(e.name), 0) << e.name << " is a body of the true cell";
+  }
 
-  // Forget one believed gear: its body is parked in the belief world, wherever it truly is.
+  // Forget one believed gear: the body it had is parked in the belief world.
   sim::BeliefSnapshot less = snap;
   less.parts.erase(less.parts.begin());
   sim::BeliefWorldInfo info2;
-  sim::reset_belief_world(*bw, truth, w.trial, less, o, &info2);
-  ASSERT_GE(info.matched[0], 0);
-  const std::string forgotten = truth.parts[info.matched[0]].name;
-  for (int m : info2.matched) EXPECT_NE(m, info.matched[0]);
+  sim::reset_belief_world(*bw, pool.parts, w.trial, less, o, &info2);
   EXPECT_EQ(info2.parked, info.parked + 1);
-  EXPECT_GT((bw->part_pose(forgotten).xyz - w.world->part_pose(forgotten).xyz).norm(), 0.5)
-      << forgotten << " is where it truly is, although the belief forgot it";
+  int at_staging = 0;
+  for (const auto& e : pool.parts.parts)
+    at_staging += (bw->part_pose(e.name).xyz - e.park_pose.xyz).norm() < 0.01;
+  EXPECT_EQ(at_staging, info2.parked);
 
   // A QC report (the agent's knowledge) is kept: a known-faulty part is faulty.
   sim::BeliefSnapshot known = snap;
   known.parts[0].faulty_known = true;
   known.parts[0].faulty = true;
   sim::BeliefWorldInfo info3;
-  sim::reset_belief_world(*bw, w.cell.parts, w.trial, known, o, &info3);
+  sim::reset_belief_world(*bw, pool.parts, w.trial, known, o, &info3);
   ASSERT_GE(info3.matched[0], 0);
   EXPECT_TRUE(info3.faulty[info3.matched[0]]);
 }
 
 // The rollout a planner runs depends on the belief and the static cell only: the same request
-// gives the same outcome when the ground truth handed to make_kitting_rollout is scrambled —
-// every faulty flag flipped, the hidden schedule moved (spawn times), a drop region over the
-// bin the gears are picked from, the orders replaced. (The bodies' spawn poses are kept: the
-// belief world still pairs believed parts with bodies by them, issue 17's "by construction".)
+// gives the same outcome when the trial handed to make_kitting_rollout has other ground truth —
+// other parts in the bins (other poses, another count per type, a type the cell does not have),
+// another belt schedule, every listed part faulty, a drop region over the bin the gears are
+// picked from, the orders replaced. make_kitting_rollout takes no part registry: the rollout
+// cell comes from the belief (pool_capacity), whatever the true count of a type.
 TEST(RaePlanKittingSlow, ScrambledGroundTruthGivesTheSameRollouts) {
   Watched w("default.yaml", 1.0);
   const acting::MethodLibrary lib = make_library();
@@ -320,12 +338,21 @@ TEST(RaePlanKittingSlow, ScrambledGroundTruthGivesTheSameRollouts) {
   const auto cands = lib.instances(task, w.belief);
   ASSERT_GE(cands.size(), 2u);
 
-  sim::PartRegistry scrambled = w.cell.parts;
-  for (auto& e : scrambled.parts) {
-    e.faulty = !e.faulty;
-    e.spawn_time += 3.0;
-  }
   orders::Trial trial = w.trial;
+  ASSERT_FALSE(trial.bins.empty());
+  for (auto& bin : trial.bins) {
+    bin.num_x += 1;  // more parts of each type, elsewhere in the bin
+    bin.xyz_start.x() += 0.03;
+  }
+  orders::BinGrid extra = trial.bins.front();
+  extra.type = "pulley_part";
+  trial.bins.push_back(extra);
+  orders::BeltArrival late;
+  late.type = "gear_part";
+  late.time = 5.0;
+  trial.belt.push_back(late);
+  trial.belt_cycles = 3;
+  trial.faulty = {"gear_part_0", "gear_part_1", "piston_rod_part_0"};
   orders::DropRegion drop;
   drop.name = "over_the_bins";
   drop.frame = "world";
@@ -334,9 +361,17 @@ TEST(RaePlanKittingSlow, ScrambledGroundTruthGivesTheSameRollouts) {
   drop.type = "gear_part";
   trial.drops.push_back(drop);
   trial.orders.clear();
+  // The scrambled truth is another cell indeed: other bodies, another count of gears.
+  const sim::Cell other_cell = sim::build_cell(trial, 1);
+  const auto gears = [](const sim::PartRegistry& r) {
+    int n = 0;
+    for (const auto& e : r.parts) n += e.type == "gear_part";
+    return n;
+  };
+  ASSERT_NE(gears(other_cell.parts), gears(w.cell.parts));
 
-  const planning::RolloutFn truth = make_kitting_rollout(w.cell.model, w.cell.parts, w.trial, lib);
-  const planning::RolloutFn other = make_kitting_rollout(w.cell.model, scrambled, trial, lib);
+  const planning::RolloutFn truth = make_kitting_rollout(w.trial, lib);
+  const planning::RolloutFn other = make_kitting_rollout(trial, lib);
   for (std::size_t c = 0; c < 2; ++c) {
     const planning::RolloutOutcome a = truth(request(task, cands[c], w.belief, 11 + c));
     const planning::RolloutOutcome b = other(request(task, cands[c], w.belief, 11 + c));
@@ -403,7 +438,7 @@ TEST(RaePlanKittingSlow, ResultsDoNotDependOnThreads) {
 TEST(RaePlanKitting, EngineIsRegistered) {
   EXPECT_TRUE(engine_known("rae-plan"));
   EXPECT_TRUE(engine_known("rae"));
-  // Without a cell it cannot plan: a clear input error, not a crash.
+  // Without the trial and the library it cannot plan: a clear input error, not a crash.
   EXPECT_THROW((void)make_selector("rae-plan", SelectorContext{}), InputError);
 }
 

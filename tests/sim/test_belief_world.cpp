@@ -78,6 +78,21 @@ TEST(BeliefWorldSlow, PartsAtBelievedPosesOthersParkedFaultyFromThePrior) {
   EXPECT_EQ(info.faulty, again.faulty);
   EXPECT_NE(info.faulty, other.faulty);
   EXPECT_EQ(info.matched, other.matched);
+  // Only the registry's types and order are read: where its bodies truly are is not (until issue
+  // 17 the nearest true spawn pose chose the body), nor its schedule or faulty flags.
+  PartRegistry moved = f.cell.parts;
+  for (auto& e : moved.parts) {
+    e.spawn_pose.xyz += Eigen::Vector3d(0.3, -0.2, 0.0);
+    e.spawn_time += 7.0;
+    e.faulty = !e.faulty;
+  }
+  o.seed = 7;
+  BeliefWorldInfo m;
+  auto wm = make_belief_world(f.cell.model, moved, f.trial, s, o, &m);
+  EXPECT_EQ(m.matched, info.matched);
+  EXPECT_EQ(m.faulty, info.faulty);
+  for (const auto& e : f.cell.parts.parts)
+    EXPECT_EQ(wm->part_pose(e.name).xyz, w->part_pose(e.name).xyz) << e.name;
 }
 
 TEST(BeliefWorldSlow, ArmsStartAtTheMeasuredConfiguration) {
@@ -106,7 +121,36 @@ TEST(BeliefWorld, OptionsAndRolloutTrial) {
   const orders::Trial r = rollout_trial(t);
   EXPECT_TRUE(r.orders.empty());
   EXPECT_LT(r.time_limit, 0);
-  EXPECT_EQ(r.bins.size(), t.bins.size());
+  EXPECT_TRUE(r.bins.empty()) << "the file's parts are ground truth";
+  EXPECT_FALSE(t.bins.empty());
+  EXPECT_EQ(r.raekit.belt_speed, t.raekit.belt_speed);
+}
+
+// The rollout cell's pool comes from the snapshot alone: per type, believed parts plus expected
+// arrivals (when sampled), rounded up to a power of two; a type the snapshot does not hold has
+// no body. The cell built from it has those bodies and nothing of a trial.
+TEST(BeliefWorld, PoolCapacityComesFromTheSnapshotOnly) {
+  BeliefSnapshot s;
+  for (int i = 0; i < 5; ++i) s.parts.push_back({.type = "gear_part"});
+  s.parts.push_back({.type = "pulley_part"});
+  s.arrivals.push_back({.type = "pulley_part"});
+  s.arrivals.push_back({.type = "disk_part"});
+  EXPECT_EQ(pool_capacity(s), (PoolCapacity{{"disk_part", 1}, {"gear_part", 8}, {"pulley_part", 2}}));
+  EXPECT_EQ(pool_capacity(s, false), (PoolCapacity{{"gear_part", 8}, {"pulley_part", 1}}));
+  EXPECT_TRUE(pool_capacity(BeliefSnapshot{}).empty());
+
+  const Cell c = build_pool_cell({{"gear_part", 2}, {"pulley_part", 1}});
+  ASSERT_EQ(c.parts.parts.size(), 3u);
+  EXPECT_EQ(c.parts.parts[0].name, "gear_part_pool_0");
+  EXPECT_EQ(c.parts.parts[1].name, "gear_part_pool_1");
+  EXPECT_EQ(c.parts.parts[2].name, "pulley_part_pool_0");
+  for (const PartEntry& e : c.parts.parts) {
+    EXPECT_FALSE(e.faulty) << e.name;
+    EXPECT_FALSE(e.from_belt) << e.name;
+    EXPECT_LT((e.spawn_pose.xyz - e.park_pose.xyz).norm(), 1e-12) << e.name << " starts staged";
+  }
+  EXPECT_THROW((void)build_pool_cell({{"no_such_part", 1}}), std::invalid_argument);
+  EXPECT_THROW((void)build_pool_cell({{"gear_part", -1}}), std::invalid_argument);
 }
 
 // A believed held part is put under the cup so that it is gripped (and stays gripped), whatever
@@ -189,9 +233,11 @@ TEST(BeliefWorldSlow, ExpectedArrivalsSpawnOnTheBeltAtSampledTimes) {
   EXPECT_EQ(gears_on_belt(*w), 2);
   // Carried along: after 2 s about 0.4 m downstream of the start.
   (void)w->run_for(2.0);
-  for (const PartState& p : w->ground_truth().parts)
-    if (p.type == "gear_part" && std::abs(p.pose.xyz.x() - layout::kBeltX) < 0.35)
+  for (const PartState& p : w->ground_truth().parts) {
+    if (p.type == "gear_part" && std::abs(p.pose.xyz.x() - layout::kBeltX) < 0.35) {
       EXPECT_LT(p.pose.xyz.y(), layout::kBeltYStart - 0.3) << p.name;
+    }
+  }
   // Off: nothing arrives.
   o.sample_arrivals = false;
   BeliefWorldInfo off;

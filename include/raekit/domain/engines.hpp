@@ -28,9 +28,11 @@ struct SelectorContext {
   std::uint64_t seed = 1;
   const acting::MethodLibrary* library = nullptr;  ///< the operational models
   double time_limit = -1.0;                        ///< the trial's (public) time limit
-  /// The shared, read-only cell (model and part registry) the run's World was built from; a
-  /// planner may build its own Worlds over it (never read the run's World: ground truth).
-  const sim::Cell* cell = nullptr;
+  /// The static cell's scene options (scene files, the run's timestep). No engine is given the
+  /// run's cell: its part registry is ground truth (the true parts, their poses, faulty flags
+  /// and schedule). A planner builds its own cells from these and its belief
+  /// (sim::build_pool_cell, as domain::make_kitting_rollout does).
+  sim::SceneOptions scene = {};
   const orders::Trial* trial = nullptr;    ///< the trial as loaded (public information only)
   const MethodOptions* methods = nullptr;  ///< the tunables `library` was built with
   planning::RaePlanOptions plan = {};      ///< look-ahead options (--threads, --samples, ...)

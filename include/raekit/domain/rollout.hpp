@@ -1,6 +1,7 @@
 #pragma once
 /// RAE-Plan rollouts for kitting: each rollout sets up a belief world (sim/belief_world.hpp) from
-/// the cloned Belief (never from ground truth), runs the candidate method to its end (or the
+/// the cloned Belief over a rollout cell built from the static cell and the belief alone (never
+/// from ground truth: make_kitting_rollout is not given the true parts), runs the candidate method to its end (or the
 /// horizon) through an exec::CellPlatform and a nested acting::Engine with the domain's
 /// MethodLibrary (nested choices: ArbitrarySelector(rollout seed)), and returns success and cost.
 #include <memory>
@@ -33,8 +34,12 @@ struct KittingRolloutOptions {
   /// Simulated seconds a rollout may run at most (also when RaePlanOptions::horizon_s is 0).
   double max_sim_s = 90.0;
   /// One belief World per pool worker, built once and reset per rollout (World::reset), instead
-  /// of a new World per rollout. Same results either way (tested); much cheaper.
+  /// of a new World per rollout. Same results either way (tested); much cheaper. A worker builds
+  /// a new World when a rollout needs another rollout cell (sim::pool_capacity changed).
   bool reuse_worlds = true;
+  /// The static cell's scene options (scene files, timestep: the run's), for the rollout cells.
+  /// Their part counts are sim::pool_capacity's, never the trial's.
+  sim::SceneOptions scene = {};
 
   /// Throws std::invalid_argument for invalid nested options or a non-positive max_sim_s.
   void validate() const;
@@ -46,14 +51,15 @@ struct KittingRolloutOptions {
 /// (Belief::belt_prior) and the drop spots not refuted (Belief::drop_sightings).
 [[nodiscard]] sim::BeliefSnapshot snapshot_of(const Belief& belief, double horizon_s = 90.0);
 
-/// A RolloutFn for RaePlanSelector over the kitting cell. `model` and `registry` are the shared
-/// cell (sim::Cell), `trial` the public trial; `library` must outlive the function. The state of
-/// each request must be a Belief. Thread-safe: each pool worker has its own World (reset per
-/// rollout, or built per rollout without reuse_worlds) and each rollout its own platform.
-/// Throws std::invalid_argument for invalid options.
-[[nodiscard]] planning::RolloutFn make_kitting_rollout(sim::ModelPtr model,
-                                                       sim::PartRegistry registry,
-                                                       orders::Trial trial,
+/// A RolloutFn for RaePlanSelector over the kitting cell. `trial` is the public trial (only
+/// what sim::rollout_trial keeps is used); `library` must outlive the function. The state of
+/// each request must be a Belief. Each rollout's World is built over the rollout cell
+/// sim::build_pool_cell(sim::pool_capacity(snapshot_of(belief))) with options.scene: the static
+/// cell and the belief, nothing of the true parts (the cells are cached, one per capacity).
+/// Thread-safe: each pool worker has its own World (reset per rollout, or built per rollout
+/// without reuse_worlds) and each rollout its own platform. Throws std::invalid_argument for
+/// invalid options.
+[[nodiscard]] planning::RolloutFn make_kitting_rollout(orders::Trial trial,
                                                        const acting::MethodLibrary& library,
                                                        KittingRolloutOptions options = {});
 

@@ -1,16 +1,18 @@
 #pragma once
 /// A World built from what the agent believes, not from ground truth: the clone a RAE-Plan
-/// rollout simulates in. Parts are placed at their believed poses (each matched to an unused
-/// registry body of the same type), every registry part not believed is parked at its staging
-/// spot, hidden faulty flags are sampled from a prior with the rollout's seed, and grip slips come
-/// from the World's own seeded PRNG. Future belt arrivals the agent expects are sampled (their
-/// times from the belief's normal prior) onto free registry bodies of their type, and each spot
-/// where a grip was lost becomes a drop region with a prior probability. The arms start at rest
-/// at the measured configurations. A
-/// World can be reused across rollouts (reset_belief_world: World::reset instead of a new
-/// mjData).
+/// rollout simulates in. It is built over a rollout cell (build_pool_cell): the static cell plus
+/// a pool of bodies per part type sized from the belief alone (pool_capacity), so that neither
+/// the true part list nor its count can shape a rollout. Believed parts take the pool's bodies of
+/// their type in belief order and are placed at their believed poses; every pool body not
+/// believed is parked at its staging spot; hidden faulty flags are sampled from a prior with the
+/// rollout's seed, and grip slips come from the World's own seeded PRNG. Future belt arrivals the
+/// agent expects are sampled (their times from the belief's normal prior) onto free bodies of
+/// their type, and each spot where a grip was lost becomes a drop region with a prior
+/// probability. The arms start at rest at the measured configurations. A World can be reused
+/// across rollouts (reset_belief_world: World::reset instead of a new mjData).
 #include <array>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -84,6 +86,9 @@ struct BeliefWorldInfo {
   std::vector<int> matched;      ///< registry index per believed part, -1: no free body of its type
   std::vector<bool> faulty;      ///< the sampled (or known) flag per registry part
   int parked = 0;                ///< registry parts neither believed nor arriving (parked)
+  /// Believed parts and sampled arrivals that found no free body of their type (0 over the pool
+  /// of pool_capacity(snapshot)).
+  int unplaced = 0;
   std::array<bool, 2> gripping{false, false};  ///< held parts the cup really grips after settling
   /// Per snapshot arrival: the sampled spawn time (World seconds), or -1 (no free body of its
   /// type, or sample_arrivals off).
@@ -94,12 +99,31 @@ struct BeliefWorldInfo {
 };
 
 /// The trial as a rollout sees it: no announcements, drop regions, blackout or time limit
-/// (hidden or irrelevant to a rollout); the raekit settings (belt speed, slips, noise) kept. The
-/// belief world adds its sampled drop regions to it.
+/// (hidden or irrelevant to a rollout), none of the file's parts (bins, belt, faulty list,
+/// spawns: ground truth); the raekit settings (belt speed, slips, noise) kept. The belief world
+/// adds its sampled drop regions to it.
 [[nodiscard]] orders::Trial rollout_trial(const orders::Trial& trial);
 
-/// Builds the belief world over the shared `model` (built for `registry`). Throws
-/// std::invalid_argument for invalid options.
+/// Bodies per part type of a rollout cell (types with none are absent).
+using PoolCapacity = std::map<std::string, int>;
+
+/// The bodies a belief world over `snapshot` needs, from the snapshot alone: per type, its
+/// believed parts plus (with `arrivals`, i.e. BeliefWorldOptions::sample_arrivals) its expected
+/// belt arrivals, rounded up to a power of two. Rounding up lets one rollout cell, and a
+/// worker's World over it, serve the beliefs of many decisions (a type's pool changes only when
+/// its count outgrows its bucket) at the cost of at most as many parked bodies as used ones.
+[[nodiscard]] PoolCapacity pool_capacity(const BeliefSnapshot& snapshot, bool arrivals = true);
+
+/// A rollout cell: the static cell (scenes/) with `capacity` free bodies of each type, named
+/// "<type>_pool_<k>" (types in name order, k from 0), each at its staging spot, none faulty,
+/// none spawning. Nothing of a trial is in it. Throws std::invalid_argument for an unknown type
+/// or a negative count, or what build_cell throws.
+[[nodiscard]] Cell build_pool_cell(const PoolCapacity& capacity, const SceneOptions& opts = {});
+
+/// Builds the belief world over the shared `model` (built for `registry`: a rollout cell's pool,
+/// build_pool_cell). Only the registry's types and order are read: believed parts take, in
+/// belief order, the lowest-index free body of their type; sampled arrivals the next free ones.
+/// Throws std::invalid_argument for invalid options.
 [[nodiscard]] std::unique_ptr<World> make_belief_world(ModelPtr model,
                                                        const PartRegistry& registry,
                                                        const orders::Trial& trial,
