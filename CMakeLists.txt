@@ -128,6 +128,11 @@ endforeach()
 raekit_tests(cli DEPS raekit_common raekit_render nlohmann_json::nlohmann_json)
 if(TARGET test_cli)
   add_dependencies(test_cli raekit)
+  # The sweep's production runner belongs to the app (it knows the CLI): tested on its own here,
+  # over a stand-in executable.
+  target_sources(test_cli PRIVATE ${CMAKE_SOURCE_DIR}/apps/run_process.cpp)
+  target_include_directories(test_cli PRIVATE ${CMAKE_SOURCE_DIR}/apps)
+  target_link_libraries(test_cli PRIVATE raekit_metrics)
 endif()
 
 if(RAEKIT_FUZZ)

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
+#include "run_process.hpp"
 #include "raekit/common/error.hpp"
 #include "raekit/metrics/sweep_runner.hpp"
 
@@ -79,7 +80,7 @@ int do_sweep(const SweepArgs& a) {
   const bool fake = a.fake || env_set("RAEKIT_FAKE_RUNNER");
   const m::RunFn runner =
       fake ? m::fake_runner(m::FakeRunnerOptions::from_env())
-           : m::subprocess_runner(m::current_executable(), o.out / "tmp");
+           : raekit::app::subprocess_runner(raekit::app::current_executable(), o.out / "tmp");
   const m::SweepReport rep = m::run_sweep(o, runner, std::cerr);
   std::error_code ec;
   std::filesystem::remove(o.out / "tmp", ec);  // only when empty (no failed run's log)

@@ -522,57 +522,6 @@ TEST(SweepMerge, ConflictingDuplicatesAreAnError) {
   }
 }
 
-TEST(SweepSubprocess, RunsTheExecutableAndReadsItsResult) {
-  TempDir t;
-  // A stand-in for `raekit`: `run ORDER --engine E --seed S --out PATH --quiet [ARGS]`.
-  const fs::path exe = t.path / "fake-raekit";
-  {
-    std::ofstream f(exe);
-    f << "#!/bin/sh\n"
-         "[ \"$1\" = run ] && [ \"$3\" = --engine ] && [ \"$5\" = --seed ] && [ \"$7\" = --out ] "
-         "&& [ \"$9\" = --quiet ] || { echo bad args; exit 3; }\n"
-         "case $6 in 3) echo 'order.yaml:4: bad thing' >&2; exit 2;; 4) echo boom; exit 1;; esac\n"
-         "[ \"${10}\" = --threads=1 ] || { echo no run-arg; exit 3; }\n"
-         "cp \"" << (t.path / "result-") << "$6.json\" \"$8\"\n";
-  }
-  fs::permissions(exe, fs::perms::owner_all);
-  const auto runner = subprocess_runner(exe, t.path / "tmp");
-  RunSpec s{"order.yaml", "rae", 1, {"--threads=1"}};
-  RunResult want = fake_result(s);
-  want.order = "elsewhere/order.yaml";  // the runner reports the order as the sweep named it
-  write_result_atomic(t.path / "result-1.json", want);
-  const RunResult got = runner(s);
-  EXPECT_EQ(got.order, "order.yaml");
-  EXPECT_TRUE(same_outcome(got, fake_result(s)));
-  EXPECT_TRUE(fs::is_empty(t.path / "tmp"));  // temp files of a good run are removed
-
-  s.seed = 3;
-  try {
-    (void)runner(s);
-    FAIL();
-  } catch (const raekit::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("exited 2 (bad input) | order.yaml:4: bad thing"),
-              std::string::npos)
-        << e.what();
-  }
-  s.seed = 4;
-  try {
-    (void)runner(s);
-    FAIL();
-  } catch (const raekit::InputError&) {
-    FAIL() << "exit 1 is a run error, not bad input";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("exited 1"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("boom"), std::string::npos) << e.what();
-  }
-  s.seed = 5;  // exits 0 without writing a result
-  EXPECT_THROW((void)runner(s), std::runtime_error);
-  s.seed = 1;
-  want.engine = "rae-plan";  // a result for another run
-  write_result_atomic(t.path / "result-1.json", want);
-  EXPECT_THROW((void)runner(s), std::runtime_error);
-}
-
 TEST(SweepRun, ProgressGoesToTheGivenStream) {
   TempDir t;
   auto o = options(t.path, "1-2");

@@ -204,14 +204,6 @@ void write_summaries(const std::filesystem::path& dir, const std::vector<GroupSt
 [[nodiscard]] std::vector<GroupStats> parse_summary(std::string_view text,
                                                     const std::string& name);
 
-/// The production runner: `exe run ORDER --engine E --seed S --out TMP --quiet ARGS...` as a
-/// child process (its stdout/stderr to a per-run log under `work_dir`), then read_result(TMP).
-/// The child dies with the sweep (PR_SET_PDEATHSIG). Exit 2 of the child throws InputError
-/// (with the log's last lines); other failures throw std::runtime_error and keep the log.
-[[nodiscard]] RunFn subprocess_runner(std::filesystem::path exe, std::filesystem::path work_dir);
-/// The path of the running executable (/proc/self/exe).
-[[nodiscard]] std::filesystem::path current_executable();
-
 /// FOR TESTS: a fake runner that needs no simulation. Results are a deterministic function of
 /// (order, engine, seed), including wall_time (so summaries are reproducible).
 struct FakeRunnerOptions {
