@@ -96,28 +96,23 @@ std::optional<Pose> try_resolve_frame(const std::string& frame) {
   static const std::regex tray(R"(kit_tray_([0-9]+))");
   static const std::regex bin(R"(bin([0-9]+))");
   std::smatch m;
-  Pose p;
+  // The frame's number (one digit, as ARIAC writes them) in 1..count: the origin of that tray
+  // or bin, else no frame.
+  const auto origin = [](const std::ssub_match& digits, int count,
+                         Eigen::Vector3d (*at)(int)) -> std::optional<Pose> {
+    if (digits.length() > 1) return std::nullopt;
+    const int n = std::stoi(digits.str());
+    if (n < 1 || n > count) return std::nullopt;
+    Pose p;
+    p.xyz = at(n);
+    return p;
+  };
   if (std::regex_match(frame, m, agv_tray)) {
-    if (m[1].str() != m[2].str() || m[1].length() > 1) return std::nullopt;
-    const int n = std::stoi(m[1].str());
-    if (n < 1 || n > layout::kNumAgvs) return std::nullopt;
-    p.xyz = layout::tray_origin(n);
-    return p;
+    if (m[1].str() != m[2].str()) return std::nullopt;
+    return origin(m[1], layout::kNumAgvs, layout::tray_origin);
   }
-  if (std::regex_match(frame, m, tray)) {
-    if (m[1].length() > 1) return std::nullopt;
-    const int n = std::stoi(m[1].str());
-    if (n < 1 || n > layout::kNumAgvs) return std::nullopt;
-    p.xyz = layout::tray_origin(n);
-    return p;
-  }
-  if (std::regex_match(frame, m, bin)) {
-    if (m[1].length() > 1) return std::nullopt;
-    const int n = std::stoi(m[1].str());
-    if (n < 1 || n > layout::kNumBins) return std::nullopt;
-    p.xyz = layout::bin_corner(n);
-    return p;
-  }
+  if (std::regex_match(frame, m, tray)) return origin(m[1], layout::kNumAgvs, layout::tray_origin);
+  if (std::regex_match(frame, m, bin)) return origin(m[1], layout::kNumBins, layout::bin_corner);
   return std::nullopt;
 }
 

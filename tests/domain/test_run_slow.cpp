@@ -127,9 +127,10 @@ TEST_P(DomainFinal01Slow, FullScore) {
 }
 INSTANTIATE_TEST_SUITE_P(Seeds, DomainFinal01Slow, ::testing::Values(1, 2, 3, 4, 5));
 
+// The run ended by itself (not at the maximum sim time), and what it did not score is
+// explained. Each caller pins the score it measured.
 void expect_runs_to_the_end(const metrics::RunResult& r) {
   EXPECT_GT(r.max_score, 0) << describe(r);
-  EXPECT_GT(r.score, 0) << describe(r);
   if (r.score < r.max_score) {
     EXPECT_FALSE(r.lost.empty()) << describe(r);
   }
@@ -189,10 +190,16 @@ TEST(DomainChallengesSlow, Faulty) {
   EXPECT_TRUE(r.success) << describe(r);
 }
 
+// Two piston rods wanted but only one good one exists (the other is faulty): the good rod and
+// the gear are delivered in pose, 4 of 9 points (measured at seed 1), which is all that is
+// achievable, and the missing rod is said to have no good part.
 TEST(DomainChallengesSlow, NotEnoughParts) {
   const auto r = run(order_path("not_enough.yaml"));
   EXPECT_FALSE(r.success);
-  EXPECT_GT(r.score, 0) << describe(r);
+  EXPECT_EQ(r.max_score, 9);
+  EXPECT_EQ(r.achievable_score, 4);
+  EXPECT_EQ(r.score, 4) << describe(r);
+  EXPECT_TRUE(r.lost_by_cause.empty()) << "nothing lost by the agent: " << describe(r);
   EXPECT_TRUE(lost_mentions(r, "no good part")) << describe(r);
 }
 
@@ -275,7 +282,10 @@ TEST(DomainChallengesSlow, Blackout) {
 TEST(DomainChallengesSlow, TimeLimit) {
   const auto r = run(order_path("time_limit.yaml"));
   EXPECT_LE(r.sim_time, 91.0) << describe(r);
-  EXPECT_GT(r.score, 0) << "what was on the tray was delivered: " << describe(r);
+  // Three of the four gears are on the tray in pose when time runs out (seed 1): delivered, 6 of
+  // 12 points; the fourth gear's 2 and the all-products bonus (4) are lost to the time limit.
+  EXPECT_EQ(r.score, 6) << "what was on the tray was delivered: " << describe(r);
+  EXPECT_EQ(r.lost_by_cause, (std::map<std::string, int>{{"out of time", 6}})) << describe(r);
   EXPECT_FALSE(r.success);
   EXPECT_TRUE(lost_mentions(r, "out of time")) << describe(r);
 }

@@ -11,6 +11,10 @@ using namespace raekit::domain::testing;
 
 class SlipSlow : public ::testing::TestWithParam<int> {};
 
+// Each seed slips (measured: 23, 5 and 18 drops on seeds 1, 2, 3), every drop is answered by a
+// recover_part decision, and the recoveries fill all three slots: full score (9/9) on each seed.
+// A bad acceleration after a slipped gear fell is re-seated by the World (WorldOptions::recover,
+// a warning on seeds 2 and 3), so it no longer excuses an unfinished kit.
 TEST_P(SlipSlow, DropsAreRecovered) {
   const std::string trace = trace_path("slip", GetParam());
   const auto r = run_with_trace(order_path("slip.yaml"), GetParam(), trace);
@@ -21,15 +25,10 @@ TEST_P(SlipSlow, DropsAreRecovered) {
       ++recoveries;
   }
   EXPECT_GT(drops, 0) << "slips happen on this seed: " << describe(r);
-  EXPECT_GT(recoveries, 0) << "a dropped part is recovered by recover_part: " << describe(r);
-  if (r.success) {
-    EXPECT_EQ(r.score, r.max_score);
-  } else {
-    // Known World defect (not the agent's): the physics may go unstable after a slipped part
-    // fell; the result then says so.
-    EXPECT_FALSE(r.lost.empty()) << "what was lost is explained: " << describe(r);
-    // MuJoCo resets mjData on a bad qacc; the result still says when the run stopped.
-    EXPECT_GT(r.sim_time, 10.0) << describe(r);
-  }
+  EXPECT_GE(recoveries, drops) << "each drop is recovered by recover_part: " << describe(r);
+  EXPECT_TRUE(r.success) << describe(r);
+  EXPECT_EQ(r.max_score, 9);
+  EXPECT_EQ(r.score, 9) << "the dropped parts were replaced: " << describe(r);
+  EXPECT_TRUE(r.lost.empty()) << describe(r);
 }
 INSTANTIATE_TEST_SUITE_P(Seeds, SlipSlow, ::testing::Values(1, 2, 3));
