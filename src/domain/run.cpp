@@ -28,6 +28,7 @@
 #include "raekit/metrics/lost.hpp"
 #include "raekit/metrics/scorer.hpp"
 #include "raekit/orders/parse.hpp"
+#include "raekit/sim/belief_world.hpp"
 #include "raekit/sim/events.hpp"
 #include "raekit/sim/scene.hpp"
 
@@ -651,7 +652,10 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   sctx.library = &library;
   sctx.time_limit = trial.time_limit;
   sctx.scene = scene;  // the static cell only: `cell` (the true parts) stays the run's
-  sctx.trial = &trial;
+  // What an engine may know of the trial file: its settings, not its parts, schedule, drop
+  // regions or orders (rollout_trial); orders reach the agent by announcement only.
+  const orders::Trial public_trial = sim::rollout_trial(trial);
+  sctx.trial = &public_trial;
   sctx.methods = &opt.methods;
   sctx.plan = opt.plan;
   sctx.rollout_arrivals = opt.rollout_arrivals;

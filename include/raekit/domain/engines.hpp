@@ -33,7 +33,10 @@ struct SelectorContext {
   /// and schedule). A planner builds its own cells from these and its belief
   /// (sim::build_pool_cell, as domain::make_kitting_rollout does).
   sim::SceneOptions scene = {};
-  const orders::Trial* trial = nullptr;    ///< the trial as loaded (public information only)
+  /// The trial as the agent knows it: sim::rollout_trial of the file (its settings; no parts,
+  /// belt schedule, faulty list, drop regions, blackout or orders: ground truth or not yet
+  /// announced).
+  const orders::Trial* trial = nullptr;
   const MethodOptions* methods = nullptr;  ///< the tunables `library` was built with
   planning::RaePlanOptions plan = {};      ///< look-ahead options (--threads, --samples, ...)
   bool rollout_arrivals = true;    ///< rollouts sample belt arrivals (RunOptions)
