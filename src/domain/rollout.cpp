@@ -95,45 +95,38 @@ class PoolCells {
   std::map<sim::PoolCapacity, std::shared_ptr<const sim::Cell>> cells_;
 };
 
-/// Each pool worker's Worlds, one per rollout cell it used last (at most kKept), built on the
-/// first rollout over a cell and reset for every later one (a World's mjData costs a large part
-/// of a rollout to allocate; a reset a fraction of that). More than one, because the pool a
-/// belief needs can go back and forth between two sizes (a belt type's expected arrivals within
-/// the horizon). Which Worlds a worker keeps changes no result: a reset World is bit-identical
-/// to a new one. Only worker w ever touches slot w; the mutex guards the map itself.
+/// Each pool worker's World over the rollout cell it used last, built on the first rollout over
+/// a cell and reset for every later one (a World's mjData costs a large part of a rollout to
+/// allocate; a reset a fraction of that: 0.16 against 0.06 s at final_01's size). One per worker,
+/// and dropped before another is built: a World's constraint buffers grow with the square of its
+/// bodies (tens of MB at ARIAC sizes), and a rebuild when the pool changes costs a fraction of one
+/// rollout. Which World a worker has changes no result: a reset World is bit-identical to a new
+/// one. Only worker w ever touches slot w; the mutex guards the map itself.
 class WorkerWorlds {
  public:
-  static constexpr std::size_t kKept = 3;
-  /// Worker `worker`'s World over `cell` (marked as used now), or nullptr.
-  sim::World* find(std::size_t worker, const sim::Cell* cell) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (Slot& s : worlds_[worker])
-      if (s.cell.get() == cell) {
-        s.used = ++clock_;
-        return s.world.get();
-      }
-    return nullptr;
-  }
-  /// Keeps `world` (over `cell`) for `worker`, dropping its least recently used one beyond kKept.
-  void put(std::size_t worker, std::shared_ptr<const sim::Cell> cell,
-           std::unique_ptr<sim::World> world) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    std::vector<Slot>& v = worlds_[worker];
-    if (v.size() >= kKept)
-      v.erase(std::min_element(v.begin(), v.end(),
-                               [](const Slot& a, const Slot& b) { return a.used < b.used; }));
-    v.push_back({std::move(cell), std::move(world), ++clock_});
-  }
-
- private:
   struct Slot {
     std::shared_ptr<const sim::Cell> cell;  ///< the World's model and registry
     std::unique_ptr<sim::World> world;
-    std::uint64_t used = 0;  ///< clock_ at the last use
   };
+  /// Worker `worker`'s World if it was built over `cell`; otherwise its World (over another
+  /// cell) is destroyed, to free its buffers before the next one is built, and nullptr returned.
+  sim::World* find(std::size_t worker, const sim::Cell* cell) {
+    std::unique_ptr<sim::World> old;  // destroyed outside the lock
+    std::lock_guard<std::mutex> lock(mutex_);
+    Slot& s = worlds_[worker];
+    if (s.cell.get() == cell && s.world) return s.world.get();
+    old = std::move(s.world);
+    s.cell.reset();
+    return nullptr;
+  }
+  void put(std::size_t worker, Slot slot) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    worlds_[worker] = std::move(slot);
+  }
+
+ private:
   std::mutex mutex_;
-  std::uint64_t clock_ = 0;
-  std::map<std::size_t, std::vector<Slot>> worlds_;
+  std::map<std::size_t, Slot> worlds_;
 };
 
 }  // namespace
@@ -163,7 +156,7 @@ planning::RolloutFn make_kitting_rollout(orders::Trial trial,
     } else {
       auto w = sim::make_belief_world(pool->model, pool->parts, trial, snap, wo);
       cell->world = w.get();
-      if (options.reuse_worlds) worlds->put(request.worker, pool, std::move(w));
+      if (options.reuse_worlds) worlds->put(request.worker, {pool, std::move(w)});
       else cell->owned = std::move(w);
     }
     exec::PlatformOptions po = options.platform;

@@ -55,7 +55,8 @@ struct KittingRolloutOptions {
 /// what sim::rollout_trial keeps is used); `library` must outlive the function. The state of
 /// each request must be a Belief. Each rollout's World is built over the rollout cell
 /// sim::build_pool_cell(sim::pool_capacity(snapshot_of(belief))) with options.scene: the static
-/// cell and the belief, nothing of the true parts (the cells are cached, one per capacity).
+/// cell and the belief, nothing of the true parts (the cells are compiled once per capacity and
+/// kept for the function's life; each worker keeps its World over the cell it used last).
 /// Thread-safe: each pool worker has its own World (reset per rollout, or built per rollout
 /// without reuse_worlds) and each rollout its own platform. Throws std::invalid_argument for
 /// invalid options.
