@@ -133,13 +133,14 @@ bool planned_kitting_task(const acting::Task& t) {
 
 /// The kitting rollouts of a planning engine, from the belief (never the run's World).
 planning::RolloutFn kitting_rollout_of(const SelectorContext& c, const std::string& engine) {
-  if (!c.cell || !c.trial || !c.library)
-    throw InputError("engine", 0, engine + " needs the cell, the trial and the method library");
+  if (!c.trial || !c.library)
+    throw InputError("engine", 0, engine + " needs the trial and the method library");
   KittingRolloutOptions ro;  // rollouts use the run's library (built with c.methods)
+  ro.scene = c.scene;
   ro.world.sample_arrivals = c.rollout_arrivals;
   ro.world.world.sleep = c.sleep;
   ro.world.drop_region_prior = c.drop_region_prior;
-  return make_kitting_rollout(c.cell->model, c.cell->parts, *c.trial, *c.library, ro);
+  return make_kitting_rollout(*c.trial, *c.library, ro);
 }
 
 /// The EngineSelector of a planning selector `sel` (RaePlanSelector or UpomSelector): its

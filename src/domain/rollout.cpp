@@ -1,9 +1,12 @@
 #include "raekit/domain/rollout.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <mutex>
 #include <stdexcept>
+#include <vector>
 
 #include "raekit/domain/sync.hpp"
 #include "raekit/exec/run_loop.hpp"
@@ -12,6 +15,7 @@ namespace raekit::domain {
 
 void KittingRolloutOptions::validate() const {
   world.validate();
+  scene.validate();
   platform.validate();
   engine.validate();
   if (!std::isfinite(max_sim_s) || max_sim_s <= 0.0) {
@@ -89,6 +93,7 @@ constexpr const char* kBeltCamera = "logical_camera_belt";
 /// One rollout's cell: the belief world (owned, or a pool worker's reused one), its platform and
 /// run loop, destroyed in reverse order.
 struct Cell {
+  std::shared_ptr<const sim::Cell> pool;  ///< the rollout cell the World is built over
   std::unique_ptr<sim::World> owned;
   sim::World* world = nullptr;
   std::unique_ptr<exec::CellPlatform> platform;
@@ -110,53 +115,87 @@ class Forwarding final : public acting::Platform {
   std::shared_ptr<Cell> cell_;
 };
 
-/// One World per pool worker, built on the worker's first rollout and reset for every later one
-/// (a World's mjData costs seconds to allocate; a reset a fraction of that). Only worker w ever
-/// touches slot w; the mutex guards the map itself.
+/// The rollout cells, one per pool capacity, compiled on first use and shared by all workers
+/// (read-only models). Which worker compiles one first changes nothing: a cell is a function of
+/// its capacity and the scene options.
+class PoolCells {
+ public:
+  explicit PoolCells(sim::SceneOptions scene) : scene_(std::move(scene)) {}
+  std::shared_ptr<const sim::Cell> get(const sim::PoolCapacity& capacity) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto& c = cells_[capacity];
+    if (!c) c = std::make_shared<const sim::Cell>(sim::build_pool_cell(capacity, scene_));
+    return c;
+  }
+
+ private:
+  sim::SceneOptions scene_;
+  std::mutex mutex_;
+  std::map<sim::PoolCapacity, std::shared_ptr<const sim::Cell>> cells_;
+};
+
+/// Each pool worker's World over the rollout cell it used last, built on the first rollout over
+/// a cell and reset for every later one (a World's mjData costs a large part of a rollout to
+/// allocate; a reset a fraction of that: 0.16 against 0.06 s at final_01's size). One per worker,
+/// and dropped before another is built: a World's constraint buffers grow with the square of its
+/// bodies (tens of MB at ARIAC sizes), and a rebuild when the pool changes costs a fraction of one
+/// rollout. Which World a worker has changes no result: a reset World is bit-identical to a new
+/// one. Only worker w ever touches slot w; the mutex guards the map itself.
 class WorkerWorlds {
  public:
-  sim::World* slot(std::size_t worker, bool* fresh) {
+  struct Slot {
+    std::shared_ptr<const sim::Cell> cell;  ///< the World's model and registry
+    std::unique_ptr<sim::World> world;
+  };
+  /// Worker `worker`'s World if it was built over `cell`; otherwise its World (over another
+  /// cell) is destroyed, to free its buffers before the next one is built, and nullptr returned.
+  sim::World* find(std::size_t worker, const sim::Cell* cell) {
+    std::unique_ptr<sim::World> old;  // destroyed outside the lock
     std::lock_guard<std::mutex> lock(mutex_);
-    auto& w = worlds_[worker];
-    *fresh = !w;
-    return w.get();
+    Slot& s = worlds_[worker];
+    if (s.cell.get() == cell && s.world) return s.world.get();
+    old = std::move(s.world);
+    s.cell.reset();
+    return nullptr;
   }
-  void put(std::size_t worker, std::unique_ptr<sim::World> world) {
+  void put(std::size_t worker, Slot slot) {
     std::lock_guard<std::mutex> lock(mutex_);
-    worlds_[worker] = std::move(world);
+    worlds_[worker] = std::move(slot);
   }
 
  private:
   std::mutex mutex_;
-  std::map<std::size_t, std::unique_ptr<sim::World>> worlds_;
+  std::map<std::size_t, Slot> worlds_;
 };
 
 }  // namespace
 
-planning::RolloutFn make_kitting_rollout(sim::ModelPtr model, sim::PartRegistry registry,
-                                         orders::Trial trial,
+planning::RolloutFn make_kitting_rollout(orders::Trial trial,
                                          const acting::MethodLibrary& library,
                                          KittingRolloutOptions options) {
   options.validate();
   auto worlds = std::make_shared<WorkerWorlds>();
-  auto factory = [model = std::move(model), registry = std::move(registry),
-                  trial = std::move(trial), options,
-                  worlds](acting::State& state, const planning::RolloutRequest& request) {
+  auto cells = std::make_shared<PoolCells>(options.scene);
+  auto factory = [trial = sim::rollout_trial(trial), options, worlds, cells](
+                     acting::State& state, const planning::RolloutRequest& request) {
     Belief& belief = acting::state_as<Belief>(state);
     sim::BeliefWorldOptions wo = options.world;
     wo.seed = request.seed;
     auto cell = std::make_shared<Cell>();
-    // The belief world: from the cloned belief only (snapshot_of), never from the run's World.
+    // The belief world: from the cloned belief only (snapshot_of), never from the run's World,
+    // over a rollout cell sized from the same snapshot (never from the true parts).
     const sim::BeliefSnapshot snap = snapshot_of(belief, options.max_sim_s);
-    bool fresh = true;
-    sim::World* reused = options.reuse_worlds ? worlds->slot(request.worker, &fresh) : nullptr;
+    const std::shared_ptr<const sim::Cell> pool =
+        cells->get(sim::pool_capacity(snap, wo.sample_arrivals));
+    cell->pool = pool;
+    sim::World* reused = options.reuse_worlds ? worlds->find(request.worker, pool.get()) : nullptr;
     if (reused) {
-      sim::reset_belief_world(*reused, registry, trial, snap, wo);
+      sim::reset_belief_world(*reused, pool->parts, trial, snap, wo);
       cell->world = reused;
     } else {
-      auto w = sim::make_belief_world(model, registry, trial, snap, wo);
+      auto w = sim::make_belief_world(pool->model, pool->parts, trial, snap, wo);
       cell->world = w.get();
-      if (options.reuse_worlds) worlds->put(request.worker, std::move(w));
+      if (options.reuse_worlds) worlds->put(request.worker, {pool, std::move(w)});
       else cell->owned = std::move(w);
     }
     exec::PlatformOptions po = options.platform;
