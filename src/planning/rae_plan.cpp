@@ -77,11 +77,11 @@ bool better(const CandidateEstimate& a, const CandidateEstimate& b, Utility util
 }
 
 RaePlanSelector::RaePlanSelector(RolloutFn rollout, RaePlanOptions options, std::uint64_t seed)
-    : rollout_(std::move(rollout)), options_(options), seed_(seed), fallback_(seed) {
-  options_.validate();
-  if (!rollout_) throw std::invalid_argument("RaePlanSelector: empty rollout function");
-  pool_ = std::make_unique<WorkerPool>(options_.threads);
-}
+    : rollout_(std::move(rollout)),
+      options_(options),
+      seed_(seed),
+      fallback_(seed),
+      pool_(selector_pool(rollout_, options_, "RaePlanSelector")) {}
 
 RaePlanSelector::~RaePlanSelector() = default;
 

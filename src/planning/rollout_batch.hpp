@@ -6,7 +6,10 @@
 #include <cstdint>
 #include <exception>
 #include <functional>
+#include <memory>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -16,6 +19,16 @@
 namespace raekit::planning {
 
 using DecisionClock = std::chrono::steady_clock;
+
+/// A planning selector's worker pool, made once its options are valid and its rollout function
+/// is set (`who` names the selector in the std::invalid_argument).
+template <class Options>
+std::unique_ptr<WorkerPool> selector_pool(const RolloutFn& rollout, const Options& options,
+                                          const char* who) {
+  options.validate();
+  if (!rollout) throw std::invalid_argument(std::string(who) + ": empty rollout function");
+  return std::make_unique<WorkerPool>(options.threads);
+}
 
 /// The choice made without rollouts, if any: the single candidate (a trivial decision), or RAE's
 /// (`fallback` at the decision) for a task `plan_task` does not plan; counted in `stats`.

@@ -205,11 +205,11 @@ struct RootStats {
 }  // namespace
 
 UpomSelector::UpomSelector(RolloutFn rollout, UpomOptions options, std::uint64_t seed)
-    : rollout_(std::move(rollout)), options_(std::move(options)), seed_(seed), fallback_(seed) {
-  options_.validate();
-  if (!rollout_) throw std::invalid_argument("UpomSelector: empty rollout function");
-  pool_ = std::make_unique<WorkerPool>(options_.threads);
-}
+    : rollout_(std::move(rollout)),
+      options_(std::move(options)),
+      seed_(seed),
+      fallback_(seed),
+      pool_(selector_pool(rollout_, options_, "UpomSelector")) {}
 
 UpomSelector::~UpomSelector() = default;
 
