@@ -91,13 +91,17 @@ std::string kit_owner(const Context& c) {
 
 namespace {
 
-/// Wait (0.5 s at a time, while there is time) while `blocked(c)`; fail with `why` if it still is.
+/// Wait (0.5 s at a time, while there is time and `may_wait(c)`, when given) while `blocked(c)`;
+/// fail with `why` if it still is.
 Stmt wait_while_blocked(std::function<bool(const Context&)> blocked, std::string why,
-                        const Options& o) {
+                        const Options& o, std::function<bool(const Context&)> may_wait = {}) {
   using namespace acting;
   return seq({
-      while_([=](const Context& c) { return blocked(c) && !out_of_time(belief(c), o); },
-             {command(cmd::wait(0.5))}),
+      while_(
+          [=](const Context& c) {
+            return blocked(c) && !out_of_time(belief(c), o) && (!may_wait || may_wait(c));
+          },
+          {command(cmd::wait(0.5))}),
       if_(blocked, {fail(std::move(why))}),
   });
 }
@@ -137,9 +141,9 @@ acting::Finally release_arms(OwnerOf owner_of) {
 Stmt claim_spot(IntOf arm_of, std::function<double(const Context&)> y_of, const Options& o) {
   using namespace acting;
   auto near = [=](const Context& c) { return near_other_spot(belief(c), arm_of(c), y_of(c), o); };
-  auto may_wait = [=](const Context& c) {
+  auto within_deadline = [=](const Context& c) {
     const Belief& b = belief(c);
-    return !out_of_time(b, o) && b.time() - b.arm(arm_of(c)).spot_wait_since < o.spot_wait_max;
+    return b.time() - b.arm(arm_of(c)).spot_wait_since < o.spot_wait_max;
   };
   return seq({
       if_(near,
@@ -154,9 +158,7 @@ Stmt claim_spot(IntOf arm_of, std::function<double(const Context&)> y_of, const 
                             a.work_y.reset();
                             a.spot_wait_since = b.time();
                           }),
-           while_([=](const Context& c) { return near(c) && may_wait(c); },
-                  {command(cmd::wait(0.5))}),
-           if_(near, {fail("the other arm works there")})}),
+           wait_while_blocked(near, "the other arm works there", o, within_deadline)}),
       assign<Belief>("work spot",
                      [=](Belief& b, const Context& c) { b.arm(arm_of(c)).work_y = y_of(c); }),
   });
