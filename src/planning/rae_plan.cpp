@@ -76,23 +76,18 @@ bool better(const CandidateEstimate& a, const CandidateEstimate& b, Utility util
   return a.efficiency > b.efficiency;
 }
 
+template class PlanningSelector<RaePlanOptions, DecisionRecord>;
+
 RaePlanSelector::RaePlanSelector(RolloutFn rollout, RaePlanOptions options, std::uint64_t seed)
-    : rollout_(std::move(rollout)),
-      options_(options),
-      seed_(seed),
-      fallback_(seed),
-      pool_(selector_pool(rollout_, options_, "RaePlanSelector")) {}
+    : PlanningSelector(std::move(rollout), std::move(options), seed, "RaePlanSelector") {}
 
 RaePlanSelector::~RaePlanSelector() = default;
 
-std::size_t RaePlanSelector::choose(const acting::Task& task,
-                                    const std::vector<acting::MethodInstance>& candidates,
-                                    const acting::State& state,
-                                    const acting::ChoiceContext& context) {
+std::size_t RaePlanSelector::plan(const acting::Task& task,
+                                  const std::vector<acting::MethodInstance>& candidates,
+                                  const acting::State& state,
+                                  const acting::ChoiceContext& context) {
   using Clock = DecisionClock;
-  if (const auto c = shortcut_choice(task, candidates.size(), context, options_.plan_task,
-                                     fallback_, stats_))
-    return *c;
   const auto t0 = Clock::now();
   DecisionRecord rec;
   fill_decision(rec, task, context);
@@ -176,7 +171,7 @@ std::size_t RaePlanSelector::choose(const acting::Task& task,
   }
 
   if (rec.cap_hit) ++stats_.cap_hits;
-  return conclude_decision(std::move(rec), stats_, on_decision_, options_.keep_records, records_);
+  return conclude(std::move(rec));
 }
 
 }  // namespace raekit::planning

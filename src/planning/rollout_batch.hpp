@@ -20,16 +20,6 @@ namespace raekit::planning {
 
 using DecisionClock = std::chrono::steady_clock;
 
-/// A planning selector's worker pool, made once its options are valid and its rollout function
-/// is set (`who` names the selector in the std::invalid_argument).
-template <class Options>
-std::unique_ptr<WorkerPool> selector_pool(const RolloutFn& rollout, const Options& options,
-                                          const char* who) {
-  options.validate();
-  if (!rollout) throw std::invalid_argument(std::string(who) + ": empty rollout function");
-  return std::make_unique<WorkerPool>(options.threads);
-}
-
 /// The choice made without rollouts, if any: the single candidate (a trivial decision), or RAE's
 /// (`fallback` at the decision) for a task `plan_task` does not plan; counted in `stats`.
 inline std::optional<std::size_t> shortcut_choice(
@@ -123,6 +113,33 @@ std::size_t conclude_decision(Record rec, PlanningStats& stats,
   const std::size_t chosen = rec.chosen;
   if (keep) records.push_back(std::move(rec));
   return chosen;
+}
+
+template <class Options, class Record>
+PlanningSelector<Options, Record>::PlanningSelector(RolloutFn rollout, Options options,
+                                                    std::uint64_t seed, const char* who)
+    : rollout_(std::move(rollout)), options_(std::move(options)), seed_(seed), fallback_(seed) {
+  options_.validate();
+  if (!rollout_) throw std::invalid_argument(std::string(who) + ": empty rollout function");
+  pool_ = std::make_unique<WorkerPool>(options_.threads);
+}
+
+template <class Options, class Record>
+PlanningSelector<Options, Record>::~PlanningSelector() = default;
+
+template <class Options, class Record>
+std::size_t PlanningSelector<Options, Record>::choose(
+    const acting::Task& task, const std::vector<acting::MethodInstance>& candidates,
+    const acting::State& state, const acting::ChoiceContext& context) {
+  if (const auto c = shortcut_choice(task, candidates.size(), context, options_.plan_task,
+                                     fallback_, stats_))
+    return *c;
+  return plan(task, candidates, state, context);
+}
+
+template <class Options, class Record>
+std::size_t PlanningSelector<Options, Record>::conclude(Record rec) {
+  return conclude_decision(std::move(rec), stats_, on_decision_, options_.keep_records, records_);
 }
 
 }  // namespace raekit::planning

@@ -204,23 +204,18 @@ struct RootStats {
 
 }  // namespace
 
+template class PlanningSelector<UpomOptions, UpomDecisionRecord>;
+
 UpomSelector::UpomSelector(RolloutFn rollout, UpomOptions options, std::uint64_t seed)
-    : rollout_(std::move(rollout)),
-      options_(std::move(options)),
-      seed_(seed),
-      fallback_(seed),
-      pool_(selector_pool(rollout_, options_, "UpomSelector")) {}
+    : PlanningSelector(std::move(rollout), std::move(options), seed, "UpomSelector") {}
 
 UpomSelector::~UpomSelector() = default;
 
-std::size_t UpomSelector::choose(const acting::Task& task,
-                                 const std::vector<acting::MethodInstance>& candidates,
-                                 const acting::State& state,
-                                 const acting::ChoiceContext& context) {
+std::size_t UpomSelector::plan(const acting::Task& task,
+                               const std::vector<acting::MethodInstance>& candidates,
+                               const acting::State& state,
+                               const acting::ChoiceContext& context) {
   using Clock = DecisionClock;
-  if (const auto c = shortcut_choice(task, candidates.size(), context, options_.plan_task,
-                                     fallback_, stats_))
-    return *c;
   const auto t0 = Clock::now();
   const auto deadline = decision_deadline(t0, options_.decision_budget_s);
   const bool strict = options_.strict_budget && options_.decision_budget_s > 0.0;
@@ -376,7 +371,7 @@ std::size_t UpomSelector::choose(const acting::Task& task,
   const auto t1 = Clock::now();
   rec.wall_s = std::chrono::duration<double>(t1 - t0).count();
   rec.budget_hit = options_.decision_budget_s > 0.0 && t1 >= deadline;
-  return conclude_decision(std::move(rec), stats_, on_decision_, options_.keep_records, records_);
+  return conclude(std::move(rec));
 }
 
 }  // namespace raekit::planning

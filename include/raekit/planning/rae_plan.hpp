@@ -196,43 +196,76 @@ struct PlanningStats {
 /// (unevaluated candidates are worse than evaluated ones; equal is not better).
 [[nodiscard]] bool better(const CandidateEstimate& a, const CandidateEstimate& b, Utility utility);
 
-/// RAE-Plan as an acting::MethodSelector. choose() is called on the engine's thread; rollouts run
-/// on an internal pool of `threads` workers created at construction.
-class RaePlanSelector final : public acting::MethodSelector {
+/// What RAE-Plan and UPOM share as method selectors: the rollout function, the options, the run
+/// seed, RAE's choice as the fallback, the pool of rollout workers (made at construction, once the
+/// options are valid), and the decision's shortcut. choose() takes a single candidate at once (a
+/// trivial decision) and leaves a task the options do not plan to RAE's choice; every other
+/// decision is plan()'s, which ends by conclude(). choose() runs on the engine's thread.
+/// Defined in src/planning/rollout_batch.hpp, instantiated for the two selectors only.
+template <class Options, class Record>
+class PlanningSelector : public acting::MethodSelector {
+ public:
+  PlanningSelector(const PlanningSelector&) = delete;
+  PlanningSelector& operator=(const PlanningSelector&) = delete;
+
+  [[nodiscard]] std::size_t choose(const acting::Task& task,
+                                   const std::vector<acting::MethodInstance>& candidates,
+                                   const acting::State& state,
+                                   const acting::ChoiceContext& context) final;
+
+  /// Called after each planned decision (on the engine's thread).
+  void set_on_decision(std::function<void(const Record&)> callback) {
+    on_decision_ = std::move(callback);
+  }
+  /// The planned decisions so far (when keep_records).
+  [[nodiscard]] const std::vector<Record>& records() const { return records_; }
+  [[nodiscard]] const PlanningStats& stats() const { return stats_; }
+  [[nodiscard]] const Options& options() const { return options_; }
+  [[nodiscard]] std::uint64_t seed() const { return seed_; }
+
+ protected:
+  /// Throws std::invalid_argument when `options` is invalid or `rollout` is empty (`who` names
+  /// the selector in the message).
+  PlanningSelector(RolloutFn rollout, Options options, std::uint64_t seed, const char* who);
+  ~PlanningSelector() override;
+
+  /// A decision between at least two candidates of a task the options plan.
+  [[nodiscard]] virtual std::size_t plan(const acting::Task& task,
+                                         const std::vector<acting::MethodInstance>& candidates,
+                                         const acting::State& state,
+                                         const acting::ChoiceContext& context) = 0;
+  /// The end of a planned decision: counted in the stats, reported, kept when keep_records.
+  /// Returns the record's choice.
+  std::size_t conclude(Record rec);
+
+  RolloutFn rollout_;
+  Options options_;
+  std::uint64_t seed_;
+  ArbitrarySelector fallback_;
+  std::unique_ptr<WorkerPool> pool_;
+  PlanningStats stats_;
+
+ private:
+  std::function<void(const Record&)> on_decision_;
+  std::vector<Record> records_;
+};
+
+extern template class PlanningSelector<RaePlanOptions, DecisionRecord>;
+
+/// RAE-Plan as a PlanningSelector: each evaluated candidate gets `samples` rollouts on the pool
+/// of `threads` workers. An exception thrown by a rollout is rethrown by choose() (the first in
+/// (candidate, sample) order) after the decision's other rollouts have finished.
+class RaePlanSelector final : public PlanningSelector<RaePlanOptions, DecisionRecord> {
  public:
   /// Throws std::invalid_argument when `options` is invalid or `rollout` is empty.
   RaePlanSelector(RolloutFn rollout, RaePlanOptions options, std::uint64_t seed);
   ~RaePlanSelector() override;
-  RaePlanSelector(const RaePlanSelector&) = delete;
-  RaePlanSelector& operator=(const RaePlanSelector&) = delete;
-
-  /// A single candidate is taken at once (a trivial decision); otherwise rollouts decide. An
-  /// exception thrown by a rollout is rethrown here (the first in (candidate, sample) order)
-  /// after the decision's other rollouts have finished.
-  [[nodiscard]] std::size_t choose(const acting::Task& task,
-                                   const std::vector<acting::MethodInstance>& candidates,
-                                   const acting::State& state,
-                                   const acting::ChoiceContext& context) override;
-
-  /// Called after each planned decision (on the engine's thread).
-  void set_on_decision(std::function<void(const DecisionRecord&)> callback) {
-    on_decision_ = std::move(callback);
-  }
-  /// The planned decisions so far (when keep_records).
-  [[nodiscard]] const std::vector<DecisionRecord>& records() const { return records_; }
-  [[nodiscard]] const PlanningStats& stats() const { return stats_; }
-  [[nodiscard]] const RaePlanOptions& options() const { return options_; }
-  [[nodiscard]] std::uint64_t seed() const { return seed_; }
 
  private:
-  RolloutFn rollout_;
-  RaePlanOptions options_;
-  std::uint64_t seed_;
-  ArbitrarySelector fallback_;
-  std::unique_ptr<WorkerPool> pool_;
-  std::function<void(const DecisionRecord&)> on_decision_;
-  std::vector<DecisionRecord> records_;
-  PlanningStats stats_;
+  [[nodiscard]] std::size_t plan(const acting::Task& task,
+                                 const std::vector<acting::MethodInstance>& candidates,
+                                 const acting::State& state,
+                                 const acting::ChoiceContext& context) override;
 };
 
 }  // namespace raekit::planning

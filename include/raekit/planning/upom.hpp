@@ -154,39 +154,22 @@ struct UpomDecisionRecord {
 [[nodiscard]] std::uint64_t upom_rollout_seed(std::uint64_t run_seed, std::uint64_t decision,
                                               std::size_t rollout);
 
-/// UPOM as an acting::MethodSelector; choose() on the engine's thread, rollouts on a pool of
-/// `threads` workers. The rollout must honour RolloutRequest::nested (make_engine_rollout does).
-class UpomSelector final : public acting::MethodSelector {
+extern template class PlanningSelector<UpomOptions, UpomDecisionRecord>;
+
+/// UPOM as a PlanningSelector: UCT decides, rollouts on the pool of `threads` workers. The
+/// rollout must honour RolloutRequest::nested (make_engine_rollout does). An exception thrown by
+/// a rollout is rethrown by choose() (the first in rollout order) once its batch has finished.
+class UpomSelector final : public PlanningSelector<UpomOptions, UpomDecisionRecord> {
  public:
   /// Throws std::invalid_argument when `options` is invalid or `rollout` is empty.
   UpomSelector(RolloutFn rollout, UpomOptions options, std::uint64_t seed);
   ~UpomSelector() override;
-  UpomSelector(const UpomSelector&) = delete;
-  UpomSelector& operator=(const UpomSelector&) = delete;
-
-  /// A single candidate is taken at once; otherwise UCT decides. An exception thrown by a rollout
-  /// is rethrown (the first in rollout order) once its batch has finished.
-  [[nodiscard]] std::size_t choose(const acting::Task& task,
-                                   const std::vector<acting::MethodInstance>& candidates,
-                                   const acting::State& state,
-                                   const acting::ChoiceContext& context) override;
-
-  void set_on_decision(std::function<void(const UpomDecisionRecord&)> callback) {
-    on_decision_ = std::move(callback);
-  }
-  [[nodiscard]] const std::vector<UpomDecisionRecord>& records() const { return records_; }
-  [[nodiscard]] const PlanningStats& stats() const { return stats_; }
-  [[nodiscard]] const UpomOptions& options() const { return options_; }
 
  private:
-  RolloutFn rollout_;
-  UpomOptions options_;
-  std::uint64_t seed_;
-  ArbitrarySelector fallback_;
-  std::unique_ptr<WorkerPool> pool_;
-  std::function<void(const UpomDecisionRecord&)> on_decision_;
-  std::vector<UpomDecisionRecord> records_;
-  PlanningStats stats_;
+  [[nodiscard]] std::size_t plan(const acting::Task& task,
+                                 const std::vector<acting::MethodInstance>& candidates,
+                                 const acting::State& state,
+                                 const acting::ChoiceContext& context) override;
 };
 
 }  // namespace raekit::planning
