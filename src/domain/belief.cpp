@@ -419,7 +419,10 @@ void Belief::observe_quality(const sim::SensorReport& r) {
     double best_d = options_.qc_radius;
     for (auto& p : parts_) {
       if (p.where != Where::Tray) continue;
-      const double dist = (p.pose.xyz - w.xyz).head<2>().norm();
+      // In 3D: the sensor also sees a faulty part carried over the tray. Matched in the plane,
+      // a held disk 12 cm above the tray marked the pulley below it faulty (ARIAC 2019
+      // qual_b_3 seed 1: the kit, complete, was then left for a discard it did not need).
+      const double dist = (p.pose.xyz - w.xyz).norm();
       if (dist <= best_d) {
         best = &p;
         best_d = dist;

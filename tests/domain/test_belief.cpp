@@ -105,6 +105,22 @@ TEST(Belief, QualityControlMarksTrayPartFaulty) {
   EXPECT_FALSE(b.find(ok)->faulty);
 }
 
+TEST(Belief, AFaultyPartCarriedOverTheTrayMarksNoTrayPart) {
+  Belief b;
+  const Pose t = at(L::kAgvX + 0.1, L::kAgvY[0] - 0.1, L::kTrayZ);
+  const int id = b.add_part("pulley_part", t, Where::Tray, 1);
+  // A faulty disk in a cup 12 cm above the tray, 2.8 cm beside the pulley (in the plane).
+  const Pose carried = at(L::kAgvX + 0.1 - 0.025, L::kAgvY[0] - 0.1 - 0.0125, L::kTrayZ + 0.12);
+  b.observe({report("quality_control_sensor_1", 0.0, {{"", carried}})});
+  EXPECT_FALSE(b.find(id)->faulty);
+  // Put down there, the disk is next to the pulley: that detection marks the disk only.
+  const Pose placed = at(L::kAgvX + 0.1 + 0.06, L::kAgvY[0] - 0.1, L::kTrayZ);
+  const int disk = b.add_part("disk_part", placed, Where::Tray, 1);
+  b.observe({report("quality_control_sensor_1", 0.1, {{"", placed}})});
+  EXPECT_TRUE(b.find(disk)->faulty);
+  EXPECT_FALSE(b.find(id)->faulty);
+}
+
 TEST(Belief, LostGripIsADropUnlessReleasing) {
   Belief b;
   const int id = b.add_part("gear_part", in_bin(5), Where::Bin, 5);

@@ -80,6 +80,35 @@ TEST(Interrupt, PausedOrderStopsAfterItsTransferAndResumesWithItsTray) {
   EXPECT_EQ(b.completed, std::vector<std::string>{"o"});
 }
 
+TEST(Interrupt, APausedKitWithNothingLeftToDoIsDeliveredAndFreesItsAgv) {
+  const acting::MethodLibrary lib = make_library();
+  Belief b;
+  FakeCellPlatform platform{b};
+  b.announce(two_gears("o"));
+  b.add_part("gear_part", in_bin(5, -0.1), Where::Bin, 5);
+  b.add_part("gear_part", in_bin(5, 0.1), Where::Bin, 5);
+  // The higher-priority order arrives while the last gear is being placed: the kit is complete
+  // once that transfer and its check end.
+  int descents = 0;
+  platform.on_done = [&](const acting::Command& c) {
+    if (c.name == "descend_to" && ++descents == 2) b.paused.push_back("o");
+  };
+  EXPECT_TRUE(run(lib, b, platform, "o"));
+  ASSERT_EQ(descents, 2);
+  const Kit& k = b.kits[0];
+  EXPECT_EQ(k.slots[1].state, SlotState::Placed);
+  EXPECT_TRUE(k.slots[1].checked);
+  EXPECT_TRUE(k.delivered) << "a complete kit is not left on its AGV";
+  EXPECT_EQ(platform.deliveries, 1);
+  EXPECT_TRUE(agv_free(b, 1, Kit{})) << "its AGV is free for the order that paused it";
+  EXPECT_TRUE(b.completed.empty()) << "the order itself is paused, not completed";
+
+  b.paused.clear();  // resumed: nothing left, it completes without another delivery
+  EXPECT_TRUE(run(lib, b, platform, "o"));
+  EXPECT_EQ(platform.deliveries, 1);
+  EXPECT_EQ(b.completed, std::vector<std::string>{"o"});
+}
+
 TEST(Interrupt, PausingFollowsUpdatesToTheirRoot) {
   Belief b;
   b.announce(two_gears("o"));

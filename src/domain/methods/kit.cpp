@@ -43,6 +43,12 @@ int next_pending(const Belief& b, const Kit& k, const Options& o) {
   return fetchable_slot >= 0 ? fetchable_slot : first_pending(k);
 }
 
+/// What build_kit's loop still has to do for `k`: unwanted parts on its tray, pending slots,
+/// placed parts to check.
+bool work_left(const Belief& b, const Kit& k) {
+  return !unwanted_on_tray(b, k).empty() || has_pending(k) || first_unchecked(k) >= 0;
+}
+
 /// check_part for the kit's first placed, unchecked slot.
 Stmt check_first_unchecked() {
   return acting::step([](const Context& c) -> Step {
@@ -148,8 +154,7 @@ void register_kit(MethodLibrary& lib, const Options& o) {
               [=](const Context& c) {
                 const Kit& k = task_kit(c);
                 if (out_of_time(belief(c), o) || paused(c)) return false;
-                return !unwanted_on_tray(belief(c), k).empty() || has_pending(k) ||
-                       first_unchecked(k) >= 0;
+                return work_left(belief(c), k);
               },
               {if_([](const Context& c) {
                      return !unwanted_on_tray(belief(c), task_kit(c)).empty();
@@ -170,8 +175,12 @@ void register_kit(MethodLibrary& lib, const Options& o) {
                         // come back (until the time reserve: then it is delivered unchecked).
                         {if_([](const Context& c) { return belief(c).blackout(); },
                              {command(cmd::wait(1.0))}, {check_first_unchecked()})})})}),
-          // Paused: leave the kit as it is (its AGV stays bound, its placed parts stay valid).
-          if_([](const Context& c) { return !paused(c); }, finish_kit),
+          // Paused: leave the kit as it is (its AGV stays bound, its placed parts stay valid),
+          // unless nothing is left to do: then it is delivered, which frees its AGV for the
+          // order that paused it. Left, a finished kit held its AGV until it resumed (ARIAC
+          // 2019 qual_b_3: the interrupting order got one AGV for 280 s, one kit at a time).
+          if_([](const Context& c) { return !paused(c) || !work_left(belief(c), task_kit(c)); },
+              finish_kit),
       })});
 
   lib.add(MethodTemplate{
