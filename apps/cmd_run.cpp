@@ -361,6 +361,12 @@ RAEKIT_COMMAND(
           ->check(CLI::NonNegativeNumber);
       sub.add_flag("--no-belt-prior", [a](std::int64_t) { a->opts.rollout_arrivals = false; },
                    "rae-plan: rollouts do not sample future belt arrivals (an ablation)");
+      sub.add_option_function<std::string>(
+             "--rollout-physics", [](const std::string&) {},
+             "rae-plan/upom: rollouts' physics, full (default: as the cell) or kinematic (arm "
+             "transits followed kinematically while nothing else can move; docs/rae_plan.md)")
+          ->check(CLI::IsMember({"full", "kinematic"}))
+          ->each(alias_of(a, "--rollout-physics", "rollout_physics"));
       sub.add_option("--drop-prior", a->opts.drop_region_prior,
                      "rae-plan: probability that a spot where a grip was lost is a drop region "
                      "in a rollout")

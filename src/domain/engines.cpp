@@ -2,6 +2,7 @@
 
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -132,7 +133,9 @@ bool planned_kitting_task(const acting::Task& t) {
 }
 
 /// The kitting rollouts of a planning engine, from the belief (never the run's World).
-planning::RolloutFn kitting_rollout_of(const SelectorContext& c, const std::string& engine) {
+/// `physics`: the rollouts' (nullopt: the context's rollout_fidelity.physics).
+planning::RolloutFn kitting_rollout_of(const SelectorContext& c, const std::string& engine,
+                                       std::optional<RolloutPhysics> physics = std::nullopt) {
   if (!c.trial || !c.library)
     throw InputError("engine", 0, engine + " needs the trial and the method library");
   KittingRolloutOptions ro;  // rollouts use the run's library (built with c.methods)
@@ -140,6 +143,7 @@ planning::RolloutFn kitting_rollout_of(const SelectorContext& c, const std::stri
   ro.world.sample_arrivals = c.rollout_arrivals;
   ro.world.world.sleep = c.sleep;
   ro.world.drop_region_prior = c.drop_region_prior;
+  ro.physics = physics.value_or(c.rollout_fidelity.physics);
   return make_kitting_rollout(*c.trial, *c.library, ro);
 }
 
@@ -166,19 +170,69 @@ EngineSelector planning_engine(std::unique_ptr<Selector> sel, const SelectorCont
   return e;
 }
 
+/// A planning selector and its shadow (RolloutFidelity::shadow): the same selector over rollouts
+/// of another physics. Both choose at every choice, on the same state and context (so with the
+/// same rollout seeds); the engine gets the primary's choice. Each decision the primary planned
+/// is traced as "plan_shadow" with both choices and wall times and the shadow's record.
+template <class Selector>
+class ShadowSelector final : public acting::MethodSelector {
+ public:
+  ShadowSelector(std::unique_ptr<Selector> primary, std::unique_ptr<Selector> shadow,
+                 TraceFn trace)
+      : primary_(std::move(primary)), shadow_(std::move(shadow)), trace_(std::move(trace)) {}
+  std::size_t choose(const acting::Task& task, const std::vector<acting::MethodInstance>& cands,
+                     const acting::State& state, const acting::ChoiceContext& context) override {
+    const std::size_t planned = primary_->records().size();
+    const std::size_t chosen = primary_->choose(task, cands, state, context);
+    const std::size_t other = shadow_->choose(task, cands, state, context);
+    if (trace_ && primary_->records().size() > planned && !shadow_->records().empty()) {
+      const auto& p = primary_->records().back();
+      const auto& s = shadow_->records().back();
+      trace_("plan_shadow", {{"decision", p.decision},
+                             {"task", p.task},
+                             {"chosen", chosen},
+                             {"shadow_chosen", other},
+                             {"agree", chosen == other},
+                             {"wall_s", p.wall_s},
+                             {"shadow_wall_s", s.wall_s},
+                             {"rollouts", p.rollouts},
+                             {"shadow_rollouts", s.rollouts},
+                             {"shadow", to_json(s)}});
+    }
+    return chosen;
+  }
+
+ private:
+  std::unique_ptr<Selector> primary_, shadow_;
+  TraceFn trace_;
+};
+
+/// planning_engine over `make(rollouts)`, with its shadow when the context asks for one.
+template <class Selector, class Make>
+EngineSelector planning_engine_of(const SelectorContext& c, const std::string& name, Make make) {
+  EngineSelector e = planning_engine(make(kitting_rollout_of(c, name)), c);
+  if (const auto shadow = c.rollout_fidelity.shadow) {
+    auto primary = std::unique_ptr<Selector>(static_cast<Selector*>(e.selector.release()));
+    e.selector = std::make_unique<ShadowSelector<Selector>>(
+        std::move(primary), make(kitting_rollout_of(c, name, *shadow)), c.trace);
+  }
+  return e;
+}
+
 EngineSelector make_rae_plan(const SelectorContext& c) {
   planning::RaePlanOptions po = c.plan;
   if (!po.plan_task) po.plan_task = planned_kitting_task;
-  return planning_engine(
-      std::make_unique<planning::RaePlanSelector>(kitting_rollout_of(c, "rae-plan"), po, c.seed),
-      c);
+  return planning_engine_of<planning::RaePlanSelector>(c, "rae-plan", [&](planning::RolloutFn r) {
+    return std::make_unique<planning::RaePlanSelector>(std::move(r), po, c.seed);
+  });
 }
 
 EngineSelector make_upom(const SelectorContext& c) {
   planning::UpomOptions uo = c.upom;
   if (!uo.plan_task) uo.plan_task = planned_kitting_task;
-  return planning_engine(
-      std::make_unique<planning::UpomSelector>(kitting_rollout_of(c, "upom"), uo, c.seed), c);
+  return planning_engine_of<planning::UpomSelector>(c, "upom", [&](planning::RolloutFn r) {
+    return std::make_unique<planning::UpomSelector>(std::move(r), uo, c.seed);
+  });
 }
 
 struct Entry {
@@ -186,12 +240,27 @@ struct Entry {
   EngineInfo info;
 };
 
-/// rae-plan's parameters: the look-ahead's own (RaePlanOptions) and the rollouts' priors.
+/// rae-plan's parameters: the look-ahead's own (RaePlanOptions) and the rollouts' priors and
+/// fidelity.
 void declare_rollout_priors(ParamSet& ps, const EngineParamTargets& t) {
   ps.declare("belt_prior", "rollouts sample future belt arrivals from the belief's belt prior",
              *t.rollout_arrivals);
   ps.declare("drop_prior", "probability that a spot where a grip was lost is a drop region",
              *t.drop_region_prior);
+  RolloutFidelity* f = t.rollout_fidelity;
+  ps.declare({"rollout_physics",
+              "rollouts' physics: full (every period integrated) or kinematic (arm transits "
+              "followed kinematically while nothing else can move)",
+              [f] { return std::string(to_string(f->physics)); },
+              [f](const std::string& v) { f->physics = rollout_physics_from_string(v); }});
+  ps.declare({"shadow_physics",
+              "none, or a second look-ahead's rollout physics: it evaluates every planned "
+              "decision too and the trace says where it chose otherwise (plan_shadow)",
+              [f] { return std::string(f->shadow ? to_string(*f->shadow) : "none"); },
+              [f](const std::string& v) {
+                if (v == "none") f->shadow.reset();
+                else f->shadow = rollout_physics_from_string(v);
+              }});
 }
 void declare_rae_plan(ParamSet& ps, const EngineParamTargets& t) {
   t.plan->declare_params(ps);
@@ -272,7 +341,8 @@ ParamSet engine_params(const std::string& name, const EngineParamTargets& target
   const EngineInfo info = engine_info(name);
   ParamSet ps;
   if (info.params) {
-    if (!targets.plan || !targets.rollout_arrivals || !targets.drop_region_prior || !targets.upom)
+    if (!targets.plan || !targets.rollout_arrivals || !targets.drop_region_prior || !targets.upom ||
+        !targets.rollout_fidelity)
       throw std::invalid_argument("engine_params: every target must be set");
     info.params(ps, targets);
   }

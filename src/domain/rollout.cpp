@@ -13,6 +13,16 @@
 
 namespace raekit::domain {
 
+const char* to_string(RolloutPhysics p) {
+  return p == RolloutPhysics::kinematic ? "kinematic" : "full";
+}
+
+RolloutPhysics rollout_physics_from_string(const std::string& name) {
+  if (name == "full") return RolloutPhysics::full;
+  if (name == "kinematic") return RolloutPhysics::kinematic;
+  throw std::invalid_argument("rollout physics '" + name + "': full or kinematic");
+}
+
 void KittingRolloutOptions::validate() const {
   world.validate();
   scene.validate();
@@ -181,6 +191,7 @@ planning::RolloutFn make_kitting_rollout(orders::Trial trial,
     Belief& belief = acting::state_as<Belief>(state);
     sim::BeliefWorldOptions wo = options.world;
     wo.seed = request.seed;
+    wo.world.kinematic = options.physics == RolloutPhysics::kinematic;
     auto cell = std::make_shared<Cell>();
     // The belief world: from the cloned belief only (snapshot_of), never from the run's World,
     // over a rollout cell sized from the same snapshot (never from the true parts).

@@ -49,7 +49,8 @@ nlohmann::json PhysicsOptions::to_json() const {
 }
 
 ParamSet RunOptions::engine_params() {
-  return domain::engine_params(engine, {&plan, &rollout_arrivals, &drop_region_prior, &upom});
+  return domain::engine_params(
+      engine, {&plan, &rollout_arrivals, &drop_region_prior, &upom, &rollout_fidelity});
 }
 
 void RunOptions::validate() const {
@@ -663,6 +664,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   sctx.rollout_arrivals = opt.rollout_arrivals;
   sctx.sleep = opt.physics.sleep;
   sctx.drop_region_prior = opt.drop_region_prior;
+  sctx.rollout_fidelity = opt.rollout_fidelity;
   if (trace.enabled())
     sctx.trace = [&trace](const std::string& name, nlohmann::json fields) {
       trace.event(name, std::move(fields));

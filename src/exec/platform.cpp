@@ -128,6 +128,10 @@ struct CellPlatform::Process {
   // motions
   motion::Trajectory traj;
   bool approach = false;  ///< stops at the first cup contact (or grip)
+  /// Puts a held part down (descend_to): where it ends up is the contact's to decide. With
+  /// `approach`, the motions a kinematic World (sim::WorldOptions::kinematic) never follows
+  /// kinematically; every other one is planned to its end (sim::World::set_arm_kinematic).
+  bool places = false;
   /// A hand-over motion (move_tool, advance, withdraw): its clearance to the other arm counts
   /// the arms' links, not their cups or the held parts' bounding spheres, since it is meant to
   /// bring a cup to the other arm's part (or take it away from there).
@@ -188,6 +192,7 @@ int CellPlatform::running() const {
 
 void CellPlatform::hold(int arm, const ArmConfig& q) {
   hold_[arm] = q;
+  world_.set_arm_kinematic(arm, false);
   const sim::ArmVector z{};
   world_.set_arm_reference(arm, to_vector(q), z, z);
 }
@@ -277,6 +282,7 @@ void CellPlatform::start_arm_motion(Process& p, motion::Trajectory traj) {
   p.timeout = p.traj.duration() * opts_.timeout_factor + opts_.timeout_extra;
   p.last_ref = p.traj.waypoints().front();
   arm_cmd_[p.arm] = p.id;
+  world_.set_arm_kinematic(p.arm, !p.approach && !p.places);
   const auto s = p.traj.sample(0);
   world_.set_arm_reference(p.arm, to_vector(s.q), to_vector(s.qd), to_vector(s.qdd));
 }
@@ -462,6 +468,7 @@ const std::vector<CellPlatform::CommandDef>& CellPlatform::commands() {
        .cancel = stop_arm},
       {.spec = {.name = cmd::kDescendTo, .args = {arm, {"z", A::number}}, .motion = true},
        .start = [](CellPlatform& s, Process& p) -> Fail {
+         p.places = true;
          return s.start_line(p, num(p, 1), s.opts_.cartesian_scale);
        },
        .update = track,

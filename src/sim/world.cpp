@@ -33,6 +33,18 @@ constexpr double kStillV = 0.002, kStillW = 0.02;
 constexpr double kMoverV = 0.01, kMoverW = 0.1;
 constexpr int kSleepAfter = 50;
 constexpr double kWakeMargin = 0.05, kTouchMargin = 0.01;
+// Kinematic periods (WorldOptions::kinematic). A part is quiet after kQuietAfter periods at rest
+// (the sleep thresholds): a part placed at a believed pose starts at rest but may still fall or
+// settle, which the first period of physics shows. An arm that follows no kinematic motion is
+// at rest below kArmStill rad/s on every joint (an arm holding after a motion still settles
+// under its tracker for a few periods).
+constexpr int kQuietAfter = 10;
+constexpr double kArmStill = 0.01;
+// A moving arm (or the part it carries) this close to a part's bounding sphere is physics' (its
+// geoms by their surface, capsules exactly, others by their bounding sphere). The quiet test runs
+// every period, so it needs to cover one period of travel: a TCP at the transit limits (half the
+// UR10's) moves about 1.5 cm per period.
+constexpr double kQuietMargin = 0.025;
 /// Re-seatings of one substep before a bad acceleration makes the World unstable.
 constexpr int kMaxRecoveries = 3;
 
@@ -112,6 +124,8 @@ World::World(ModelPtr model, PartRegistry parts, const orders::Trial& trial, Wor
     const char* bn = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[k]);
     const std::string b = bn ? bn : "";
     if (b.rfind("arm1", 0) == 0 || b.rfind("arm2", 0) == 0) arm_geoms_.push_back(k);
+    if (b.rfind("arm1", 0) == 0) arm_geoms_of_[0].push_back(k);
+    if (b.rfind("arm2", 0) == 0) arm_geoms_of_[1].push_back(k);
   }
   geom_part_.assign(m->ngeom, -1);
   part_.resize(parts_.parts.size());
@@ -187,6 +201,7 @@ void World::init_state(const orders::Trial& trial) {
     A.held = -1;
     A.slip_at.reset();
     A.lost_since.reset();
+    A.kinematic = false;
   }
   for (Agv& G : agvs_) {
     G.phase = AgvPhase::AtStation;
@@ -199,9 +214,12 @@ void World::init_state(const orders::Trial& trial) {
     part_[i].spawned = !parts_.parts[i].starts_parked;
     part_[i].asleep = false;
     part_[i].still = 0;
+    part_[i].quiet = 0;
   }
   n_asleep_ = 0;
   recoveries_ = 0;
+  periods_ = kinematic_periods_ = 0;
+  kinematic_last_ = false;
   if (opts_.sleep) {
     // One filter for the process (a global of MuJoCo's): it applies the built-in test to every
     // World's collisions and drops asleep parts' pairs only for the World stepping on the thread.
@@ -435,6 +453,15 @@ StepStatus World::step() {
   const mjModel* m = model_.get();
   mjData* d = d_.get();
   if (unstable_) return StepStatus::Unstable;
+  ++periods_;
+  if (opts_.kinematic && quiet_period()) {
+    kinematic_period();
+    ++kinematic_periods_;
+    kinematic_last_ = true;
+    after_period();
+    return time_up() ? StepStatus::TimeLimit : StepStatus::Ok;
+  }
+  kinematic_last_ = false;
   struct Stepping {  // this World's collisions are the filter's for the period
     const void* prev;
     explicit Stepping(const void* w) : prev(tl_stepping) { tl_stepping = w; }
@@ -519,6 +546,7 @@ StepStatus World::run_for(double seconds) {
 
 void World::set_part_state(int part, const Pose& world, const Eigen::Vector3d& v) {
   wake(part);  // a teleported part starts awake wherever it lands
+  part_[part].quiet = 0;  // and has to show it rests before a period is advanced kinematically
   const Part& p = part_[part];
   const Eigen::Quaterniond q = world.quaternion().normalized();
   mjtNum* qp = d_->qpos + p.qadr;
@@ -680,6 +708,7 @@ void World::after_period() {
   }
   if (moved) mj_forward(model_.get(), d_.get());
   if (opts_.sleep) update_sleep();
+  if (opts_.kinematic) update_quiet();
   // Announcements, blackout, sensors.
   int placed = 0;
   const auto trays = tray_contents(&placed);
@@ -819,6 +848,138 @@ void World::update_sleep() {
 }
 
 int World::asleep_count() const { return n_asleep_; }
+
+// ---- kinematic periods ----
+
+void World::update_quiet() {
+  for (const Arm& A : arms_)
+    if (A.held >= 0) part_[static_cast<std::size_t>(A.held)].quiet = 0;  // it moves with its cup
+  for (std::size_t i = 0; i < part_.size(); ++i) {
+    Part& p = part_[i];
+    if (p.asleep) continue;
+    const mjtNum* v = d_->qvel + p.dadr;
+    const bool held = arms_[0].held == static_cast<int>(i) || arms_[1].held == static_cast<int>(i);
+    p.quiet = (!held && mju_norm3(v) < kStillV && mju_norm3(v + 3) < kStillW) ? p.quiet + 1 : 0;
+  }
+}
+
+bool World::quiet_period() const {
+  for (const Agv& G : agvs_)
+    if (G.phase != AgvPhase::AtStation) return false;
+  const double t1 = d_->time + opts_.control_period;
+  std::array<bool, 2> moving{false, false};
+  for (int a = 0; a < 2; ++a) {
+    const Arm& A = arms_[a];
+    // The grip is physics' to decide: engaging, letting go, a slip due, a part losing contact.
+    if (A.suction && !A.blocked && A.held < 0) return false;
+    if (A.held >= 0 && (!A.suction || A.blocked || A.lost_since || (A.slip_at && *A.slip_at <= t1)))
+      return false;
+    if (A.kinematic) {
+      moving[a] = true;  // its reference may jump it by the tracking error: checked as moving
+      continue;
+    }
+    bool ref_moves = false;
+    for (int j = 0; j < 7; ++j) ref_moves = ref_moves || A.qd_ref[j] != 0.0 || A.qdd_ref[j] != 0.0;
+    if (ref_moves) return false;  // a motion physics decides (an approach, a place)
+    for (int j = 0; j < 7; ++j)
+      if (std::abs(d_->qvel[A.dadr[j]]) > kArmStill) return false;
+  }
+  const std::size_t n = part_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Part& p = part_[i];
+    const int k = static_cast<int>(i);
+    if (p.parked || p.asleep || arms_[0].held == k || arms_[1].held == k) continue;
+    if (p.quiet < kQuietAfter) return false;
+  }
+  // Nothing a moving arm or the part it carries could touch within the period: part geoms by
+  // their bounding spheres (tighter than the part's, which is about its bottom centre).
+  auto geom_c = [this](int g) {
+    return Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(d_->geom_xpos + 3 * g));
+  };
+  const double* rbound = model_->geom_rbound;
+  for (int a = 0; a < 2; ++a) {
+    if (!moving[a]) continue;
+    const int carried = arms_[a].held;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Part& p = part_[i];
+      if (p.parked || static_cast<int>(i) == carried) continue;
+      for (const int pg : p.geoms) {
+        const Eigen::Vector3d c = geom_c(pg);
+        const double reach = rbound[pg] + kQuietMargin;
+        for (const int g : arm_geoms_of_[a])
+          if (mover_distance(g, c) < reach) return false;
+        if (carried < 0) continue;
+        for (const int cg : part_[carried].geoms)
+          if ((geom_c(cg) - c).norm() < reach + rbound[cg]) return false;
+      }
+    }
+  }
+  return true;
+}
+
+void World::kinematic_period() {
+  const mjModel* m = model_.get();
+  mjData* d = d_.get();
+  const double period = opts_.control_period;
+  auto body_iso = [d](int body) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body);
+    T.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * body);
+    return T;
+  };
+  auto part_iso = [d](const Part& p) {
+    const mjtNum* q = d->qpos + p.qadr;
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = Eigen::Vector3d(q[0], q[1], q[2]);
+    T.linear() = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+    return T;
+  };
+  // Where each held part sits in its cup's frame, from the current positions: after a substep's
+  // integration the body poses lag qpos; after a kinematic period (and after_period, which
+  // forwards whatever it moves) they are current.
+  if (!kinematic_last_) mj_kinematics(m, d);
+  std::array<Eigen::Isometry3d, 2> cup_T_part{};
+  for (int a = 0; a < 2; ++a)
+    if (arms_[a].held >= 0)
+      cup_T_part[a] = body_iso(arms_[a].cup_body).inverse() * part_iso(part_[arms_[a].held]);
+  for (int k = 0; k < nsub_; ++k) d->time += m->opt.timestep;  // as the substeps would
+  for (int a = 0; a < 2; ++a) {
+    const Arm& A = arms_[a];
+    const double tau = d->time - A.ref_time;
+    for (int j = 0; j < 7; ++j) {
+      if (A.kinematic) {
+        d->qpos[A.qadr[j]] = A.q_ref[j] + A.qd_ref[j] * tau + 0.5 * A.qdd_ref[j] * tau * tau;
+        d->qvel[A.dadr[j]] = A.qd_ref[j] + A.qdd_ref[j] * tau;
+      } else {
+        d->qvel[A.dadr[j]] = 0.0;  // at rest (quiet_period): it stays where it is
+      }
+    }
+  }
+  d->qpos[belt_qadr_] += d->qvel[belt_dadr_] * period;  // the carrier runs on, empty
+  mj_kinematics(m, d);
+  for (int a = 0; a < 2; ++a) {
+    if (arms_[a].held < 0) continue;
+    const Part& p = part_[arms_[a].held];
+    const Eigen::Isometry3d before = part_iso(p);
+    const Eigen::Isometry3d after = body_iso(arms_[a].cup_body) * cup_T_part[a];
+    const Eigen::Quaterniond q0(before.linear()), q1(after.linear());
+    mjtNum* qp = d->qpos + p.qadr;
+    qp[0] = after.translation().x(), qp[1] = after.translation().y(),
+    qp[2] = after.translation().z();
+    qp[3] = q1.w(), qp[4] = q1.x(), qp[5] = q1.y(), qp[6] = q1.z();
+    // The cup's velocity, so that physics takes over where the motion is (linear in the world
+    // frame, angular in the body frame: MuJoCo's free joint).
+    mjtNum* qv = d->qvel + p.dadr;
+    const Eigen::Vector3d v = (after.translation() - before.translation()) / period;
+    const mjtNum qa[4] = {q1.w(), q1.x(), q1.y(), q1.z()}, qb[4] = {q0.w(), q0.x(), q0.y(), q0.z()};
+    mjtNum w[3];
+    mju_subQuat(w, qa, qb);
+    qv[0] = v.x(), qv[1] = v.y(), qv[2] = v.z();
+    qv[3] = w[0] / period, qv[4] = w[1] / period, qv[5] = w[2] / period;
+  }
+  mj_kinematics(m, d);
+  d->ncon = 0;  // no contact is computed in a kinematic period
+}
 
 int World::body_part(int body) const {
   for (std::size_t i = 0; i < part_.size(); ++i)

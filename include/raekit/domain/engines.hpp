@@ -16,6 +16,7 @@
 #include "raekit/acting/selector.hpp"
 #include "raekit/domain/belief.hpp"
 #include "raekit/domain/methods.hpp"
+#include "raekit/domain/rollout.hpp"
 #include "raekit/orders/trial.hpp"
 #include "raekit/common/params.hpp"
 #include "raekit/planning/rae_plan.hpp"
@@ -46,6 +47,7 @@ struct SelectorContext {
   bool rollout_arrivals = true;    ///< rollouts sample belt arrivals (RunOptions)
   bool sleep = false;              ///< rollout worlds let resting parts sleep (RunOptions)
   double drop_region_prior = 0.5;  ///< rollouts' drop-region prior (RunOptions)
+  RolloutFidelity rollout_fidelity = {};  ///< rollouts' physics, and a shadow's (RunOptions)
   /// Writes a domain event to the run's trace ({"k":"event","event":name,...}); empty: no trace.
   std::function<void(const std::string& name, nlohmann::json fields)> trace;
 };
@@ -69,6 +71,7 @@ struct EngineParamTargets {
   bool* rollout_arrivals = nullptr;
   double* drop_region_prior = nullptr;
   planning::UpomOptions* upom = nullptr;
+  RolloutFidelity* rollout_fidelity = nullptr;
 };
 /// Declares an engine's parameters in a ParamSet, bound to `targets` (OMPL's ParamSet: each
 /// planner declares its own; `raekit run --param NAME=VALUE` sets them, `raekit engines` lists).

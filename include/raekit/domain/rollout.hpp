@@ -5,6 +5,8 @@
 /// horizon) through an exec::CellPlatform and a nested acting::Engine with the domain's
 /// MethodLibrary (nested choices: ArbitrarySelector(rollout seed)), and returns success and cost.
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "raekit/acting/method.hpp"
 #include "raekit/domain/belief.hpp"
@@ -16,6 +18,33 @@
 #include "raekit/sim/scene.hpp"
 
 namespace raekit::domain {
+
+/// How a rollout's World is simulated (`--rollout-physics`, engine parameter rollout_physics).
+enum class RolloutPhysics {
+  /// Every period integrated, as in the cell.
+  full,
+  /// Quiet periods advanced kinematically (sim::WorldOptions::kinematic): arm transits and
+  /// retreats follow their planned trajectory with the held part under the cup while nothing
+  /// else can move or be touched; grasps, places, drops, the belt and anything near a moving
+  /// arm stay physics. Never the cell's own.
+  kinematic,
+};
+/// "full" / "kinematic".
+[[nodiscard]] const char* to_string(RolloutPhysics p);
+/// Inverse of to_string; throws std::invalid_argument for another name.
+[[nodiscard]] RolloutPhysics rollout_physics_from_string(const std::string& name);
+
+/// The fidelity of a planning engine's rollouts (engine parameters rollout_physics and
+/// shadow_physics), and another one to measure it against.
+struct RolloutFidelity {
+  RolloutPhysics physics = RolloutPhysics::full;
+  /// When set, a second look-ahead with rollouts of this physics (same options and seeds)
+  /// evaluates every decision the engine plans, and the trace says where it would have chosen
+  /// otherwise ("plan_shadow" events). The run follows the engine's own choices, so it is the
+  /// run without a shadow, bit for bit; only its wall time grows. A measurement of how often a
+  /// cheaper fidelity changes the choice (scripts/compare_fidelity), never a mode to run in.
+  std::optional<RolloutPhysics> shadow;
+};
 
 /// Options of the kitting rollouts.
 struct KittingRolloutOptions {
@@ -44,6 +73,8 @@ struct KittingRolloutOptions {
   /// The static cell's scene options (scene files, timestep: the run's), for the rollout cells.
   /// Their part counts are sim::pool_capacity's, never the trial's.
   sim::SceneOptions scene = {};
+  /// The rollout Worlds' fidelity (sets world.world.kinematic for each rollout).
+  RolloutPhysics physics = RolloutPhysics::full;
 
   /// Throws std::invalid_argument for invalid nested options or a non-positive max_sim_s.
   void validate() const;

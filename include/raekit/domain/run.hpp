@@ -14,6 +14,7 @@
 #include "raekit/acting/engine.hpp"
 #include "raekit/common/params.hpp"
 #include "raekit/domain/methods.hpp"
+#include "raekit/domain/rollout.hpp"
 #include "raekit/metrics/result.hpp"
 #include "raekit/planning/rae_plan.hpp"
 #include "raekit/planning/upom.hpp"
@@ -62,6 +63,9 @@ struct RunOptions {
   bool rollout_arrivals = true;
   /// rae-plan: probability that a spot where a grip was lost is a drop region in a rollout.
   double drop_region_prior = 0.5;
+  /// rae-plan/upom: the rollouts' fidelity (full: as the cell; kinematic: quiet arm transits
+  /// followed kinematically), and a shadow look-ahead's. The run's own World is always full.
+  RolloutFidelity rollout_fidelity;
   /// The physics the run's World and its rollouts step (docs/physics.md, "Physics settings").
   PhysicsOptions physics;
   /// The chosen engine's declared parameters, bound to these options' fields (engines.hpp:

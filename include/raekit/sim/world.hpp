@@ -52,6 +52,17 @@ struct WorldOptions {
   /// kMaxRecoveries in a row; then, or for a dof that is not a part's, the World is unstable).
   /// Off: the first bad acceleration makes the World unstable (StepStatus::Unstable).
   bool recover = false;
+  /// Kinematic transits, a rollout's cheap fidelity (docs/rae_plan.md, "Rollout physics"): a
+  /// period in which nothing but the arms can move is advanced without integrating it. Quiet
+  /// means: every part not held is parked, asleep or at rest for kQuietAfter periods; no AGV
+  /// drives; every arm either follows a motion marked kinematic (set_arm_kinematic) or is at
+  /// rest; no part lies within the wake margin of a moving arm or of the part it holds; no grip
+  /// slip is due. Then the marked arms follow their reference exactly (no tracking control),
+  /// each held part moves rigidly with its cup, the belt carrier advances, and no contact is
+  /// computed; the period's events (belt arrivals, drop regions, sensors) run as usual. Off (the
+  /// run's cell, and full-physics rollouts): every period is integrated and the marks are
+  /// ignored.
+  bool kinematic = false;
   /// Throws std::invalid_argument on a non-positive period or gains.
   void validate() const;
 };
@@ -122,6 +133,13 @@ class World {
   /// extrapolated with constant qdd.
   void set_arm_reference(int arm, const ArmVector& q, const ArmVector& qd, const ArmVector& qdd);
   [[nodiscard]] ArmState arm_state(int arm) const;
+  /// Marks the arm's current motion as one whose outcome its plan decides (a planned transit,
+  /// not a motion that stops at a contact): with WorldOptions::kinematic its quiet periods are
+  /// followed kinematically. Cleared by the caller when the motion ends; ignored otherwise.
+  void set_arm_kinematic(int arm, bool on) { arms_.at(arm).kinematic = on; }
+  /// Periods advanced kinematically so far (WorldOptions::kinematic), and all periods.
+  [[nodiscard]] long kinematic_periods() const { return kinematic_periods_; }
+  [[nodiscard]] long periods() const { return periods_; }
   /// Suction on/off. On: the cup grips a part it touches within 18 deg of the part's surface
   /// normal. Off releases.
   void set_suction(int arm, bool on);
@@ -196,6 +214,7 @@ class World {
     int held = -1;         ///< part index
     std::optional<double> slip_at;
     std::optional<double> lost_since;  ///< held part out of contact since
+    bool kinematic = false;  ///< set_arm_kinematic
   };
   struct Agv {
     int qadr = -1, dadr = -1, act = -1, site = -1;
@@ -213,6 +232,7 @@ class World {
     bool asleep = false;
     int still = 0;        ///< consecutive periods at rest (sleep candidates need kSleepAfter)
     std::array<mjtNum, 7> rest_qpos{};  ///< where an asleep part is held
+    int quiet = 0;  ///< consecutive periods at rest (WorldOptions::kinematic)
   };
 
   /// Everything but the model lookups: the state a fresh World starts in (ctor and reset).
@@ -228,6 +248,12 @@ class World {
   /// Hold asleep parts where they rest (after each substep's integration).
   void hold_sleepers();
   void wake(int part);
+  /// WorldOptions::kinematic: whether the coming period is quiet (see there).
+  [[nodiscard]] bool quiet_period() const;
+  /// Advance one quiet period kinematically (arms on their reference, held parts with their cup).
+  void kinematic_period();
+  /// The at-rest counters of the parts (WorldOptions::kinematic), after each period.
+  void update_quiet();
   /// The part index of MuJoCo body `body`, or -1.
   [[nodiscard]] int body_part(int body) const;
   /// The distance from `p` to the surface of the moving geom `g` (capsule/cylinder: its axis
@@ -263,6 +289,7 @@ class World {
   std::vector<int> geom_part_;  ///< geom id -> part index or -1
   std::vector<int> geom_tray_;  ///< geom id -> AGV (1..2) whose tray it is part of, or 0
   std::vector<int> arm_geoms_;  ///< colliding geoms of both arms (movers for sleeping parts)
+  std::array<std::vector<int>, 2> arm_geoms_of_;  ///< the same, per arm
   std::array<std::vector<int>, 2> tray_geoms_;  ///< each AGV's tray geoms (movers while it drives)
   int n_asleep_ = 0;
   int belt_qadr_ = -1, belt_dadr_ = -1, belt_act_ = -1;
@@ -279,6 +306,8 @@ class World {
   std::vector<std::string> warnings_;
   bool unstable_ = false;
   int recoveries_ = 0;
+  long periods_ = 0, kinematic_periods_ = 0;
+  bool kinematic_last_ = false;  ///< the last period was kinematic: body poses match qpos
   /// The state at the start of the current substep (WorldOptions::recover).
   std::vector<mjtNum> saved_qpos_, saved_qvel_, saved_act_, saved_warm_;
 };
