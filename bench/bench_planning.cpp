@@ -3,7 +3,7 @@
 // rollout (a fixed amount of arithmetic standing in for a simulation). Then the real thing:
 // kitting rollouts (get_part in a reset belief world of orders/default.yaml: MuJoCo, motion
 // planning, the nested engine) per second, and one kitting decision on 1 and 2 threads (the
-// speed-up is the ratio of their times). The kitting setup (cell, worker Worlds) is built once,
+// speed-up is the ratio of their times), each with full and with kinematic rollout physics. The kitting setup (cell, worker Worlds) is built once,
 // outside the timings.
 #include <benchmark/benchmark.h>
 
@@ -139,10 +139,18 @@ struct Kitting {
   }
 };
 
+/// Kitting rollouts of the first gear candidate, with the rollout physics st.range(0) (0 full,
+/// 1 kinematic: docs/rae_plan.md, "Rollout physics").
+domain::KittingRolloutOptions rollout_options(std::int64_t physics) {
+  domain::KittingRolloutOptions o;
+  o.physics = physics ? domain::RolloutPhysics::kinematic : domain::RolloutPhysics::full;
+  return o;
+}
+
 void BM_KittingRollout(benchmark::State& st) {
   Kitting& k = Kitting::get();
   const planning::RolloutFn fn =
-      domain::make_kitting_rollout(k.trial, k.lib);
+      domain::make_kitting_rollout(k.trial, k.lib, rollout_options(st.range(0)));
   auto request = [&](std::uint64_t seed) {
     planning::RolloutRequest r;
     r.task = k.task;
@@ -160,16 +168,23 @@ void BM_KittingRollout(benchmark::State& st) {
       benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
   st.counters["sim_s/rollout"] = sim / static_cast<double>(st.iterations());
 }
-BENCHMARK(BM_KittingRollout)->Iterations(6)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KittingRollout)
+    ->ArgName("kinematic")
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(6)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
-/// One get_part decision (4 candidate gears x 2 samples = 8 rollouts) on 1 or 2 threads.
+/// One get_part decision (4 candidate gears x 2 samples = 8 rollouts) on st.range(0) threads,
+/// with full (st.range(1) = 0) or kinematic rollouts.
 void BM_KittingDecision(benchmark::State& st) {
   Kitting& k = Kitting::get();
   planning::RaePlanOptions o;
   o.samples = 2;
   o.threads = static_cast<std::size_t>(st.range(0));
   planning::RaePlanSelector sel(
-      domain::make_kitting_rollout(k.trial, k.lib), o, 1);
+      domain::make_kitting_rollout(k.trial, k.lib, rollout_options(st.range(1))), o, 1);
   acting::ChoiceContext warm;
   warm.decision = 1000;
   (void)sel.choose(k.task, k.cands, k.belief, warm);  // builds the workers' Worlds
@@ -183,8 +198,12 @@ void BM_KittingDecision(benchmark::State& st) {
   st.counters["rollouts/s"] = benchmark::Counter(
       static_cast<double>(sel.stats().rollouts - before), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_KittingDecision)->Arg(1)->Arg(2)->Iterations(2)->UseRealTime()->Unit(
-    benchmark::kMillisecond);
+BENCHMARK(BM_KittingDecision)
+    ->ArgNames({"threads", "kinematic"})
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->Iterations(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

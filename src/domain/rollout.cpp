@@ -125,23 +125,35 @@ class Forwarding final : public acting::Platform {
   std::shared_ptr<Cell> cell_;
 };
 
+/// A rollout cell and the collision model of its static cell (the platforms' motion planning).
+struct PoolCell {
+  std::shared_ptr<const sim::Cell> cell;
+  std::shared_ptr<const motion::CollisionModel> collision;
+};
+
 /// The rollout cells, one per pool capacity, compiled on first use and shared by all workers
-/// (read-only models). Which worker compiles one first changes nothing: a cell is a function of
-/// its capacity and the scene options.
+/// (read-only models), each with its collision model (built once instead of by every rollout's
+/// platform: immutable, thread-safe). Which worker builds one first changes nothing: a cell is a
+/// function of its capacity and the scene options, its collision model of the cell's model.
 class PoolCells {
  public:
-  explicit PoolCells(sim::SceneOptions scene) : scene_(std::move(scene)) {}
-  std::shared_ptr<const sim::Cell> get(const sim::PoolCapacity& capacity) {
+  PoolCells(sim::SceneOptions scene, exec::PlatformOptions platform)
+      : scene_(std::move(scene)), platform_(std::move(platform)) {}
+  PoolCell get(const sim::PoolCapacity& capacity) {
     std::lock_guard<std::mutex> lock(mutex_);
-    auto& c = cells_[capacity];
-    if (!c) c = std::make_shared<const sim::Cell>(sim::build_pool_cell(capacity, scene_));
+    PoolCell& c = cells_[capacity];
+    if (!c.cell) {
+      c.cell = std::make_shared<const sim::Cell>(sim::build_pool_cell(capacity, scene_));
+      c.collision = exec::collision_model_for(c.cell->model.get(), platform_);
+    }
     return c;
   }
 
  private:
   sim::SceneOptions scene_;
+  exec::PlatformOptions platform_;
   std::mutex mutex_;
-  std::map<sim::PoolCapacity, std::shared_ptr<const sim::Cell>> cells_;
+  std::map<sim::PoolCapacity, PoolCell> cells_;
 };
 
 /// Each pool worker's World over the rollout cell it used last, built on the first rollout over
@@ -185,7 +197,7 @@ planning::RolloutFn make_kitting_rollout(orders::Trial trial,
                                          KittingRolloutOptions options) {
   options.validate();
   auto worlds = std::make_shared<WorkerWorlds>();
-  auto cells = std::make_shared<PoolCells>(options.scene);
+  auto cells = std::make_shared<PoolCells>(options.scene, options.platform);
   auto factory = [trial = sim::rollout_trial(trial), options, worlds, cells](
                      acting::State& state, const planning::RolloutRequest& request) {
     Belief& belief = acting::state_as<Belief>(state);
@@ -196,8 +208,8 @@ planning::RolloutFn make_kitting_rollout(orders::Trial trial,
     // The belief world: from the cloned belief only (snapshot_of), never from the run's World,
     // over a rollout cell sized from the same snapshot (never from the true parts).
     const sim::BeliefSnapshot snap = snapshot_of(belief, options.max_sim_s);
-    const std::shared_ptr<const sim::Cell> pool =
-        cells->get(sim::pool_capacity(snap, wo.sample_arrivals));
+    const PoolCell pc = cells->get(sim::pool_capacity(snap, wo.sample_arrivals));
+    const std::shared_ptr<const sim::Cell>& pool = pc.cell;
     cell->pool = pool;
     sim::World* reused = options.reuse_worlds ? worlds->find(request.worker, pool.get()) : nullptr;
     if (reused) {
@@ -211,7 +223,7 @@ planning::RolloutFn make_kitting_rollout(orders::Trial trial,
     }
     exec::PlatformOptions po = options.platform;
     po.seed = request.seed;
-    cell->platform = std::make_unique<exec::CellPlatform>(*cell->world, po);
+    cell->platform = std::make_unique<exec::CellPlatform>(*cell->world, po, pc.collision);
     cell->loop = std::make_unique<exec::RunLoop>(*cell->world, *cell->platform);
     // Open loop for the bin and tray cameras, but QC reports reach the rollout's belief (a
     // sampled faulty part is found and thrown away as in the cell), and so do the belt camera's

@@ -151,11 +151,34 @@ struct CellPlatform::Process {
   bool agv_left = false;
 };
 
-CellPlatform::CellPlatform(sim::World& world, PlatformOptions options)
-    : world_(world), opts_((options.validate(), std::move(options))), geoms_(world.model()) {
+namespace {
+motion::CollisionOptions collision_options(const PlatformOptions& o) {
   motion::CollisionOptions co;
-  co.static_bodies = opts_.static_bodies;
-  collision_ = std::make_shared<const motion::CollisionModel>(world.model(), world.data(), co);
+  co.static_bodies = o.static_bodies;
+  return co;
+}
+}  // namespace
+
+std::shared_ptr<const motion::CollisionModel> collision_model_for(const mjModel* model,
+                                                                  const PlatformOptions& options) {
+  if (!model) throw std::invalid_argument("collision_model_for: null model");
+  const sim::DataPtr d = sim::make_data(model);
+  return std::make_shared<const motion::CollisionModel>(model, d.get(),
+                                                        collision_options(options));
+}
+
+CellPlatform::CellPlatform(sim::World& world, PlatformOptions options)
+    : CellPlatform(world, options,
+                   std::make_shared<const motion::CollisionModel>(
+                       world.model(), world.data(), collision_options(options))) {}
+
+CellPlatform::CellPlatform(sim::World& world, PlatformOptions options,
+                           std::shared_ptr<const motion::CollisionModel> collision)
+    : world_(world),
+      opts_((options.validate(), std::move(options))),
+      collision_(std::move(collision)),
+      geoms_(world.model()) {
+  if (!collision_) throw std::invalid_argument("CellPlatform: null collision model");
   planner_ = std::make_unique<motion::MotionPlanner>(collision_, opts_.planner);
   for (int arm = 0; arm < 2; ++arm) hold_[arm] = measured_config(world_, arm);
   last_clearance_ = arm_clearance(hold_[0], hold_[1]);

@@ -93,6 +93,14 @@ std::optional<acting::MethodInstance> instance_of(const acting::MethodLibrary& l
   return std::nullopt;
 }
 
+/// The get_part(1, gear_part) decision of the default order after 1 s of watching: four gears.
+struct GearDecision {
+  Watched w{"default.yaml", 1.0};
+  acting::MethodLibrary lib = make_library();
+  acting::Task task{"get_part", {1, std::string("gear_part")}};
+  std::vector<acting::MethodInstance> cands = lib.instances(task, w.belief);
+};
+
 planning::RolloutRequest request(const acting::Task& task, const acting::MethodInstance& m,
                                  const Belief& b, std::uint64_t seed, std::size_t worker = 0) {
   planning::RolloutRequest r;
@@ -106,8 +114,10 @@ planning::RolloutRequest request(const acting::Task& task, const acting::MethodI
 }
 
 metrics::RunResult run(const std::string& order, const std::string& engine, std::uint64_t seed,
-                       std::size_t threads, const std::string& trace = "") {
+                       std::size_t threads, const std::string& trace = "",
+                       RolloutFidelity fidelity = {}) {
   RunOptions o;
+  o.rollout_fidelity = fidelity;
   o.order = order_path(order);
   o.engine = engine;
   o.seed = seed;
@@ -324,6 +334,19 @@ TEST(RaePlanKittingSlow, PlannerNeverPeeks) {
   sim::reset_belief_world(*bw, pool.parts, w.trial, known, o, &info3);
   ASSERT_GE(info3.matched[0], 0);
   EXPECT_TRUE(info3.faulty[info3.matched[0]]);
+
+  // The kinematic rollouts' belief worlds are these (the option changes how they step only).
+  sim::BeliefWorldOptions ko = o;
+  ko.world.kinematic = true;
+  sim::BeliefWorldInfo info4;
+  auto kw = sim::make_belief_world(pool.model, pool.parts, w.trial, snap, ko, &info4);
+  EXPECT_EQ(info4.matched, info.matched);
+  EXPECT_EQ(info4.faulty, info.faulty);
+  EXPECT_EQ(info4.unplaced, 0);
+  for (std::size_t b = 0; b < snap.parts.size(); ++b) {
+    const sim::PartEntry& e = pool.parts.parts[info4.matched[b]];
+    EXPECT_LT((kw->part_pose(e.name).xyz - snap.parts[b].pose.xyz).norm(), 0.01) << e.name;
+  }
 }
 
 // The rollout a planner runs depends on the belief and the static cell only: the same request
@@ -333,10 +356,11 @@ TEST(RaePlanKittingSlow, PlannerNeverPeeks) {
 // picked from, the orders replaced. make_kitting_rollout takes no part registry: the rollout
 // cell comes from the belief (pool_capacity), whatever the true count of a type.
 TEST(RaePlanKittingSlow, ScrambledGroundTruthGivesTheSameRollouts) {
-  Watched w("default.yaml", 1.0);
-  const acting::MethodLibrary lib = make_library();
-  const acting::Task task{"get_part", {1, std::string("gear_part")}};
-  const auto cands = lib.instances(task, w.belief);
+  GearDecision g;
+  const Watched& w = g.w;
+  const acting::MethodLibrary& lib = g.lib;
+  const acting::Task& task = g.task;
+  const auto& cands = g.cands;
   ASSERT_GE(cands.size(), 2u);
 
   orders::Trial trial = w.trial;
@@ -371,16 +395,45 @@ TEST(RaePlanKittingSlow, ScrambledGroundTruthGivesTheSameRollouts) {
   };
   ASSERT_NE(gears(other_cell.parts), gears(w.cell.parts));
 
-  const planning::RolloutFn truth = make_kitting_rollout(w.trial, lib);
-  const planning::RolloutFn other = make_kitting_rollout(trial, lib);
-  for (std::size_t c = 0; c < 2; ++c) {
-    const planning::RolloutOutcome a = truth(request(task, cands[c], w.belief, 11 + c));
-    const planning::RolloutOutcome b = other(request(task, cands[c], w.belief, 11 + c));
-    EXPECT_TRUE(a.success) << a.reason;
-    EXPECT_EQ(a.success, b.success) << cands[c].to_string() << ": " << b.reason;
-    EXPECT_EQ(a.cost, b.cost) << cands[c].to_string();
-    EXPECT_EQ(a.sim_time, b.sim_time) << cands[c].to_string();
-    EXPECT_EQ(a.reason, b.reason);
+  // In either rollout physics: the kinematic one reads nothing but the rollout's own World.
+  for (const RolloutPhysics physics : {RolloutPhysics::full, RolloutPhysics::kinematic}) {
+    SCOPED_TRACE(to_string(physics));
+    KittingRolloutOptions ro;
+    ro.physics = physics;
+    const planning::RolloutFn truth = make_kitting_rollout(w.trial, lib, ro);
+    const planning::RolloutFn other = make_kitting_rollout(trial, lib, ro);
+    for (std::size_t c = 0; c < 2; ++c) {
+      const planning::RolloutOutcome a = truth(request(task, cands[c], w.belief, 11 + c));
+      const planning::RolloutOutcome b = other(request(task, cands[c], w.belief, 11 + c));
+      EXPECT_TRUE(a.success) << a.reason;
+      EXPECT_EQ(a.success, b.success) << cands[c].to_string() << ": " << b.reason;
+      EXPECT_EQ(a.cost, b.cost) << cands[c].to_string();
+      EXPECT_EQ(a.sim_time, b.sim_time) << cands[c].to_string();
+      EXPECT_EQ(a.reason, b.reason);
+    }
+  }
+}
+
+// The cheap rollouts estimate what the full ones do: on the first get_part decision of the
+// default order, every gear candidate's kinematic rollout succeeds as the full one does, at a
+// cost within 5 % + 0.2 (simulated seconds and travel: the transits are the planned ones, only
+// the tracking lag and the settling differ).
+TEST(RaePlanKittingSlow, KinematicRolloutsEstimateWhatFullOnesDo) {
+  GearDecision g;
+  ASSERT_GE(g.cands.size(), 2u);
+  KittingRolloutOptions ko;
+  ko.physics = RolloutPhysics::kinematic;
+  const planning::RolloutFn full = make_kitting_rollout(g.w.trial, g.lib);
+  const planning::RolloutFn kin = make_kitting_rollout(g.w.trial, g.lib, ko);
+  for (std::size_t c = 0; c < g.cands.size(); ++c) {
+    const std::string m = g.cands[c].to_string();
+    const planning::RolloutOutcome a = full(request(g.task, g.cands[c], g.w.belief, 21 + c));
+    const planning::RolloutOutcome b = kin(request(g.task, g.cands[c], g.w.belief, 21 + c));
+    EXPECT_TRUE(a.success) << m << ": " << a.reason;
+    EXPECT_EQ(a.success, b.success) << m << ": " << b.reason;
+    EXPECT_NEAR(a.cost, b.cost, 0.05 * a.cost + 0.2) << m;
+    std::printf("%s: full %d %.2f, kinematic %d %.2f\n", m.c_str(), a.success, a.cost, b.success,
+                b.cost);
   }
 }
 
@@ -425,11 +478,54 @@ TEST(RaePlanKittingSlow, ResultsDoNotDependOnThreads) {
               a.wall_time, b.wall_time, a.planning_time, b.planning_time, a.rollouts);
 }
 
+// The kinematic rollouts are as deterministic: the same run with 1 and 2 threads. A full run
+// with a kinematic shadow is the full run (the shadow only traces where it chose otherwise).
+TEST(RaePlanKittingSlow, KinematicResultsDoNotDependOnThreadsAndAShadowChangesNothing) {
+  RolloutFidelity kin;
+  kin.physics = RolloutPhysics::kinematic;
+  const metrics::RunResult a = run("default.yaml", "rae-plan", 2, 1, "", kin);
+  const metrics::RunResult b = run("default.yaml", "rae-plan", 2, 2, "", kin);
+  domain::testing::expect_same_metrics(a, b);
+  std::printf("rae-plan default seed 2, kinematic rollouts: planning %.1f s (1 thread) / %.1f s "
+              "(2 threads), %ld rollouts\n",
+              a.planning_time, b.planning_time, a.rollouts);
+
+  RolloutFidelity shadowed;
+  shadowed.shadow = RolloutPhysics::kinematic;
+  const std::string path = trace_file("default_shadow");
+  const metrics::RunResult full = run("default.yaml", "rae-plan", 2, 2);
+  const metrics::RunResult with_shadow = run("default.yaml", "rae-plan", 2, 2, path, shadowed);
+  domain::testing::expect_same_metrics(full, with_shadow);
+  std::size_t decisions = 0, shadows = 0;
+  for (const auto& e : read_jsonl(path)) {
+    if (e.value("event", "") == "plan_decision") ++decisions;
+    if (e.value("event", "") != "plan_shadow") continue;
+    ++shadows;
+    EXPECT_EQ(e["agree"].get<bool>(), e["chosen"] == e["shadow_chosen"]) << e.dump();
+    EXPECT_GT(e["shadow_rollouts"].get<int>(), 0);
+  }
+  EXPECT_GT(decisions, 0u);
+  EXPECT_EQ(shadows, decisions) << "every planned decision is shadowed";
+}
+
 TEST(RaePlanKitting, EngineIsRegistered) {
   EXPECT_TRUE(engine_known("rae-plan"));
   EXPECT_TRUE(engine_known("rae"));
   // Without the trial and the library it cannot plan: a clear input error, not a crash.
   EXPECT_THROW((void)make_selector("rae-plan", SelectorContext{}), InputError);
+  // The rollouts' fidelity and its shadow are parameters (full and none by default).
+  RunOptions o;
+  o.engine = "rae-plan";
+  const ParamSet ps = o.engine_params();
+  EXPECT_EQ(o.rollout_fidelity.physics, RolloutPhysics::full);
+  EXPECT_FALSE(o.rollout_fidelity.shadow);
+  ps.set("rollout_physics=kinematic");
+  ps.set("shadow_physics=full");
+  EXPECT_EQ(o.rollout_fidelity.physics, RolloutPhysics::kinematic);
+  EXPECT_EQ(o.rollout_fidelity.shadow, RolloutPhysics::full);
+  ps.set("shadow_physics=none");
+  EXPECT_FALSE(o.rollout_fidelity.shadow);
+  EXPECT_THROW(ps.set("rollout_physics=cheap"), std::invalid_argument);
 }
 
 namespace {

@@ -46,7 +46,8 @@ TEST(UpomKitting, EngineIsRegisteredWithItsParameters) {
   const ParamSet ps = o.engine_params();
   EXPECT_EQ(ps.names(),
             "rollouts, depth, exploration, utility, heuristic, batch, threads, budget, "
-            "strict_budget, horizon, max_stack, belt_prior, drop_prior");
+            "strict_budget, horizon, max_stack, belt_prior, drop_prior, rollout_physics, "
+            "shadow_physics");
   ps.set("rollouts=5");
   ps.set("threads=1");
   ps.set("belt_prior=false");

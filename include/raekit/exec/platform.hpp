@@ -93,6 +93,12 @@ class CellPlatform : public acting::Platform {
   /// Builds the collision model from the World's model (static bodies at their current pose).
   /// Throws std::invalid_argument for bad options.
   explicit CellPlatform(sim::World& world, PlatformOptions options = {});
+  /// The same over `collision`, a model built by collision_model_for(world.model(), options):
+  /// it is immutable, so the platforms of many Worlds over one model (a rollout each) share it
+  /// instead of building it each (a few % of a kinematic rollout). Throws std::invalid_argument
+  /// for bad options or a null model.
+  CellPlatform(sim::World& world, PlatformOptions options,
+               std::shared_ptr<const motion::CollisionModel> collision);
   ~CellPlatform() override;
   CellPlatform(const CellPlatform&) = delete;
   CellPlatform& operator=(const CellPlatform&) = delete;
@@ -187,6 +193,12 @@ class CellPlatform : public acting::Platform {
   double last_clearance_ = 0, min_clearance_ = 1e9;
   std::vector<double> tracking_errors_;
 };
+
+/// The collision model a CellPlatform over a World of `model` uses: the static cell, with
+/// options.static_bodies at the model's initial pose (where a World starts them: the AGVs at
+/// their stations).
+[[nodiscard]] std::shared_ptr<const motion::CollisionModel> collision_model_for(
+    const mjModel* model, const PlatformOptions& options);
 
 /// The configuration of arm `arm` of a World as a motion::ArmConfig (measured).
 [[nodiscard]] motion::ArmConfig measured_config(const sim::World& world, int arm);
