@@ -85,6 +85,20 @@ Where Belief::locate(const Eigen::Vector3d& p, int* index) {
 
 namespace {
 
+/// AGV `agv` is away with a kit we delivered: our deliver started (its record) less than the
+/// drive-off and return ago, and the kit is not marked delivered yet (the command ends when the
+/// AGV is back). Its tray is leaving (or coming back empty).
+bool agv_away(const Belief& b, int agv) {
+  for (auto it = b.deliveries.rbegin(); it != b.deliveries.rend(); ++it) {
+    if (it->agv != agv) continue;
+    if (b.time() - it->time > L::kAgvDriveOff + L::kAgvReturn) return false;
+    for (const Kit& k : b.kits)
+      if (k.order == it->order && k.shipment == it->shipment && k.agv == agv) return !k.delivered;
+    return false;
+  }
+  return false;
+}
+
 /// The lowest point of a part's axis: its origin, or for a part lying upside down the end of
 /// its axis (the origin is at the bottom face, which is then on top).
 Eigen::Vector3d resting_point(const Pose& w, const std::string& type) {
@@ -327,6 +341,10 @@ void Belief::observe_camera(const sim::SensorReport& r) {
     int idx = 0;
     const Eigen::Vector3d rest = resting_point(w, d.type);
     const Where where = locate(rest, &idx);
+    // The parts on a tray leaving with its AGV: not strays to fetch (matched to our parts
+    // they moved beyond same_part_radius each tick, and every one seen again was a new part
+    // that the other arm's kit then tried to take from the departing tray).
+    if (where == Where::Tray && agv_away(*this, idx)) continue;
     const bool on_surface = where != Where::Unknown &&
                             rest.z() - surface_z(where) <= options_.surface_tolerance;
     // A known part resting where it was seen is that part, whatever the cups do: first, so that
@@ -428,7 +446,18 @@ void Belief::observe_quality(const sim::SensorReport& r) {
         best_d = dist;
       }
     }
-    if (best) best->faulty = true;
+    if (best) {
+      best->faulty = true;
+      continue;
+    }
+    // A faulty part carried into the sensor's view: the held part of a gripping cup right
+    // above the detection (as observe_camera places a held part: within 10 cm in the plane,
+    // at most 10 cm below the cup).
+    for (const auto& a : arms_) {
+      BeliefPart* h = a.gripping && a.held ? find(a.held) : nullptr;
+      const Eigen::Vector3d rel = w.xyz - a.tcp;
+      if (h && rel.head<2>().norm() <= 0.1 && rel.z() <= 0.0 && rel.z() >= -0.1) h->faulty = true;
+    }
   }
 }
 

@@ -384,14 +384,14 @@ class BeliefEvents {
   bool blackout_ = false;
 };
 
-/// Whether arm `arm` is in a discard transit now: a stack of the discard method runs its
-/// move_above on it.
+/// Whether arm `arm` is in a discard transit now: with its throw armed (throw_held_steps, in a
+/// discard or a place that throws a faulty part away), a stack runs a move_above on it.
 bool discard_transit_running(const acting::Engine& engine, acting::Platform& platform, int arm) {
   for (const auto& st : engine.agenda()) {
     if (st.elements.empty()) continue;
     const acting::StackElement& top = st.elements.back();
     if (!top.command || top.command->name != exec::cmd::kMoveAbove ||
-        top.method.method != kThrowAwayMethod || exec::command_arm(*top.command) != arm)
+        exec::command_arm(*top.command) != arm)
       continue;
     return platform.status(top.command_id).state == acting::CommandState::running;
   }

@@ -11,6 +11,23 @@ using raekit::domain::testing::in_bin;
 using raekit::domain::testing::report;
 namespace L = raekit::sim::layout;
 
+namespace {
+
+/// order_0: one shipment of one gear to `destination`.
+orders::Order one_gear(const std::string& destination) {
+  orders::Order o;
+  o.id = "order_0";
+  o.shipment_count = 1;
+  o.destinations = {destination};
+  orders::Product p;
+  p.name = "part_0";
+  p.type = "gear_part";
+  o.products = {p};
+  return o;
+}
+
+}  // namespace
+
 TEST(Belief, SameTypeWithin3cmIsTheSamePart) {
   Belief b;
   b.observe({report("logical_camera_bin3", 0.0, {{"gear_part", in_bin(3, 0.1, 0.1)}})});
@@ -152,16 +169,39 @@ TEST(Belief, DetectionsInTheAirOrNearAGrippingCupAreIgnored) {
   EXPECT_TRUE(b.parts().empty());
 }
 
+TEST(Belief, PartsOnATrayLeavingWithItsAgvAreNotNewParts) {
+  Belief b;
+  b.announce(one_gear("agv1"));
+  b.kits[0].agv = 1;
+  const Pose placed = at(L::kAgvX + 0.1, L::kAgvY[0], L::kTrayZ);
+  const int ours = b.add_part("gear_part", placed, Where::Tray, 1);
+  b.find(ours)->ours = true;
+  b.set_time(10.0);
+  b.deliveries.push_back(DeliveryRecord{"order_0", "order_0", 0, 1, 10.0});
+  // The AGV drives off: the camera over its station sees the gear 5 cm further each tick.
+  for (int i = 1; i <= 5; ++i) {
+    const double t = 10.0 + 0.1 * i;
+    b.set_time(t);
+    Pose moved = placed;
+    moved.xyz.y() += 0.05 * i;
+    b.observe({report("logical_camera_agv1", t, {{"gear_part", moved}})});
+  }
+  for (const auto& q : b.parts())
+    EXPECT_TRUE(q.id == ours) << "part " << q.id << " is a new part on the departing tray";
+  // Back at its station with a new tray: what lies on it is seen again.
+  b.kits[0].delivered = true;
+  b.set_time(30.0);
+  const int seen_before = static_cast<int>(b.parts().size());
+  b.observe({report("logical_camera_agv1", 30.0, {{"gear_part", placed}})});
+  EXPECT_GE(static_cast<int>(b.parts().size()), seen_before) << "a tray at its station is seen";
+  bool on_tray = false;
+  for (const auto& q : b.parts()) on_tray |= q.where == Where::Tray && q.agv == 1;
+  EXPECT_TRUE(on_tray);
+}
+
 TEST(Belief, UpdateTakesOverTheTray) {
   Belief b;
-  orders::Order o;
-  o.id = "order_0";
-  o.shipment_count = 1;
-  o.destinations = {"any"};
-  orders::Product p;
-  p.name = "part_0";
-  p.type = "gear_part";
-  o.products = {p};
+  const orders::Order o = one_gear("any");
   b.announce(o);
   ASSERT_EQ(b.kits.size(), 1u);
   b.kits[0].agv = 2;

@@ -42,6 +42,18 @@ bool run(const acting::MethodLibrary& lib, Belief& b, FakeCellPlatform& platform
   return out && out->success;
 }
 
+/// Order `id` is asked to pause as the first descend_to ends (a part being placed); `asked`
+/// says it was.
+void pause_at_first_descent(FakeCellPlatform& platform, Belief& b, const std::string& id,
+                            bool& asked) {
+  platform.on_done = [&b, id, &asked](const acting::Command& c) {
+    if (c.name == "descend_to" && !asked) {
+      asked = true;
+      b.paused.push_back(id);
+    }
+  };
+}
+
 }  // namespace
 
 TEST(Interrupt, PausedOrderStopsAfterItsTransferAndResumesWithItsTray) {
@@ -53,12 +65,7 @@ TEST(Interrupt, PausedOrderStopsAfterItsTransferAndResumesWithItsTray) {
   b.add_part("gear_part", in_bin(5, 0.1), Where::Bin, 5);
   // A higher-priority order arrives while the first gear is being placed.
   bool asked = false;
-  platform.on_done = [&](const acting::Command& c) {
-    if (c.name == "descend_to" && !asked) {
-      asked = true;
-      b.paused.push_back("o");
-    }
-  };
+  pause_at_first_descent(platform, b, "o", asked);
   EXPECT_TRUE(run(lib, b, platform, "o"));
   ASSERT_TRUE(asked);
   const Kit& k = b.kits[0];
@@ -107,6 +114,24 @@ TEST(Interrupt, APausedKitWithNothingLeftToDoIsDeliveredAndFreesItsAgv) {
   EXPECT_TRUE(run(lib, b, platform, "o"));
   EXPECT_EQ(platform.deliveries, 1);
   EXPECT_EQ(b.completed, std::vector<std::string>{"o"});
+}
+
+TEST(Interrupt, APausedKitWhosePendingSlotsHaveNoPartLeftIsDelivered) {
+  const acting::MethodLibrary lib = make_library();
+  Belief b;
+  FakeCellPlatform platform{b};
+  b.announce(two_gears("o"));
+  b.add_part("gear_part", in_bin(5, -0.1), Where::Bin, 5);  // one gear for two slots
+  // The pause comes while the gear is placed: the second slot has no part left to wait for.
+  bool asked = false;
+  pause_at_first_descent(platform, b, "o", asked);
+  EXPECT_TRUE(run(lib, b, platform, "o"));
+  ASSERT_TRUE(asked);
+  const Kit& k = b.kits[0];
+  EXPECT_EQ(k.slots[0].state, SlotState::Placed);
+  EXPECT_EQ(k.slots[1].state, SlotState::Pending);
+  EXPECT_TRUE(k.delivered) << "delivered with what it holds: its AGV is free";
+  EXPECT_EQ(platform.deliveries, 1);
 }
 
 TEST(Interrupt, PausingFollowsUpdatesToTheirRoot) {

@@ -381,6 +381,39 @@ TEST(MethodsOnFakePlatform, FaultyPartIsThrownAwayAndReplaced) {
   EXPECT_FALSE(r.trace.grep("part thrown away").empty());
 }
 
+// The tray's quality sensor sees a faulty part in the cup above the tray: it is thrown away from
+// there, not placed, checked, picked up again and thrown.
+TEST(MethodsOnFakePlatform, AFaultyPartSeenUnderTheCupIsThrownAwayBeforeItIsPlaced) {
+  FakeRun r;
+  r.b.announce(order("o", {product("p0", "gear_part", 0.0, 0.0)}));
+  const int first = r.b.add_part("gear_part", in_bin(5, -0.1), Where::Bin, 5);
+  r.b.add_part("gear_part", in_bin(5, 0.1), Where::Bin, 5);
+  bool flagged = false;
+  int thrown = 0;
+  r.platform.on_done = [&](const acting::Command& c) {
+    const ArmBelief& a = r.b.arm(1);
+    const bool over_tray = std::abs(a.tcp.x() - L::kAgvX) < 0.4 &&
+                           std::abs(a.tcp.y() - L::kAgvY[0]) < 0.4;
+    if (c.name == "move_above" && a.gripping && a.held == first && over_tray && !flagged) {
+      flagged = true;
+      r.b.observe({report("quality_control_sensor_1", r.b.time(),
+                          {{"", at(a.tcp.x(), a.tcp.y(), a.tcp.z() - 0.05)}})});
+      thrown = a.held;
+    }
+  };
+  r.run("o");
+  EXPECT_TRUE(r.success) << r.reason;
+  ASSERT_TRUE(flagged);
+  EXPECT_EQ(r.b.find(thrown), nullptr) << "the faulty gear is forgotten (thrown away)";
+  const Slot& sl = r.b.kits[0].slots[0];
+  EXPECT_EQ(sl.state, SlotState::Placed);
+  EXPECT_NE(sl.part, thrown);
+  EXPECT_EQ(sl.attempts, 2) << "the thrown part counts as an attempt, as a part rejected by QC";
+  EXPECT_EQ(sl.failures, 0) << "not as a failed transfer";
+  EXPECT_FALSE(r.trace.grep("faulty part thrown away").empty());
+  EXPECT_TRUE(r.trace.grep("decision discard").empty()) << "nothing to pick from the tray";
+}
+
 // Placed during a blackout, the parts wait for their checks; when the sensors come back, a check
 // that finds a faulty part is followed by its replacement and the other checks, all before the
 // delivery (the kit was delivered after that one check, its slot empty: generated trial 1).

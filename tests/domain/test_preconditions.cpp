@@ -381,18 +381,27 @@ TEST(ArmClaims, RelayNeedsBothArmsFree) {
   EXPECT_FALSE(transfer_waits_for_arm(none, kSlot, o));
 }
 
-TEST(ArmClaims, ThrowAwayOnlyWithAnArmFreeForTheTraysKit) {
+TEST(ArmClaims, ThrowAwayWithAnArmFreeForTheTraysKitFirst) {
   Belief b;
   MethodOptions o;
   const int id = b.add_part("gear_part", at(L::tray_origin(1).x(), L::tray_origin(1).y() + 0.1,
                                             L::kTrayZ),
                             Where::Tray, 1);
   ASSERT_TRUE(can_throw_away(b, 1, id, o, 1));
+  ASSERT_FALSE(can_throw_away(b, 2, id, o, 1)) << "tray 1's near half: arm1's only";
   b.arm(1).owner = arm_owner(2);
-  EXPECT_FALSE(can_throw_away(b, 1, id, o, 1));
+  EXPECT_TRUE(can_throw_away(b, 1, id, o, 1))
+      << "no free arm reaches it: the claimed one, whose claim the method waits for";
   b.arm(1).owner = arm_owner(1);
   EXPECT_TRUE(can_throw_away(b, 1, id, o, 1));
   EXPECT_FALSE(can_throw_away(b, 1, id, o)) << "no kit named: only an unclaimed arm";
+  // A part both arms reach (bin 3, between them): the claimed arm only if the other is not free.
+  const int mid = b.add_part("gear_part", in_bin(3), Where::Bin, 3);
+  b.arm(1).owner = arm_owner(2);
+  EXPECT_FALSE(can_throw_away(b, 1, mid, o, 1));
+  EXPECT_TRUE(can_throw_away(b, 2, mid, o, 1));
+  b.arm(2).owner = arm_owner(2);
+  EXPECT_TRUE(can_throw_away(b, 1, mid, o, 1));
 }
 
 TEST(ArmClaims, ClearHandsLeavesTheOtherKitsArmAlone) {

@@ -179,7 +179,8 @@ struct SlotRef {
 // ---- discard ----
 
 /// m_throw_away(arm): the part is believed and in the arm's reach, and the arm is free for the
-/// kit on the tray's AGV `agv` (0: any free arm).
+/// kit on the tray's AGV `agv` (0: any free arm), or, for a tray's kit, claimed by another kit
+/// while no free arm reaches the part (the method's claim waits for it).
 [[nodiscard]] bool can_throw_away(const Belief& b, int arm, int part, const MethodOptions& o,
                                   int agv = 0);
 /// m_leave_on_tray: every arm that reaches the part has tried to discard it (a planner must not

@@ -392,8 +392,33 @@ std::vector<Stmt> pick_steps(IntOf arm_of, IntOf part_of, bool belt, const Optio
   return s;
 }
 
+std::vector<Stmt> throw_held_steps(IntOf arm_of) {
+  using namespace acting;
+  return {
+      assign<Belief>("throw armed",
+                     [=](Belief& b, const Context& c) {
+                       b.arm(arm_of(c)).throw_state = ArmBelief::Throw::Armed;
+                     }),
+      motion(arm_of,
+             [=](const Context& c) {
+               return cmd::move_above(arm_of(c), discard_transit_end(arm_of(c)), 0.0);
+             }),
+      while_(
+          [=](const Context& c) {
+            const ArmBelief& a = belief(c).arm(arm_of(c));
+            return a.throw_state == ArmBelief::Throw::Fired &&
+                   belief(c).time() - a.throw_fired_at < 2.0;
+          },
+          {command(cmd::wait(0.1))}),
+      // No let-go on the way (e.g. a rollout without the run loop): let go here, over the
+      // area's far side.
+      if_([=](const Context& c) { return belief(c).arm(arm_of(c)).held != 0; },
+          release_grip(arm_of)),
+  };
+}
+
 std::vector<Stmt> release_steps(IntOf arm_of, std::function<Pose(const Context&)> target_of,
-                                const Options& o) {
+                                const Options& o, bool throw_if_faulty) {
   using namespace acting;
   std::vector<Stmt> s;
   s.push_back(claim_spot(arm_of, [=](const Context& c) { return target_of(c).xyz.y(); }, o));
@@ -426,18 +451,39 @@ std::vector<Stmt> release_steps(IntOf arm_of, std::function<Pose(const Context&)
   // switched off (sim::World), so the recovery's re-pick would touch the part and not hold it
   // (a generated trial's drop onto the tray: every re-pick "no grip", the next part pressed
   // onto the dropped one until the place timed out).
-  s.push_back(if_([=](const Context& c) { return !belief(c).arm(arm_of(c)).gripping; },
-                  {suction_off(arm_of), fail("dropped in transit")}));
-  s.push_back(motion(arm_of, [=](const Context& c) {
+  std::vector<Stmt> put_down;
+  put_down.push_back(if_([=](const Context& c) { return !belief(c).arm(arm_of(c)).gripping; },
+                         {suction_off(arm_of), fail("dropped in transit")}));
+  put_down.push_back(motion(arm_of, [=](const Context& c) {
     const Pose t = target_of(c);
     return cmd::descend_to(arm_of(c), t.xyz.z() + top_of(held_type(belief(c), arm_of(c))) +
                                           L::kCupMargin + o.place_gap);
   }));
-  for (Stmt& r : release_grip(arm_of)) s.push_back(std::move(r));
-  s.push_back(assign<Belief>("part := released", [=](Belief& b, const Context& c) {
+  for (Stmt& r : release_grip(arm_of)) put_down.push_back(std::move(r));
+  put_down.push_back(assign<Belief>("part := released", [=](Belief& b, const Context& c) {
     b.mark_released(arm_of(c), target_of(c));
   }));
-  s.push_back(retreat_lift(arm_of, o));
+  put_down.push_back(retreat_lift(arm_of, o));
+  if (!throw_if_faulty) {
+    s = cat(std::move(s), put_down);
+    s.push_back(leave_spot(arm_of));
+    return s;
+  }
+  // The quality sensor over the tray sees a faulty part carried into its view
+  // (Belief::observe_quality): thrown away from the air, it costs no descent, release, check,
+  // pick from the tray and lift.
+  std::vector<Stmt> throw_away = throw_held_steps(arm_of);
+  throw_away.push_back(assign<Belief>("faulty part thrown away", [=](Belief& b, const Context& c) {
+    b.mark_discarded(arm_of(c));
+    b.arm(arm_of(c)).throw_state = ArmBelief::Throw::None;
+  }));
+  s.push_back(if_(
+      [=](const Context& c) {
+        const ArmBelief& a = belief(c).arm(arm_of(c));
+        const BeliefPart* p = a.gripping ? belief(c).find(a.held) : nullptr;
+        return p && p->faulty;
+      },
+      throw_away, put_down));
   s.push_back(leave_spot(arm_of));
   return s;
 }

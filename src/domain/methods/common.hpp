@@ -136,10 +136,16 @@ using OwnerOf = std::function<std::string(const Context&)>;
     IntOf arm_of, IntOf part_of, bool belt, const Options& o, bool recover = true,
     std::function<double(const Context&)> belt_min_y = {});
 /// Release the held part of `arm_of(c)` at `target_of(c)` (the world origin of the part, with
-/// its yaw), then retreat.
+/// its yaw), then retreat. With `throw_if_faulty`, a held part believed faulty once the arm is
+/// above the target (a quality sensor saw it under the cup) is thrown away instead
+/// (throw_held_steps) and nothing is released at the target.
 [[nodiscard]] std::vector<Stmt> release_steps(IntOf arm_of,
                                               std::function<Pose(const Context&)> target_of,
-                                              const Options& o);
+                                              const Options& o, bool throw_if_faulty = false);
+/// The held part of `arm_of(c)` carried across the discard area (the throw armed: run.cpp's
+/// let-go event switches the suction off over the area while the arm moves; without one, it is
+/// released at the transit's end).
+[[nodiscard]] std::vector<Stmt> throw_held_steps(IntOf arm_of);
 /// `a` then `b`.
 [[nodiscard]] std::vector<Stmt> cat(std::vector<Stmt> a, const std::vector<Stmt>& b);
 

@@ -35,30 +35,9 @@ void register_discard(MethodLibrary& lib, const Options& o) {
               ++p->discard_tries;
             }
           })},
-          cat(pick_steps(arm_param, part_arg, false, o, false),
+          // Then away from the tray across the discard area.
+          cat(cat(pick_steps(arm_param, part_arg, false, o, false), throw_held_steps(arm_param)),
               {
-                  // Away from the tray across the discard area; the let-go event (run.cpp posts
-                  // it when the moving cup is over the area) switches the suction off on the
-                  // way, so the part falls there while the arm keeps moving.
-                  assign<Belief>("throw armed",
-                                 [](Belief& b, const Context& c) {
-                                   b.arm(to_int(c.param(0))).throw_state = ArmBelief::Throw::Armed;
-                                 }),
-                  motion(arm_param, [](const Context& c) {
-                    const int arm = to_int(c.param(0));
-                    return cmd::move_above(arm, discard_transit_end(arm), 0.0);
-                  }),
-                  while_(
-                      [](const Context& c) {
-                        const ArmBelief& a = belief(c).arm(to_int(c.param(0)));
-                        return a.throw_state == ArmBelief::Throw::Fired &&
-                               belief(c).time() - a.throw_fired_at < 2.0;
-                      },
-                      {command(cmd::wait(0.1))}),
-                  // No let-go on the way (e.g. a rollout without the run loop): let go here,
-                  // over the area's far side.
-                  if_([](const Context& c) { return belief(c).arm(to_int(c.param(0))).held != 0; },
-                      release_grip(arm_param)),
                   assign<Belief>("part thrown away",
                                  [](Belief& b, const Context& c) {
                                    const int id = to_int(c.arg(1));

@@ -49,6 +49,21 @@ bool work_left(const Belief& b, const Kit& k) {
   return !unwanted_on_tray(b, k).empty() || has_pending(k) || first_unchecked(k) >= 0;
 }
 
+/// What a paused kit could still do: as work_left, but a pending slot counts only while a part
+/// is left for it (part_left_for) or the belt prior expects one soon (belt_expects, what
+/// m_fill_wait waits for).
+bool work_left_now(const Belief& b, const Kit& k, const Options& o) {
+  if (!unwanted_on_tray(b, k).empty() || first_unchecked(k) >= 0) return true;
+  for (std::size_t i = 0; i < k.slots.size(); ++i) {
+    const Slot& sl = k.slots[i];
+    if (sl.state != SlotState::Pending) continue;
+    if (part_left_for(b, SlotRef{k.order, k.shipment, static_cast<int>(i)}, o) ||
+        belt_expects(b, sl.product.type, o))
+      return true;
+  }
+  return false;
+}
+
 /// check_part for the kit's first placed, unchecked slot.
 Stmt check_first_unchecked() {
   return acting::step([](const Context& c) -> Step {
@@ -176,10 +191,13 @@ void register_kit(MethodLibrary& lib, const Options& o) {
                         {if_([](const Context& c) { return belief(c).blackout(); },
                              {command(cmd::wait(1.0))}, {check_first_unchecked()})})})}),
           // Paused: leave the kit as it is (its AGV stays bound, its placed parts stay valid),
-          // unless nothing is left to do: then it is delivered, which frees its AGV for the
-          // order that paused it. Left, a finished kit held its AGV until it resumed (ARIAC
-          // 2019 qual_b_3: the interrupting order got one AGV for 280 s, one kit at a time).
-          if_([](const Context& c) { return !paused(c) || !work_left(belief(c), task_kit(c)); },
+          // unless nothing can be done in it (work_left_now): then it is delivered, which frees
+          // its AGV for the order that paused it. Left, a finished kit held its AGV until it
+          // resumed (ARIAC 2019 qual_b_3: the interrupting order got one AGV for 280 s, one kit
+          // at a time), and so did a kit whose last slot had no part left to wait for.
+          if_([=](const Context& c) {
+                return !paused(c) || !work_left_now(belief(c), task_kit(c), o);
+              },
               finish_kit),
       })});
 

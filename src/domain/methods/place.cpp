@@ -35,7 +35,8 @@ void register_place(MethodLibrary& lib, const Options& o) {
     }));
     body = cat(std::move(body),
                release_steps(
-                   arm0, [](const Context& c) { return slot_pose(belief(c), slot_ref(c, 1)); }, o));
+                   arm0, [](const Context& c) { return slot_pose(belief(c), slot_ref(c, 1)); }, o,
+                   /*throw_if_faulty=*/true));
     body.push_back(assign<Belief>("slot placed", [](Belief& b, const Context& c) {
       Slot& sl = slot_of(b, slot_ref(c, 1));
       const BeliefPart* p = b.find(sl.part);

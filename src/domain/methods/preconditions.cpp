@@ -386,8 +386,17 @@ bool can_fetch_another(const Belief& b, int arm, const std::string& type,
 
 bool can_throw_away(const Belief& b, int arm, int part, const MethodOptions& o, int agv) {
   const BeliefPart* p = b.find(part);
-  const bool free = agv ? arm_free_for(b, arm, arm_owner(agv)) : b.arm(arm).owner.empty();
-  return p && free && arm_reaches_part(b, arm, *p, o);
+  if (!p || !arm_reaches_part(b, arm, *p, o)) return false;
+  auto free = [&](int a) {
+    return agv ? arm_free_for(b, a, arm_owner(agv)) : b.arm(a).owner.empty();
+  };
+  if (free(arm)) return true;
+  // Claimed by another kit: only when no free arm reaches the part, and then m_throw_away's
+  // claim waits for it. With no method applicable, the discard failed its kit, which then held
+  // its AGV to the end (ARIAC 2019 qual_b_3 seed 2: a part dropped on agv1's tray while arm1
+  // was the other kit's for a relay).
+  const int other = arm == 1 ? 2 : 1;
+  return agv != 0 && !(free(other) && arm_reaches_part(b, other, *p, o));
 }
 
 bool can_leave_on_tray(const Belief& b, int part, const MethodOptions& o) {
