@@ -42,6 +42,19 @@ bool run(const acting::MethodLibrary& lib, Belief& b, FakeCellPlatform& platform
   return out && out->success;
 }
 
+/// Order "o" (two gears on agv1) announced, `gears` gears in bin 5, the library and a fake
+/// platform.
+struct TwoGearKit {
+  explicit TwoGearKit(int gears) {
+    b.announce(two_gears("o"));
+    for (int i = 0; i < gears; ++i)
+      b.add_part("gear_part", in_bin(5, i == 0 ? -0.1 : 0.1), Where::Bin, 5);
+  }
+  acting::MethodLibrary lib = make_library();
+  Belief b;
+  FakeCellPlatform platform{b};
+};
+
 /// Order `id` is asked to pause as the first descend_to ends (a part being placed); `asked`
 /// says it was.
 void pause_at_first_descent(FakeCellPlatform& platform, Belief& b, const std::string& id,
@@ -57,12 +70,8 @@ void pause_at_first_descent(FakeCellPlatform& platform, Belief& b, const std::st
 }  // namespace
 
 TEST(Interrupt, PausedOrderStopsAfterItsTransferAndResumesWithItsTray) {
-  const acting::MethodLibrary lib = make_library();
-  Belief b;
-  FakeCellPlatform platform{b};
-  b.announce(two_gears("o"));
-  b.add_part("gear_part", in_bin(5, -0.1), Where::Bin, 5);
-  b.add_part("gear_part", in_bin(5, 0.1), Where::Bin, 5);
+  TwoGearKit t(2);
+  auto& [lib, b, platform] = t;
   // A higher-priority order arrives while the first gear is being placed.
   bool asked = false;
   pause_at_first_descent(platform, b, "o", asked);
@@ -88,12 +97,8 @@ TEST(Interrupt, PausedOrderStopsAfterItsTransferAndResumesWithItsTray) {
 }
 
 TEST(Interrupt, APausedKitWithNothingLeftToDoIsDeliveredAndFreesItsAgv) {
-  const acting::MethodLibrary lib = make_library();
-  Belief b;
-  FakeCellPlatform platform{b};
-  b.announce(two_gears("o"));
-  b.add_part("gear_part", in_bin(5, -0.1), Where::Bin, 5);
-  b.add_part("gear_part", in_bin(5, 0.1), Where::Bin, 5);
+  TwoGearKit t(2);
+  auto& [lib, b, platform] = t;
   // The higher-priority order arrives while the last gear is being placed: the kit is complete
   // once that transfer and its check end.
   int descents = 0;
@@ -117,11 +122,8 @@ TEST(Interrupt, APausedKitWithNothingLeftToDoIsDeliveredAndFreesItsAgv) {
 }
 
 TEST(Interrupt, APausedKitWhosePendingSlotsHaveNoPartLeftIsDelivered) {
-  const acting::MethodLibrary lib = make_library();
-  Belief b;
-  FakeCellPlatform platform{b};
-  b.announce(two_gears("o"));
-  b.add_part("gear_part", in_bin(5, -0.1), Where::Bin, 5);  // one gear for two slots
+  TwoGearKit t(1);  // one gear for two slots
+  auto& [lib, b, platform] = t;
   // The pause comes while the gear is placed: the second slot has no part left to wait for.
   bool asked = false;
   pause_at_first_descent(platform, b, "o", asked);
