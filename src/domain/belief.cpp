@@ -1,6 +1,7 @@
 #include "raekit/domain/belief.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -97,6 +98,13 @@ bool agv_away(const Belief& b, int agv) {
     return false;
   }
   return false;
+}
+
+/// A detection at world point `w` is of the part under arm `a`'s cup: within 10 cm of the cup
+/// in the plane and at most 10 cm below it (where a held part hangs).
+bool under_cup(const ArmBelief& a, const Eigen::Vector3d& w) {
+  const Eigen::Vector3d rel = w - a.tcp;
+  return rel.head<2>().norm() <= 0.1 && rel.z() <= 0.0 && rel.z() >= -0.1;
 }
 
 /// The lowest point of a part's axis: its origin, or for a part lying upside down the end of
@@ -336,6 +344,7 @@ void Belief::observe(const std::vector<sim::SensorReport>& reports) {
 void Belief::observe_camera(const sim::SensorReport& r) {
   const double t = r.time;
   std::vector<bool> matched(parts_.size(), false);
+  const std::array<bool, 3> away{false, agv_away(*this, 1), agv_away(*this, 2)};
   for (const auto& d : r.detections) {
     const Pose w = sim::to_world(r, d);
     int idx = 0;
@@ -344,7 +353,7 @@ void Belief::observe_camera(const sim::SensorReport& r) {
     // The parts on a tray leaving with its AGV: not strays to fetch (matched to our parts
     // they moved beyond same_part_radius each tick, and every one seen again was a new part
     // that the other arm's kit then tried to take from the departing tray).
-    if (where == Where::Tray && agv_away(*this, idx)) continue;
+    if (where == Where::Tray && away.at(static_cast<std::size_t>(idx))) continue;
     const bool on_surface = where != Where::Unknown &&
                             rest.z() - surface_z(where) <= options_.surface_tolerance;
     // A known part resting where it was seen is that part, whatever the cups do: first, so that
@@ -374,8 +383,8 @@ void Belief::observe_camera(const sim::SensorReport& r) {
         ArmBelief& a = arms_[i];
         const BeliefPart* h = a.held ? find(a.held) : nullptr;
         if (!a.gripping || !h || h->type != d.type) continue;
+        if (!under_cup(a, w.xyz)) continue;
         const Eigen::Vector3d rel = w.xyz - a.tcp;
-        if (rel.head<2>().norm() > 0.1 || rel.z() > 0.0 || rel.z() < -0.1) continue;
         // The cup turns during transits (joint-space paths, move_home): the part is seen in the
         // cup's yaw now (forward kinematics of the measured joints), not the grasp's yaw.
         const Eigen::Matrix3d R = cup_pose(i, a.q).linear();
@@ -455,8 +464,7 @@ void Belief::observe_quality(const sim::SensorReport& r) {
     // at most 10 cm below the cup).
     for (const auto& a : arms_) {
       BeliefPart* h = a.gripping && a.held ? find(a.held) : nullptr;
-      const Eigen::Vector3d rel = w.xyz - a.tcp;
-      if (h && rel.head<2>().norm() <= 0.1 && rel.z() <= 0.0 && rel.z() >= -0.1) h->faulty = true;
+      if (h && under_cup(a, w.xyz)) h->faulty = true;
     }
   }
 }

@@ -55,15 +55,12 @@ struct TwoGearKit {
   FakeCellPlatform platform{b};
 };
 
-/// Order `id` is asked to pause as the first descend_to ends (a part being placed); `asked`
-/// says it was.
-void pause_at_first_descent(FakeCellPlatform& platform, Belief& b, const std::string& id,
-                            bool& asked) {
-  platform.on_done = [&b, id, &asked](const acting::Command& c) {
-    if (c.name == "descend_to" && !asked) {
-      asked = true;
-      b.paused.push_back(id);
-    }
+/// Order `id` is asked to pause as the `n`-th descend_to ends (a part being placed);
+/// `descents` counts them.
+void pause_at_descent(FakeCellPlatform& platform, Belief& b, const std::string& id, int n,
+                      int& descents) {
+  platform.on_done = [&b, id, n, &descents](const acting::Command& c) {
+    if (c.name == "descend_to" && ++descents == n) b.paused.push_back(id);
   };
 }
 
@@ -73,10 +70,10 @@ TEST(Interrupt, PausedOrderStopsAfterItsTransferAndResumesWithItsTray) {
   TwoGearKit t(2);
   auto& [lib, b, platform] = t;
   // A higher-priority order arrives while the first gear is being placed.
-  bool asked = false;
-  pause_at_first_descent(platform, b, "o", asked);
+  int descents = 0;
+  pause_at_descent(platform, b, "o", 1, descents);
   EXPECT_TRUE(run(lib, b, platform, "o"));
-  ASSERT_TRUE(asked);
+  ASSERT_GE(descents, 1);
   const Kit& k = b.kits[0];
   EXPECT_FALSE(k.finished);
   EXPECT_FALSE(k.delivered);
@@ -102,9 +99,7 @@ TEST(Interrupt, APausedKitWithNothingLeftToDoIsDeliveredAndFreesItsAgv) {
   // The higher-priority order arrives while the last gear is being placed: the kit is complete
   // once that transfer and its check end.
   int descents = 0;
-  platform.on_done = [&](const acting::Command& c) {
-    if (c.name == "descend_to" && ++descents == 2) b.paused.push_back("o");
-  };
+  pause_at_descent(platform, b, "o", 2, descents);
   EXPECT_TRUE(run(lib, b, platform, "o"));
   ASSERT_EQ(descents, 2);
   const Kit& k = b.kits[0];
@@ -125,10 +120,10 @@ TEST(Interrupt, APausedKitWhosePendingSlotsHaveNoPartLeftIsDelivered) {
   TwoGearKit t(1);  // one gear for two slots
   auto& [lib, b, platform] = t;
   // The pause comes while the gear is placed: the second slot has no part left to wait for.
-  bool asked = false;
-  pause_at_first_descent(platform, b, "o", asked);
+  int descents = 0;
+  pause_at_descent(platform, b, "o", 1, descents);
   EXPECT_TRUE(run(lib, b, platform, "o"));
-  ASSERT_TRUE(asked);
+  ASSERT_GE(descents, 1);
   const Kit& k = b.kits[0];
   EXPECT_EQ(k.slots[0].state, SlotState::Placed);
   EXPECT_EQ(k.slots[1].state, SlotState::Pending);

@@ -43,17 +43,21 @@ int next_pending(const Belief& b, const Kit& k, const Options& o) {
   return fetchable_slot >= 0 ? fetchable_slot : first_pending(k);
 }
 
-/// What build_kit's loop still has to do for `k`: unwanted parts on its tray, pending slots,
-/// placed parts to check.
+/// Unwanted parts on `k`'s tray to discard, or placed parts to check.
+bool discards_or_checks_left(const Belief& b, const Kit& k) {
+  return !unwanted_on_tray(b, k).empty() || first_unchecked(k) >= 0;
+}
+
+/// What build_kit's loop still has to do for `k`: discards, checks, pending slots.
 bool work_left(const Belief& b, const Kit& k) {
-  return !unwanted_on_tray(b, k).empty() || has_pending(k) || first_unchecked(k) >= 0;
+  return discards_or_checks_left(b, k) || has_pending(k);
 }
 
 /// What a paused kit could still do: as work_left, but a pending slot counts only while a part
 /// is left for it (part_left_for) or the belt prior expects one soon (belt_expects, what
 /// m_fill_wait waits for).
 bool work_left_now(const Belief& b, const Kit& k, const Options& o) {
-  if (!unwanted_on_tray(b, k).empty() || first_unchecked(k) >= 0) return true;
+  if (discards_or_checks_left(b, k)) return true;
   for (std::size_t i = 0; i < k.slots.size(); ++i) {
     const Slot& sl = k.slots[i];
     if (sl.state != SlotState::Pending) continue;
