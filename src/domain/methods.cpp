@@ -13,7 +13,7 @@ namespace raekit::domain {
 void MethodOptions::validate() const {
   for (double v : {pregrasp, approach_extra, lift, tray_lift, place_above, place_gap, wait_for_part,
                    time_reserve, arm_spacing, spot_wait_max, belt_lead, belt_descend, belt_hover,
-                   await_belt_within, await_belt_max}) {
+                   await_belt_within, await_belt_max, belt_first_within}) {
     if (!(v > 0.0) || !std::isfinite(v))
       throw std::invalid_argument("MethodOptions: every distance and time must be > 0");
   }

@@ -208,15 +208,22 @@ bool can_interrupt(const Belief& b, const std::string& id) {
 /// and the re-posts of an order that failed with work left. One fulfil_order stack at a time.
 class OrderScheduler {
  public:
-  OrderScheduler(acting::Engine& engine, Belief& belief, JsonlTrace& trace, int order_retries)
-      : engine_(engine), belief_(belief), trace_(trace), order_retries_(order_retries) {}
+  OrderScheduler(acting::Engine& engine, Belief& belief, JsonlTrace& trace, int order_retries,
+                 const MethodOptions& methods)
+      : engine_(engine),
+        belief_(belief),
+        trace_(trace),
+        order_retries_(order_retries),
+        methods_(methods) {}
 
-  /// One tick: the World's new announcements, the end of the order in progress, the next one.
+  /// One tick: the World's new announcements, the end of the order in progress, the next one,
+  /// the waiting orders' kits at the deadline.
   void step(const sim::World& world) {
     announce(world.announcements());
     interrupt_deferred();
     collect(world.time_up());
     dispatch();
+    deliver_waiting_kits_at_deadline();
   }
   /// The order being fulfilled ("" = none).
   [[nodiscard]] const std::string& current() const { return current_; }
@@ -341,6 +348,21 @@ class OrderScheduler {
     current_.clear();
   }
 
+  /// At the time reserve (out_of_time), a kit of a waiting order (paused for a higher-priority
+  /// one) with parts on its tray is delivered with what it has, on a stack of its own: the order
+  /// that paused it may run to the limit, and the paused kit then never left (a generated stress
+  /// trial: an update's kit with 7 of its 8 parts placed waited on agv2 for 400 s behind the
+  /// priority order, and scored nothing). Its build ends there (finished, its notes written).
+  void deliver_waiting_kits_at_deadline() {
+    for (const auto& [order, shipment] : deadline_deliveries(belief_, queue_, methods_)) {
+      Kit& k = kit_of(belief_, order, shipment);
+      k.finished = true;
+      note_kit_end(belief_, k, "not quality-checked (delivered at the deadline)");
+      trace_.event("deadline_delivery", {{"order", order}, {"shipment", shipment}});
+      engine_.post_task(acting::Task{"deliver_kit", {order, shipment}});
+    }
+  }
+
   /// No order in progress: post the first waiting one.
   void dispatch() {
     if (!current_.empty() || queue_.empty()) return;
@@ -354,6 +376,7 @@ class OrderScheduler {
   Belief& belief_;
   JsonlTrace& trace_;
   const int order_retries_;
+  const MethodOptions& methods_;
   std::size_t announced_ = 0;                        // announcements read
   std::vector<std::string> queue_;                   // order ids waiting for fulfilment
   std::map<std::string, acting::StackId> stack_of_;  // order id -> its fulfil stack
@@ -684,7 +707,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   const double max_time =
       opt.max_time > 0 ? opt.max_time : (trial.time_limit > 0 ? trial.time_limit + 5.0 : 1500.0);
 
-  OrderScheduler scheduler(engine, belief, trace, opt.order_retries);
+  OrderScheduler scheduler(engine, belief, trace, opt.order_retries, opt.methods);
   StockPoster stocker(opt.methods);
   BeliefEvents belief_events;
   Publisher publisher(world, trial, colour_of, trace, hooks);

@@ -1,12 +1,15 @@
 // Pausing an order for a higher-priority one, and the discard area, without simulation.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include <fmt/format.h>
 
 #include "domain/fake_platform.hpp"
 #include "domain/helpers.hpp"
 #include "raekit/acting/engine.hpp"
 #include "raekit/domain/methods.hpp"
+#include "raekit/domain/preconditions.hpp"
 
 using namespace raekit;
 using namespace raekit::domain;
@@ -30,12 +33,13 @@ orders::Order two_gears(const std::string& id) {
   return o;
 }
 
-/// Runs fulfil_order(id) on the fake platform until idle; returns whether it succeeded.
+/// Runs `task` (fulfil_order(id) by default) on the fake platform until idle; returns whether it
+/// succeeded.
 bool run(const acting::MethodLibrary& lib, Belief& b, FakeCellPlatform& platform,
-         const std::string& id) {
+         const std::string& id, std::optional<acting::Task> task = std::nullopt) {
   acting::FirstSelector first;
   acting::Engine engine(lib, platform, first, b);
-  const auto stack = engine.post_task(acting::Task{"fulfil_order", {id}});
+  const auto stack = engine.post_task(task ? *task : acting::Task{"fulfil_order", {id}});
   for (int i = 0; i < 5000 && engine.step(); ++i) b.set_time(b.time() + 0.1);
   EXPECT_TRUE(engine.idle());
   const auto out = engine.outcome(stack);
@@ -129,6 +133,33 @@ TEST(Interrupt, APausedKitWhosePendingSlotsHaveNoPartLeftIsDelivered) {
   EXPECT_EQ(k.slots[1].state, SlotState::Pending);
   EXPECT_TRUE(k.delivered) << "delivered with what it holds: its AGV is free";
   EXPECT_EQ(platform.deliveries, 1);
+}
+
+// The order that paused a kit may run to the time limit: at the deadline the paused kit is
+// delivered with what it holds (run.cpp posts deliver_kit for each deadline_deliveries entry).
+TEST(Interrupt, APausedKitHoldingPartsIsDeliveredAtTheDeadline) {
+  TwoGearKit t(2);
+  auto& [lib, b, platform] = t;
+  MethodOptions o;
+  b.time_limit = 500.0;
+  int descents = 0;
+  pause_at_descent(platform, b, "o", 1, descents);
+  EXPECT_TRUE(run(lib, b, platform, "o"));
+  const Kit& k = b.kits[0];
+  ASSERT_EQ(k.slots[0].state, SlotState::Placed);
+  ASSERT_EQ(k.slots[1].state, SlotState::Pending);
+  ASSERT_FALSE(k.delivered) << "paused with a gear left to place";
+  const std::vector<std::string> waiting{"o"};
+  EXPECT_TRUE(deadline_deliveries(b, waiting, o).empty()) << "time left: it waits its turn";
+  b.set_time(500.0 - o.time_reserve + 0.5);
+  const auto due = deadline_deliveries(b, waiting, o);
+  ASSERT_EQ(due.size(), 1u);
+  EXPECT_EQ(due[0], (std::pair<std::string, int>{"o", 0}));
+  EXPECT_TRUE(deadline_deliveries(b, {}, o).empty()) << "only the kits of waiting orders";
+  EXPECT_TRUE(run(lib, b, platform, "o", acting::Task{"deliver_kit", {std::string("o"), 0}}));
+  EXPECT_TRUE(k.delivered);
+  EXPECT_EQ(platform.deliveries, 1);
+  EXPECT_TRUE(deadline_deliveries(b, waiting, o).empty()) << "delivered: not again";
 }
 
 TEST(Interrupt, PausingFollowsUpdatesToTheirRoot) {

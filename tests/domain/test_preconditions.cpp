@@ -126,6 +126,70 @@ TEST(Preconditions, FillWaitThenGiveUpThenFillAgain) {
   EXPECT_THROW((void)can_fill(b, SlotRef{"nope", 0, 0}, false, o), std::runtime_error);
 }
 
+// build_kit's next slot: on the belt now, then belt-only and expected soon, then fetchable,
+// then the first pending.
+TEST(Preconditions, TheNextSlotIsTheOneWhosePartWouldPassFirst) {
+  MethodOptions o;
+  Belief b;
+  orders::Order ord = one_product("o", "pulley_part");
+  ord.products.push_back(ord.products[0]);
+  ord.products[1].name = "p1";
+  ord.products[1].type = "gear_part";
+  b.announce(ord);
+  b.kits[0].agv = 1;
+  b.add_part("pulley_part", in_bin(5), Where::Bin, 5);
+  EXPECT_EQ(next_slot_to_fill(b, b.kits[0], o), 0) << "gears nowhere, none expected: the pulley";
+  // The belt camera saw a gear at y = 3.4 at 10, 22 and 34 s (arrivals 7, 19, 31 s, the next
+  // expected at 43 s); those gears have passed (gone from the belief).
+  for (double t : {10.0, 22.0, 34.0}) {
+    b.set_time(t);
+    b.observe({raekit::domain::testing::report("logical_camera_belt", t,
+                                               {{"gear_part", at(L::kBeltX, 3.4, L::kBeltTopZ)}})});
+  }
+  std::vector<int> gone;
+  for (const auto& p : b.parts())
+    if (p.where == Where::Belt) gone.push_back(p.id);
+  for (int id : gone) b.remove_part(id);
+  b.set_time(35.0);
+  ASSERT_TRUE(belt_expects_within(b, "gear_part", 8.5));
+  EXPECT_EQ(next_slot_to_fill(b, b.kits[0], o), 1)
+      << "only the belt brings gears, one in 8 s: the gear's slot, before the pulley in the bin";
+  o.belt_first_within = 5.0;
+  EXPECT_EQ(next_slot_to_fill(b, b.kits[0], o), 0) << "the next gear too far off: the pulley";
+  o.belt_first_within = 15.0;
+  const int binned = b.add_part("gear_part", in_bin(6), Where::Bin, 6);
+  EXPECT_EQ(next_slot_to_fill(b, b.kits[0], o), 0) << "a gear in a bin waits: file order";
+  b.remove_part(binned);
+  b.add_part("gear_part", at(L::kBeltX, 3.0, L::kBeltTopZ), Where::Belt);
+  o.belt_first_within = 5.0;
+  EXPECT_EQ(next_slot_to_fill(b, b.kits[0], o), 1) << "a gear on the belt now comes first";
+  b.kits[0].slots[1].state = SlotState::Placed;
+  b.kits[0].slots[0].state = SlotState::Placed;
+  EXPECT_EQ(next_slot_to_fill(b, b.kits[0], o), -1) << "nothing pending";
+}
+
+// Of the slots with a part left, one the arm on the kit's side fills alone comes before one
+// that needs the other arm (a relay), which may be serving the other kit.
+TEST(Preconditions, TheNextSlotIsOneTheKitsOwnArmFillsAlone) {
+  MethodOptions o;
+  Belief b;
+  orders::Order ord = one_product("o", "gasket_part", "agv2");
+  ord.products.push_back(ord.products[0]);
+  ord.products[1].name = "p1";
+  ord.products[1].type = "pulley_part";
+  b.announce(ord);
+  b.kits[0].agv = 2;
+  const int gasket = b.add_part("gasket_part", in_bin(6), Where::Bin, 6);
+  const int pulley = b.add_part("pulley_part", in_bin(1), Where::Bin, 1);
+  ASSERT_FALSE(arm_reaches_part(b, 2, *b.find(gasket), o));
+  ASSERT_TRUE(arm_reaches_part(b, 1, *b.find(gasket), o));
+  ASSERT_TRUE(arm_reaches_part(b, 2, *b.find(pulley), o));
+  EXPECT_EQ(next_slot_to_fill(b, b.kits[0], o), 1)
+      << "the pulley (arm2 alone) before the gasket (a relay from arm1)";
+  b.kits[0].slots[1].state = SlotState::Placed;
+  EXPECT_EQ(next_slot_to_fill(b, b.kits[0], o), 0) << "then the relay";
+}
+
 TEST(Preconditions, DirectTransferNeedsTheTrayArmAndAPart) {
   Belief b;
   MethodOptions o;

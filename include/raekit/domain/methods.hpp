@@ -63,6 +63,9 @@ struct MethodOptions {
   /// this soon and none on the belt is in the arm's reach.
   double await_belt_within = 30.0;
   double await_belt_max = 45.0;  ///< s m_await_belt waits at most for a belt part in reach
+  /// s: a kit fills next a slot whose type only the belt brings (no part left for it anywhere
+  /// else) when the belt prior expects one this soon, before slots whose parts wait in the bins.
+  double belt_first_within = 15.0;
   /// The conveyor as a source (m_stock): an arm free for stock_idle s stores a passing belt part
   /// in a bin when the bins hold fewer than stock_spare good parts of a type no live kit wants
   /// (a belt part passes once; a later order may want it). 0: never.
@@ -92,6 +95,11 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& options =
 /// kit whose delivery was still under way when the clock ran out left its missing parts
 /// unexplained (ARIAC qual_b_3 seed 1: 33 points "missing (no reason noted)").
 void note_unfinished_kits(Belief& b);
+/// The notes at the end of kit `k` (build_kit's end, or a delivery at the deadline): slots left
+/// pending ("out of time"), flipped targets placed upright, placed parts no QC sensor saw
+/// (`unchecked_why`: build_kit checks every part it places unless the sensors are out).
+void note_kit_end(Belief& b, const Kit& k,
+                  const std::string& unchecked_why = "not quality-checked (sensor blackout)");
 /// Whether arm 1..2 reaches believed part `part` now (its top, from above).
 [[nodiscard]] bool arm_reaches_part(const Belief& b, int arm, const BeliefPart& part,
                                     const MethodOptions& o = {});
@@ -111,6 +119,8 @@ void note_unfinished_kits(Belief& b);
 /// Whether the belt prior expects a part of `type` within `o.await_belt_within`.
 [[nodiscard]] bool belt_expects(const Belief& b, const std::string& type,
                                 const MethodOptions& o = {});
+/// Whether the belt prior expects a part of `type` within `within` s from now.
+[[nodiscard]] bool belt_expects_within(const Belief& b, const std::string& type, double within);
 /// Whether arm 1..2 could wait for a belt part of `type` (m_await_belt, and m_direct through it):
 /// it reaches the belt, no believed belt part of the type is in its reach, and the belt prior
 /// expects one within `o.await_belt_within`.

@@ -53,6 +53,14 @@ struct SlotRef {
 
 // ---- build_kit ----
 
+/// The kits to deliver now because the deadline has come (out_of_time): those of the orders in
+/// `waiting` (paused for a higher-priority order, or not started) bound to an AGV, neither ended
+/// nor delivered, with a part placed; as (order, shipment). Their build_kit stacks are gone, so
+/// the order that paused them could run to the limit and they would never leave.
+[[nodiscard]] std::vector<std::pair<std::string, int>> deadline_deliveries(
+    const Belief& b, const std::vector<std::string>& waiting, const MethodOptions& o);
+
+
 /// m_on_agv's bindings: the kit's AGV once bound, else the AGVs its destination allows (none
 /// when the kit does not exist).
 [[nodiscard]] std::vector<int> agv_candidates(const Belief& b, const std::string& order,
@@ -64,6 +72,14 @@ struct SlotRef {
 
 // ---- fill_slot ----
 
+/// build_kit's choice of its next fill_slot: the pending slot of `k` to fill next (-1: none).
+/// Belt parts pass and are gone while bin parts wait, so a slot whose type is on the belt now
+/// comes first; then one whose type only the belt brings (no part left for it, part_left_for)
+/// and the belt prior expects within o.belt_first_within (its arm is waiting when the part
+/// passes); then one that the arm on the kit's side can fill alone (m_direct: no wait for the
+/// other arm, which may serve the other kit); then one whose type some arm can fetch; else the
+/// first (it waits, m_fill_wait).
+[[nodiscard]] int next_slot_to_fill(const Belief& b, const Kit& k, const MethodOptions& o);
 /// m_out_of_reach: no arm reaches the slot's target on its kit's AGV (or no AGV is bound).
 [[nodiscard]] bool slot_out_of_reach(const Belief& b, const SlotRef& r);
 /// Failed transfers of a slot so far: the accounted ones plus one that just failed (attempts

@@ -16,33 +16,11 @@ bool has_pending(const Kit& k) {
   return std::any_of(k.slots.begin(), k.slots.end(),
                      [](const Slot& s) { return s.state == SlotState::Pending; });
 }
-int first_pending(const Kit& k) {
-  for (std::size_t i = 0; i < k.slots.size(); ++i)
-    if (k.slots[i].state == SlotState::Pending) return static_cast<int>(i);
-  return -1;
-}
 int first_unchecked(const Kit& k) {
   for (std::size_t i = 0; i < k.slots.size(); ++i)
     if (k.slots[i].state == SlotState::Placed && !k.slots[i].checked) return static_cast<int>(i);
   return -1;
 }
-/// The pending slot of `k` to fill next. Belt parts pass and are gone while bin parts wait, so
-/// a slot whose type is on the belt now comes first; then one whose type some arm can fetch;
-/// else the first (it waits for its part, m_fill_wait). In file order it filled a belt-only
-/// type's slot only when its turn came, after the belt had carried most of them away.
-int next_pending(const Belief& b, const Kit& k, const Options& o) {
-  int fetchable_slot = -1;
-  for (std::size_t i = 0; i < k.slots.size(); ++i) {
-    if (k.slots[i].state != SlotState::Pending) continue;
-    const std::string& type = k.slots[i].product.type;
-    if (!belt_fetchable(b, 1, type, o).empty() || !belt_fetchable(b, 2, type, o).empty())
-      return static_cast<int>(i);
-    if (fetchable_slot < 0 && part_left_for(b, SlotRef{k.order, k.shipment, static_cast<int>(i)}, o))
-      fetchable_slot = static_cast<int>(i);
-  }
-  return fetchable_slot >= 0 ? fetchable_slot : first_pending(k);
-}
-
 /// Unwanted parts on `k`'s tray to discard, or placed parts to check.
 bool discards_or_checks_left(const Belief& b, const Kit& k) {
   return !unwanted_on_tray(b, k).empty() || first_unchecked(k) >= 0;
@@ -100,22 +78,6 @@ void bind_agv(Belief& b, Kit& k, int agv) {
         break;
       }
     }
-  }
-}
-
-/// The notes at the end of a kit: slots left pending, flipped targets placed upright, placed
-/// parts no QC sensor saw.
-void note_kit_end(Belief& b, const Kit& k) {
-  for (const Slot& sl : k.slots) {
-    if (sl.state == SlotState::Pending)
-      b.notes.push_back(slot_note(k.order, k.shipment, sl, "out of time"));
-    if (sl.state == SlotState::Placed && sl.product.flipped() && !sl.upside_down)
-      b.notes.push_back(slot_note(k.order, k.shipment, sl,
-                                  sl.flips > 0 ? "placed upright (flipping failed)"
-                                               : "placed upright (flipping not possible)"));
-    if (sl.state == SlotState::Placed && !sl.checked)
-      b.notes.push_back(
-          slot_note(k.order, k.shipment, sl, "not quality-checked (sensor blackout)"));
   }
 }
 
@@ -187,7 +149,7 @@ void register_kit(MethodLibrary& lib, const Options& o) {
                         {step([=](const Context& c) -> Step {
                           const Kit& k = task_kit(c);
                           return Subtask{Task{"fill_slot", {c.arg(0), c.arg(1),
-                                                            next_pending(belief(c), k, o)}},
+                                                            next_slot_to_fill(belief(c), k, o)}},
                                          {}};
                         })},
                         // Sensors blacked out with only checks left: wait for them to
@@ -237,6 +199,20 @@ void register_kit(MethodLibrary& lib, const Options& o) {
 }  // namespace raekit::domain::methods
 
 namespace raekit::domain {
+
+void note_kit_end(Belief& b, const Kit& k, const std::string& unchecked_why) {
+  using methods::slot_note;
+  for (const Slot& sl : k.slots) {
+    if (sl.state == SlotState::Pending)
+      b.notes.push_back(slot_note(k.order, k.shipment, sl, "out of time"));
+    if (sl.state == SlotState::Placed && sl.product.flipped() && !sl.upside_down)
+      b.notes.push_back(slot_note(k.order, k.shipment, sl,
+                                  sl.flips > 0 ? "placed upright (flipping failed)"
+                                               : "placed upright (flipping not possible)"));
+    if (sl.state == SlotState::Placed && !sl.checked)
+      b.notes.push_back(slot_note(k.order, k.shipment, sl, unchecked_why));
+  }
+}
 
 void note_unfinished_kits(Belief& b) {
   for (const Kit& k : b.kits) {

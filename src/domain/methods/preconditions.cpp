@@ -165,6 +165,20 @@ bool part_left_for(const Belief& b, const SlotRef& r, const MethodOptions& o) {
   return available > demand;
 }
 
+std::vector<std::pair<std::string, int>> deadline_deliveries(
+    const Belief& b, const std::vector<std::string>& waiting, const MethodOptions& o) {
+  std::vector<std::pair<std::string, int>> out;
+  if (!out_of_time(b, o)) return out;
+  for (const Kit& k : b.kits) {
+    if (k.delivered || k.finished || k.cancelled || !k.agv) continue;
+    if (std::find(waiting.begin(), waiting.end(), k.order) == waiting.end()) continue;
+    if (std::any_of(k.slots.begin(), k.slots.end(),
+                    [](const Slot& s) { return s.state == SlotState::Placed; }))
+      out.emplace_back(k.order, k.shipment);
+  }
+  return out;
+}
+
 bool can_fill(const Belief& b, const SlotRef& r, bool again, const MethodOptions& o) {
   const Slot& sl = slot_of(b, r);
   const bool after_failure = sl.attempts > sl.transfers;
@@ -310,6 +324,40 @@ bool transfer_waits_for_arm(const Belief& b, const SlotRef& r, const MethodOptio
                 flip_relay_possible(b, r, arm, 3 - arm, o);
   }
   return unclaimed && !now;
+}
+
+int next_slot_to_fill(const Belief& b, const Kit& k, const MethodOptions& o) {
+  // In file order a belt-only type's slot was filled only when its turn came, after the belt had
+  // carried most of its parts away; with only "on the belt now" first, a kit choosing between
+  // two passing parts began a 45 s relay and missed the rest of the stream (ARIAC 2019 qual_a_2:
+  // five disks on the belt, one per shipment wanted, the second shipment's lost). Of the slots
+  // with a part left, one that the arm on the kit's side can fill alone comes first: a slot
+  // that needs the other arm (a relay) waits for it while that arm serves the other kit, built
+  // at once (qual_a_2 again: agv2's first slot, a gasket only arm1 reaches, waited 35 s for arm1
+  // and its relay ended at 80 s, with arm2 idle and the disks passing).
+  const int own = k.agv;  // the arm on an AGV's side has its number
+  int direct_slot = -1;
+  int fetchable_slot = -1;
+  int belt_soon_slot = -1;
+  for (std::size_t i = 0; i < k.slots.size(); ++i) {
+    if (k.slots[i].state != SlotState::Pending) continue;
+    const std::string& type = k.slots[i].product.type;
+    if (!belt_fetchable(b, 1, type, o).empty() || !belt_fetchable(b, 2, type, o).empty())
+      return static_cast<int>(i);
+    const SlotRef ref{k.order, k.shipment, static_cast<int>(i)};
+    const bool left = part_left_for(b, ref, o);
+    if (fetchable_slot < 0 && left) fetchable_slot = static_cast<int>(i);
+    if (direct_slot < 0 && left && own && direct_possible(b, ref, own, o))
+      direct_slot = static_cast<int>(i);
+    if (belt_soon_slot < 0 && !left && belt_expects_within(b, type, o.belt_first_within))
+      belt_soon_slot = static_cast<int>(i);
+  }
+  if (belt_soon_slot >= 0) return belt_soon_slot;
+  if (direct_slot >= 0) return direct_slot;
+  if (fetchable_slot >= 0) return fetchable_slot;
+  for (std::size_t i = 0; i < k.slots.size(); ++i)
+    if (k.slots[i].state == SlotState::Pending) return static_cast<int>(i);
+  return -1;
 }
 
 // ---- get_part, pick_from ----

@@ -91,10 +91,14 @@ double belt_intercept_y(const Belief& b, int arm, const BeliefPart& p, const Met
                   belt_reach(arm).hi - 0.1);
 }
 
-bool belt_expects(const Belief& b, const std::string& type, const MethodOptions& o) {
-  for (const ExpectedArrival& a : b.belt_prior(b.time(), b.time() + o.await_belt_within))
+bool belt_expects_within(const Belief& b, const std::string& type, double within) {
+  for (const ExpectedArrival& a : b.belt_prior(b.time(), b.time() + within))
     if (a.type == type) return true;
   return false;
+}
+
+bool belt_expects(const Belief& b, const std::string& type, const MethodOptions& o) {
+  return belt_expects_within(b, type, o.await_belt_within);
 }
 
 bool belt_awaitable(const Belief& b, int arm, const std::string& type, const MethodOptions& o) {
