@@ -54,19 +54,21 @@ struct TwoGearKit {
     for (int i = 0; i < gears; ++i)
       b.add_part("gear_part", in_bin(5, i == 0 ? -0.1 : 0.1), Where::Bin, 5);
   }
+  /// Runs fulfil_order(o), which is asked to pause as the `n`-th descend_to ends (a part being
+  /// placed); returns how many descents ran.
+  int run_paused_at_descent(int n) {
+    int descents = 0;
+    platform.on_done = [this, n, &descents](const acting::Command& c) {
+      if (c.name == "descend_to" && ++descents == n) b.paused.push_back("o");
+    };
+    EXPECT_TRUE(run(lib, b, platform, "o"));
+    platform.on_done = nullptr;
+    return descents;
+  }
   acting::MethodLibrary lib = make_library();
   Belief b;
   FakeCellPlatform platform{b};
 };
-
-/// Order `id` is asked to pause as the `n`-th descend_to ends (a part being placed);
-/// `descents` counts them.
-void pause_at_descent(FakeCellPlatform& platform, Belief& b, const std::string& id, int n,
-                      int& descents) {
-  platform.on_done = [&b, id, n, &descents](const acting::Command& c) {
-    if (c.name == "descend_to" && ++descents == n) b.paused.push_back(id);
-  };
-}
 
 }  // namespace
 
@@ -74,10 +76,7 @@ TEST(Interrupt, PausedOrderStopsAfterItsTransferAndResumesWithItsTray) {
   TwoGearKit t(2);
   auto& [lib, b, platform] = t;
   // A higher-priority order arrives while the first gear is being placed.
-  int descents = 0;
-  pause_at_descent(platform, b, "o", 1, descents);
-  EXPECT_TRUE(run(lib, b, platform, "o"));
-  ASSERT_GE(descents, 1);
+  ASSERT_GE(t.run_paused_at_descent(1), 1);
   const Kit& k = b.kits[0];
   EXPECT_FALSE(k.finished);
   EXPECT_FALSE(k.delivered);
@@ -102,10 +101,7 @@ TEST(Interrupt, APausedKitWithNothingLeftToDoIsDeliveredAndFreesItsAgv) {
   auto& [lib, b, platform] = t;
   // The higher-priority order arrives while the last gear is being placed: the kit is complete
   // once that transfer and its check end.
-  int descents = 0;
-  pause_at_descent(platform, b, "o", 2, descents);
-  EXPECT_TRUE(run(lib, b, platform, "o"));
-  ASSERT_EQ(descents, 2);
+  ASSERT_EQ(t.run_paused_at_descent(2), 2);
   const Kit& k = b.kits[0];
   EXPECT_EQ(k.slots[1].state, SlotState::Placed);
   EXPECT_TRUE(k.slots[1].checked);
@@ -124,10 +120,7 @@ TEST(Interrupt, APausedKitWhosePendingSlotsHaveNoPartLeftIsDelivered) {
   TwoGearKit t(1);  // one gear for two slots
   auto& [lib, b, platform] = t;
   // The pause comes while the gear is placed: the second slot has no part left to wait for.
-  int descents = 0;
-  pause_at_descent(platform, b, "o", 1, descents);
-  EXPECT_TRUE(run(lib, b, platform, "o"));
-  ASSERT_GE(descents, 1);
+  ASSERT_GE(t.run_paused_at_descent(1), 1);
   const Kit& k = b.kits[0];
   EXPECT_EQ(k.slots[0].state, SlotState::Placed);
   EXPECT_EQ(k.slots[1].state, SlotState::Pending);
@@ -142,9 +135,7 @@ TEST(Interrupt, APausedKitHoldingPartsIsDeliveredAtTheDeadline) {
   auto& [lib, b, platform] = t;
   MethodOptions o;
   b.time_limit = 500.0;
-  int descents = 0;
-  pause_at_descent(platform, b, "o", 1, descents);
-  EXPECT_TRUE(run(lib, b, platform, "o"));
+  ASSERT_GE(t.run_paused_at_descent(1), 1);
   const Kit& k = b.kits[0];
   ASSERT_EQ(k.slots[0].state, SlotState::Placed);
   ASSERT_EQ(k.slots[1].state, SlotState::Pending);

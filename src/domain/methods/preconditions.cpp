@@ -339,8 +339,10 @@ int next_slot_to_fill(const Belief& b, const Kit& k, const MethodOptions& o) {
   int direct_slot = -1;
   int fetchable_slot = -1;
   int belt_soon_slot = -1;
+  int first_slot = -1;
   for (std::size_t i = 0; i < k.slots.size(); ++i) {
     if (k.slots[i].state != SlotState::Pending) continue;
+    if (first_slot < 0) first_slot = static_cast<int>(i);
     const std::string& type = k.slots[i].product.type;
     if (!belt_fetchable(b, 1, type, o).empty() || !belt_fetchable(b, 2, type, o).empty())
       return static_cast<int>(i);
@@ -354,10 +356,7 @@ int next_slot_to_fill(const Belief& b, const Kit& k, const MethodOptions& o) {
   }
   if (belt_soon_slot >= 0) return belt_soon_slot;
   if (direct_slot >= 0) return direct_slot;
-  if (fetchable_slot >= 0) return fetchable_slot;
-  for (std::size_t i = 0; i < k.slots.size(); ++i)
-    if (k.slots[i].state == SlotState::Pending) return static_cast<int>(i);
-  return -1;
+  return fetchable_slot >= 0 ? fetchable_slot : first_slot;
 }
 
 // ---- get_part, pick_from ----
