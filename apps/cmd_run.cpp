@@ -359,6 +359,9 @@ RAEKIT_COMMAND(
                      "upright (presence and bonus kept); 0: never flip")
           ->capture_default_str()
           ->check(CLI::NonNegativeNumber);
+      sub.add_flag("--no-reclaim", [a](std::int64_t) { a->opts.methods.reclaim = false; },
+                   "A slot with no part left never takes one from another kit's tray (m_reclaim; "
+                   "an ablation)");
       sub.add_flag("--no-belt-prior", [a](std::int64_t) { a->opts.rollout_arrivals = false; },
                    "rae-plan: rollouts do not sample future belt arrivals (an ablation)");
       sub.add_option_function<std::string>(

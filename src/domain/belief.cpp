@@ -208,6 +208,7 @@ void Belief::mark_held(int arm, int id) {
     p->bin = p->agv = 0;
     p->reserved = true;
     p->pick_tries = 0;  // gripped: the picks that count are those since it was last held
+    p->promised = false;
   }
 }
 
@@ -297,6 +298,7 @@ void Belief::mark_discarded(int arm) {
   if (a.held) remove_part(a.held);
   a.held = 0;
   a.releasing = false;
+  a.throw_state = ArmBelief::Throw::None;  // the throw is spent with its part
 }
 
 bool Belief::set_arm(int arm, bool gripping, const std::array<double, 7>& q,
@@ -485,7 +487,11 @@ void Belief::announce(const orders::Order& order) {
     k.root = root;
     k.shipment = s;
     k.destination = s < static_cast<int>(order.destinations.size()) ? order.destinations[s] : "any";
-    for (const auto& p : order.products) k.slots.push_back(Slot{.product = p});
+    for (const auto& p : order.products) {
+      Slot sl;
+      sl.product = p;
+      k.slots.push_back(std::move(sl));
+    }
     // Rework: keep the tray of the replaced kit when its AGV is still allowed.
     for (const auto& o : old) {
       if (o.shipment != s || o.agv == 0) continue;

@@ -13,12 +13,14 @@ namespace raekit::domain {
 void MethodOptions::validate() const {
   for (double v : {pregrasp, approach_extra, lift, tray_lift, place_above, place_gap, wait_for_part,
                    time_reserve, arm_spacing, spot_wait_max, belt_lead, belt_descend, belt_hover,
-                   await_belt_within, await_belt_max, belt_first_within}) {
+                   await_belt_within, await_belt_max, belt_first_within, slot_time}) {
     if (!(v > 0.0) || !std::isfinite(v))
       throw std::invalid_argument("MethodOptions: every distance and time must be > 0");
   }
   if (max_attempts < 1) throw std::invalid_argument("MethodOptions: max_attempts must be >= 1");
   if (flip_tries < 0) throw std::invalid_argument("MethodOptions: flip_tries must be >= 0");
+  if (later_order_weight < 1)
+    throw std::invalid_argument("MethodOptions: later_order_weight must be >= 1");
   if (stock_spare < 0 || !(stock_idle >= 0.0) || !std::isfinite(stock_idle))
     throw std::invalid_argument("MethodOptions: stock_spare and stock_idle must be >= 0");
 }

@@ -804,6 +804,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
   r.kits = opt.methods.kits_at_once ? "at-once" : "one-at-a-time";
   r.stock_spare = opt.methods.stock_spare;
   r.flip_tries = opt.methods.flip_tries;
+  r.reclaim = opt.methods.reclaim ? 1 : 0;
   r.recoveries = recoveries.counts();
   if (world.recoveries() > 0) r.recoveries["physics re-seat"] = world.recoveries();
   r.finalize();

@@ -115,6 +115,7 @@ void to_json(nlohmann::json& j, const RunResult& r) {
       {"kits", r.kits},
       {"stock_spare", r.stock_spare},
       {"flip_tries", r.flip_tries},
+      {"reclaim", r.reclaim},
       {"stopped", r.stopped},
       {"shipments", r.shipments},
       {"lost", r.lost},
@@ -162,6 +163,7 @@ void from_json(const nlohmann::json& j, RunResult& r) {
     x.kits = j.value("kits", std::string());                      // added later
     x.stock_spare = value_int(j, "stock_spare", -1);                 // added later
     x.flip_tries = value_int(j, "flip_tries", -1);                   // added later
+    x.reclaim = value_int(j, "reclaim", -1);                         // added later
     x.stopped = j.value("stopped", std::string());                // added later
     x.shipments = j.at("shipments");
     if (!x.shipments.is_array()) throw std::invalid_argument("result JSON: shipments not an array");

@@ -35,6 +35,21 @@ orders::Order one_product(const std::string& id, const std::string& type,
 
 const SlotRef kSlot{"o", 0, 0};
 
+/// The belt camera saw a gear at y = 3.4 at 10, 22 and 34 s (arrivals 7, 19, 31 s, the next
+/// expected at 43 s); those gears have passed (gone from the belief). The time is then 35 s.
+void gears_passed_on_the_belt(Belief& b) {
+  for (double t : {10.0, 22.0, 34.0}) {
+    b.set_time(t);
+    b.observe({raekit::domain::testing::report("logical_camera_belt", t,
+                                               {{"gear_part", at(L::kBeltX, 3.4, L::kBeltTopZ)}})});
+  }
+  std::vector<int> gone;
+  for (const auto& p : b.parts())
+    if (p.where == Where::Belt) gone.push_back(p.id);
+  for (int id : gone) b.remove_part(id);
+  b.set_time(35.0);
+}
+
 }  // namespace
 
 // The split of the methods into one file per family must keep each task's methods in their
@@ -45,7 +60,8 @@ TEST(MethodOrder, EachTaskKeepsItsMethodsInOrder) {
       {"fulfil_order", {"m_fulfil"}},
       {"build_kit", {"m_on_agv"}},
       {"deliver_kit", {"m_deliver"}},
-      {"fill_slot", {"m_out_of_reach", "m_fill", "m_fill_again", "m_fill_wait", "m_give_up"}},
+      {"fill_slot", {"m_out_of_reach", "m_fill", "m_fill_again", "m_reclaim", "m_fill_wait",
+                     "m_give_up"}},
       {"transfer", {"m_direct", "m_relay", "m_flip", "m_flip_relay"}},
       {"hand_over", {"m_hand_over"}},
       {"get_part", {"m_await_belt", "m_from_tray", "m_from_bin", "m_from_belt"}},
@@ -139,18 +155,7 @@ TEST(Preconditions, TheNextSlotIsTheOneWhosePartWouldPassFirst) {
   b.kits[0].agv = 1;
   b.add_part("pulley_part", in_bin(5), Where::Bin, 5);
   EXPECT_EQ(next_slot_to_fill(b, b.kits[0], o), 0) << "gears nowhere, none expected: the pulley";
-  // The belt camera saw a gear at y = 3.4 at 10, 22 and 34 s (arrivals 7, 19, 31 s, the next
-  // expected at 43 s); those gears have passed (gone from the belief).
-  for (double t : {10.0, 22.0, 34.0}) {
-    b.set_time(t);
-    b.observe({raekit::domain::testing::report("logical_camera_belt", t,
-                                               {{"gear_part", at(L::kBeltX, 3.4, L::kBeltTopZ)}})});
-  }
-  std::vector<int> gone;
-  for (const auto& p : b.parts())
-    if (p.where == Where::Belt) gone.push_back(p.id);
-  for (int id : gone) b.remove_part(id);
-  b.set_time(35.0);
+  gears_passed_on_the_belt(b);  // the next gear expected at 43 s
   ASSERT_TRUE(belt_expects_within(b, "gear_part", 8.5));
   EXPECT_EQ(next_slot_to_fill(b, b.kits[0], o), 1)
       << "only the belt brings gears, one in 8 s: the gear's slot, before the pulley in the bin";
@@ -535,7 +540,7 @@ TEST(KitRound, KitsOnDifferentAgvsAreBuiltAtOnce) {
 
 // ---- work spots (issue 19: two arms never pick or place side by side) ----
 
-TEST(WorkSpots, NearOnlyWithinTheSpacingOfTheOtherArmsSpot) {
+TEST(WorkSpots, BlockedWithinTheSpacingOfTheOtherArmsSpotOrPastIt) {
   Belief b;
   MethodOptions o;
   o.arm_spacing = 0.8;
@@ -546,6 +551,16 @@ TEST(WorkSpots, NearOnlyWithinTheSpacingOfTheOtherArmsSpot) {
   EXPECT_FALSE(near_other_spot(b, 2, -0.4, o)) << "an arm's own spot never blocks it";
   b.arm(1).work_y = 0.3;
   EXPECT_TRUE(near_other_spot(b, 2, -0.4, o));
+  // Past the other arm's spot (the arms share one rail line, arm1 on the +y side): blocked at
+  // any distance.
+  b.arm(1).work_y.reset();
+  b.arm(2).work_y = 1.15;
+  EXPECT_TRUE(near_other_spot(b, 1, -0.3, o)) << "arm1 would pass arm2";
+  EXPECT_FALSE(near_other_spot(b, 1, 1.96, o)) << "on arm1's side of it, the spacing clear";
+  b.arm(2).work_y.reset();
+  b.arm(1).work_y = -1.5;
+  EXPECT_TRUE(near_other_spot(b, 2, 0.5, o)) << "arm2 would pass arm1";
+  EXPECT_FALSE(near_other_spot(b, 2, -2.31, o));
 }
 
 TEST(WorkSpots, PartsAwayFromTheOtherArmComeFirst) {
@@ -717,4 +732,218 @@ TEST(Stock, APartCaughtOnlyBeyondTheRailSpanIsNotStored) {
   const int coming = belt_pulley(b, 3.0);
   EXPECT_EQ(part_to_stock(b, 1, o), coming);
   EXPECT_GE(belt_intercept_y(b, 1, *b.find(coming), o), lo);
+}
+
+// ---- m_reclaim: a part from another kit's tray (issue 19) ----
+
+namespace {
+
+/// Order "o" (announced first, weight 1) with one gear for agv1, placed and checked on agv1's
+/// tray; order "p" (announced later, weight 3) with one gear for agv2, pending; both kits bound.
+/// No other gear anywhere. Returns the placed gear's id.
+int gear_on_first_orders_tray(Belief& b) {
+  b.announce(one_product("o", "gear_part", "agv1"));
+  b.announce(one_product("p", "gear_part", "agv2"));
+  b.kits[0].agv = 1;
+  b.kits[1].agv = 2;
+  const int id = b.add_part("gear_part", at(L::tray_origin(1).x(), L::tray_origin(1).y(),
+                                            L::tray_origin(1).z()),
+                            Where::Tray, 1);
+  b.find(id)->ours = true;
+  Slot& sl = b.kits[0].slots[0];
+  sl.state = SlotState::Placed;
+  sl.part = id;
+  sl.checked = true;
+  return id;
+}
+
+const SlotRef kFirst{"o", 0, 0}, kLater{"p", 0, 0};
+
+}  // namespace
+
+TEST(Reclaim, OrdersWeighAsTheScorerWeighsThem) {
+  Belief b;
+  MethodOptions o;
+  gear_on_first_orders_tray(b);
+  EXPECT_EQ(order_weight(b, "o", o), 1);
+  EXPECT_EQ(order_weight(b, "p", o), 3);
+  o.later_order_weight = 2;
+  EXPECT_EQ(order_weight(b, "p", o), 2);
+}
+
+TEST(Reclaim, APriorityOrdersSlotTakesThePausedOrdersCheckedPart) {
+  Belief b;
+  MethodOptions o;
+  const int gear = gear_on_first_orders_tray(b);
+  ASSERT_FALSE(part_left_for(b, kLater, o));
+  ASSERT_EQ(donor_slot(b, kLater, gear).has_value(), true);
+  EXPECT_EQ(donor_slot(b, kLater, gear)->order, "o");
+  EXPECT_EQ(donor_slot(b, kLater, gear)->slot, 0);
+  EXPECT_FALSE(donor_slot(b, kFirst, gear)) << "a kit does not take its own part";
+  // p completes with it: 3 x (2 + 1); o loses its only product and its bonus: 1 x (2 + 1).
+  EXPECT_TRUE(kit_can_complete(b, b.kits[1], 0, o));
+  EXPECT_FALSE(kit_can_complete(b, b.kits[1], -1, o)) << "its one slot has no part left";
+  EXPECT_EQ(reclaim_worth(b, kLater, kFirst, o), 9 - 3);
+  // Arm1 reaches agv1's tray, not agv2's: picked by arm1, placed by arm2 through a relay.
+  using Bindings = std::vector<std::array<int, 3>>;
+  EXPECT_EQ(reclaim_bindings(b, kLater, o), (Bindings{{gear, 1, 2}}));
+  EXPECT_TRUE(can_reclaim(b, kLater, gear, 1, 2, o));
+  EXPECT_FALSE(can_reclaim(b, kLater, gear, 2, 2, o)) << "not one of the bindings";
+  MethodOptions off = o;
+  off.reclaim = false;
+  EXPECT_FALSE(can_reclaim(b, kLater, gear, 1, 2, off));
+}
+
+TEST(Reclaim, OnlyACheckedGoodUprightPartOfAnUndeliveredKit) {
+  Belief b;
+  MethodOptions o;
+  const int gear = gear_on_first_orders_tray(b);
+  BeliefPart& p = *b.find(gear);
+  Kit& giver = b.kits[0];
+  giver.slots[0].checked = false;
+  EXPECT_FALSE(donor_slot(b, kLater, gear)) << "unchecked: it may be faulty";
+  giver.slots[0].checked = true;
+  p.faulty = true;
+  EXPECT_FALSE(donor_slot(b, kLater, gear));
+  p.faulty = false;
+  p.pose.rpy.x() = std::numbers::pi;
+  EXPECT_FALSE(donor_slot(b, kLater, gear)) << "upside down";
+  p.pose.rpy.x() = 0;
+  for (bool* ended : {&giver.finished, &giver.delivered, &giver.cancelled}) {
+    *ended = true;
+    EXPECT_FALSE(donor_slot(b, kLater, gear));
+    *ended = false;
+  }
+  p.reserved = true;
+  EXPECT_FALSE(donor_slot(b, kLater, gear)) << "on its way already";
+  p.reserved = false;
+  EXPECT_TRUE(donor_slot(b, kLater, gear));
+}
+
+TEST(Reclaim, NeverWhenItCostsAsMuchAsItGains) {
+  Belief b;
+  MethodOptions o;
+  gear_on_first_orders_tray(b);
+  // The first order's slot taking the priority order's part: 1 x 3 gained, 3 x 3 lost.
+  b.kits[0].slots[0].state = SlotState::Pending;
+  const int g = b.add_part("gear_part", at(L::tray_origin(2).x(), L::tray_origin(2).y(),
+                                           L::tray_origin(2).z()),
+                           Where::Tray, 2);
+  b.find(g)->ours = true;
+  b.kits[1].slots[0].state = SlotState::Placed;
+  b.kits[1].slots[0].part = g;
+  b.kits[1].slots[0].checked = true;
+  b.remove_part(b.kits[0].slots[0].part);
+  b.kits[0].slots[0].part = 0;
+  EXPECT_EQ(reclaim_worth(b, kFirst, kLater, o), 3 - 9);
+  EXPECT_TRUE(reclaim_bindings(b, kFirst, o).empty());
+  // Equal weights: a complete kit for a complete kit gains nothing.
+  o.later_order_weight = 1;
+  EXPECT_EQ(reclaim_worth(b, kFirst, kLater, o), 0);
+  EXPECT_TRUE(reclaim_bindings(b, kFirst, o).empty());
+}
+
+TEST(Reclaim, NotWhileAPartIsLeftOrTheBeltBringsOneSoon) {
+  Belief b;
+  MethodOptions o;
+  const int gear = gear_on_first_orders_tray(b);
+  const int binned = b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  EXPECT_FALSE(can_reclaim(b, kLater, gear, 1, 2, o)) << "a gear in a bin";
+  b.remove_part(binned);
+  gears_passed_on_the_belt(b);  // the next gear expected at 43 s
+  ASSERT_TRUE(belt_expects(b, "gear_part", o));
+  EXPECT_FALSE(can_reclaim(b, kLater, gear, 1, 2, o)) << "wait for the belt first";
+  b.kits[1].slots[0].waited = true;
+  EXPECT_TRUE(can_reclaim(b, kLater, gear, 1, 2, o)) << "it waited in vain";
+  b.time_limit = 100.0;
+  b.set_time(100.0 - o.time_reserve + 1.0);
+  EXPECT_FALSE(can_reclaim(b, kLater, gear, 1, 2, o)) << "out of time";
+}
+
+TEST(Reclaim, AShipmentThatCannotCompleteGivesToOneThatThenDoes) {
+  // One order, two shipments of two gears each, both kits built at once: shipment 1 has one
+  // gear placed and checked and one slot lost, shipment 0 one placed and one pending, no gear
+  // left. Shipment 0 completes with shipment 1's gear (+2 +2 bonus), shipment 1 loses 2.
+  Belief b;
+  MethodOptions o;
+  orders::Order ord = two_kits("o", "agv1", "agv2");
+  ord.products.push_back(ord.products[0]);
+  ord.products[1].name = "p1";
+  ord.products[0].pose.xyz = Eigen::Vector3d(0.1, 0.1, 0);
+  ord.products[1].pose.xyz = Eigen::Vector3d(0.1, -0.1, 0);
+  b.announce(ord);
+  b.kits[0].agv = 1;
+  b.kits[1].agv = 2;
+  auto place = [&](Kit& k, int slot) {
+    const Eigen::Vector3d x = L::tray_origin(k.agv) + k.slots[slot].product.pose.xyz;
+    const int id = b.add_part("gear_part", at(x.x(), x.y(), x.z()), Where::Tray, k.agv);
+    b.find(id)->ours = true;
+    k.slots[slot].state = SlotState::Placed;
+    k.slots[slot].part = id;
+    k.slots[slot].checked = true;
+    return id;
+  };
+  place(b.kits[0], 0);
+  const int given = place(b.kits[1], 0);
+  b.kits[1].slots[1].state = SlotState::Lost;
+  const SlotRef taker{"o", 0, 1}, giver{"o", 1, 0};
+  EXPECT_EQ(reclaim_worth(b, taker, giver, o), (2 + 2) - 2);
+  ASSERT_FALSE(reclaim_bindings(b, taker, o).empty());
+  EXPECT_EQ(reclaim_bindings(b, taker, o).front()[0], given);
+  EXPECT_TRUE(reclaim_bindings(b, SlotRef{"o", 1, 1}, o).empty())
+      << "a lost slot does not take (and shipment 0 would lose its bonus)";
+  // Shipment 1 complete: a bonus for a bonus gains nothing.
+  b.kits[1].slots[1].state = SlotState::Pending;
+  place(b.kits[1], 1);
+  EXPECT_EQ(reclaim_worth(b, taker, giver, o), (2 + 2) - (2 + 2));
+  EXPECT_TRUE(reclaim_bindings(b, taker, o).empty());
+}
+
+TEST(Reclaim, APromisedPartIsNotTheGivingKitsToDiscardAndNoLongerOnceGripped) {
+  Belief b;
+  const int gear = gear_on_first_orders_tray(b);
+  Kit& giver = b.kits[0];
+  giver.slots[0].state = SlotState::Lost;
+  b.find(gear)->ours = false;
+  EXPECT_EQ(unwanted_on_tray(b, giver), (std::vector<int>{gear})) << "an unclaimed stray";
+  b.find(gear)->promised = true;
+  EXPECT_TRUE(unwanted_on_tray(b, giver).empty());
+  b.mark_held(2, gear);
+  EXPECT_FALSE(b.find(gear)->promised);
+  EXPECT_FALSE(giver.holds_placed());
+}
+
+// ---- a paused kit and the priority order's AGVs (issue 19) ----
+
+TEST(PausedKit, GivesUpItsAgvWhenThePriorityOrdersKitsOneAtATimeWouldNotFit) {
+  MethodOptions o;  // slot_time 25 s, time_reserve 45 s
+  Belief b;
+  b.time_limit = 500.0;
+  orders::Order first = one_product("o", "gear_part", "agv2");
+  first.products.push_back(first.products[0]);
+  b.announce(first);
+  orders::Order prio = two_kits("p", "any", "any");
+  prio.products.assign(5, prio.products[0]);
+  b.announce(prio);
+  Kit& paused_kit = b.kits[0];
+  paused_kit.agv = 2;
+  paused_kit.slots[0].state = SlotState::Placed;
+  b.paused = {"o"};
+  // 2 kits x (5 slots + a delivery) + the paused kit's one slot: 13 x 25 s = 325 s.
+  b.set_time(500.0 - 45.0 - 324.0);
+  EXPECT_TRUE(yields_agv_when_paused(b, paused_kit, o)) << "324 s left";
+  b.set_time(500.0 - 45.0 - 326.0);
+  EXPECT_FALSE(yields_agv_when_paused(b, paused_kit, o)) << "326 s left: all of it fits";
+  b.set_time(300.0);
+  EXPECT_TRUE(yields_agv_when_paused(b, paused_kit, o));
+  // The priority order cannot use agv2, or has one kit: nothing to gain.
+  Belief one = b;
+  one.kits[2].finished = true;
+  EXPECT_FALSE(yields_agv_when_paused(one, one.kits[0], o)) << "one kit left to build";
+  Belief elsewhere = b;
+  elsewhere.kits[1].destination = elsewhere.kits[2].destination = "agv1";
+  EXPECT_FALSE(yields_agv_when_paused(elsewhere, elsewhere.kits[0], o)) << "agv1 only";
+  Belief open_ended = b;
+  open_ended.time_limit = -1.0;
+  EXPECT_FALSE(yields_agv_when_paused(open_ended, open_ended.kits[0], o)) << "no time limit";
 }

@@ -146,24 +146,33 @@ TEST(DomainAriacSlow, QualB2FullScore) {
 }
 
 // Too few good parts for both shipments: the best achievable is 22/36 (shipment 0 complete,
-// then what is left). The agent scores 16 on seeds 1-5: the two kits, built at once, each take
-// disks while four of the six look good, the QC then finds two faulty, and shipment 0 ends one
-// disk short (no bonus). 22 needs the disk moved from shipment 1's tray to shipment 0's (issue
-// 19's reclaim, not built). Seed 1 scored 22 until the kits filled first the slots their own arm
-// fills alone: agv2's disks (bins 1-2, arm2's side) then came before its relays, and shipment 1
-// took its disks as early as shipment 0. The lost lines say which products had no good part.
-TEST(DomainAriacSlow, SampleNotEnoughSaysWhichProductsHadNoGoodPart) {
+// then what is left). The two kits, built at once, each take disks while four of the six look
+// good; the QC then finds two faulty, and shipment 0's last disk slot has no disk left. It takes
+// one from shipment 1's tray (m_reclaim: shipment 1 is short of rods and disks and cannot
+// complete, so the disk gains shipment 0's bonus and costs shipment 1 two points), and the run
+// reaches the achievable score. Without the reclaim (--no-reclaim) shipment 0 ends a disk short,
+// 16: its lost lines say which products had no good part.
+TEST(DomainAriacSlow, SampleNotEnoughMovesADiskToTheShipmentItCompletes) {
   const auto r = run(ariac("ariac2019_sample_not_enough_products.yaml"));
   expect_runs_to_the_end(r);
   EXPECT_EQ(r.max_score, 36);
   EXPECT_EQ(r.achievable_score, 22);  // what exists
-  EXPECT_EQ(r.score, 16) << describe(r);
-  ASSERT_EQ(r.lost_by_cause.size(), 1u) << describe(r);
-  // Against the perfect split: shipment 0's disk and its bonus.
-  EXPECT_EQ(r.lost_by_cause.at("no good part"), 8) << describe(r);
-  EXPECT_TRUE(lost_mentions(r, "no good part of this type available")) << describe(r);
-  EXPECT_TRUE(lost_mentions(r, "order_0 shipment 0: 1 part(s) missing (disk_part x1)"))
-      << describe(r);
+  EXPECT_EQ(r.score, 22) << describe(r);
+  EXPECT_TRUE(r.lost_by_cause.empty()) << describe(r);
+  EXPECT_TRUE(lost_mentions(r, "(its part given to order_0 shipment 0)")) << describe(r);
+
+  RunOptions o;
+  o.order = ariac("ariac2019_sample_not_enough_products.yaml");
+  o.seed = 1;
+  o.quiet = true;
+  o.methods.reclaim = false;
+  const auto kept = run_order(o);
+  EXPECT_EQ(kept.score, 16) << describe(kept);
+  EXPECT_EQ(kept.reclaim, 0);
+  EXPECT_EQ(kept.lost_by_cause, (std::map<std::string, int>{{"no good part", 8}}))
+      << describe(kept);
+  EXPECT_TRUE(lost_mentions(kept, "order_0 shipment 0: 1 part(s) missing (disk_part x1)"))
+      << describe(kept);
 }
 
 // One flipped pulley per shipment (pitch pi): each is flipped by a hand-over between the arms

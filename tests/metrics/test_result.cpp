@@ -110,6 +110,7 @@ TEST(Result, JsonRoundTrip) {
   r.kits = "at-once";
   r.stock_spare = 2;
   r.flip_tries = 1;
+  r.reclaim = 0;
   r.stopped = "max_wall";
   const nlohmann::json j = to_json(r);
   const RunResult b = run_result_from_json(nlohmann::json::parse(j.dump()));
@@ -141,6 +142,7 @@ TEST(Result, JsonRoundTrip) {
   EXPECT_EQ(b.kits, "at-once");
   EXPECT_EQ(b.stock_spare, 2);
   EXPECT_EQ(b.flip_tries, 1);
+  EXPECT_EQ(b.reclaim, 0);
   EXPECT_EQ(b.stopped, "max_wall");
   EXPECT_EQ(b.lost_by_cause, r.lost_by_cause);
   EXPECT_EQ(b.warnings, r.warnings);
@@ -157,11 +159,13 @@ TEST(Result, JsonRoundTrip) {
   old.erase("kits");
   old.erase("stock_spare");
   old.erase("flip_tries");
+  old.erase("reclaim");
   old.erase("stopped");
   const RunResult o = run_result_from_json(old);
   EXPECT_EQ(o.kits, "") << "unknown";
   EXPECT_EQ(o.stock_spare, -1) << "unknown";
   EXPECT_EQ(o.flip_tries, -1) << "unknown";
+  EXPECT_EQ(o.reclaim, -1) << "unknown";
   EXPECT_EQ(o.stopped, "") << "ran to its end";
   EXPECT_DOUBLE_EQ(o.arm1_busy, -1.0);
   EXPECT_DOUBLE_EQ(o.arm2_busy, -1.0);

@@ -64,6 +64,9 @@ struct BeliefPart {
   int discard_tries = 0;   ///< m_throw_away started on it
   bool left = false;       ///< a tray part we could not remove (discard failed): left there
   int pick_tries = 0;      ///< picks of it started since it was last held (pick_steps)
+  /// A tray part taken from its kit's slot for another kit's (m_reclaim): no longer that kit's,
+  /// and not one for it to discard (unwanted_on_tray). Cleared when an arm grips it.
+  bool promised = false;
 };
 
 /// What an arm knows about itself (proprioception) and what it holds (our own actions).
@@ -160,6 +163,12 @@ struct Kit {
   bool finished = false;    ///< build_kit ended (delivered, or given up)
   bool cancelled = false;   ///< replaced by an update
 
+  /// Some slot is filled (Placed): the kit has something to deliver.
+  [[nodiscard]] bool holds_placed() const {
+    for (const Slot& s : slots)
+      if (s.state == SlotState::Placed) return true;
+    return false;
+  }
   /// A kit of order `id` (its id, not its root) still to build: neither replaced nor ended.
   [[nodiscard]] bool live_for(const std::string& id) const {
     return order == id && !cancelled && !finished;
@@ -248,7 +257,8 @@ class Belief : public acting::CloneableState<Belief> {
   /// (m_hand_over). Where it sits under the receiver's cup follows from where it sat under the
   /// giver's and the two cups' poses (forward kinematics of the measured joints).
   void mark_handed_over(int giver, int receiver);
-  /// The arm let go of its part somewhere unknown (thrown away): forgotten.
+  /// The arm let go of its part somewhere unknown (thrown away): forgotten, and the arm's throw
+  /// (ArmBelief::throw_state) spent.
   void mark_discarded(int arm);
 
   // ---- orders and kits ----

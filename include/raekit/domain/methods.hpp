@@ -74,11 +74,23 @@ struct MethodOptions {
   /// An upside-down target (roll or pitch pi) is filled by a two-arm flip (m_flip) this many
   /// times at most before a part is placed upright (presence and bonus kept). 0: never flip.
   int flip_tries = 1;
+  /// A slot with no part left anywhere (and none the belt prior expects) takes a good part from
+  /// another undelivered kit's tray when the points it gains outweigh those the other kit loses
+  /// (m_reclaim, reclaim_worth). false: never.
+  bool reclaim = true;
+  /// The weight of every order announced after the first (ARIAC 2019/2020: 3, the first 1): what
+  /// reclaim_worth weighs a slot's points by, as the scorer does.
+  int later_order_weight = 3;
+  /// s a slot takes to fill, for the time-aware choices (yields_agv_when_paused): a bin
+  /// transfer's median (18-20 s, scripts/bench_transfer) with its check and a share of relays
+  /// (ARIAC 2019 qual_b_3 seed 2: 5 slots in 127 s on one AGV).
+  double slot_time = 25.0;
   /// Throws std::invalid_argument for non-positive values (stock_spare and stock_idle: negative).
   void validate() const;
 };
 
-/// The discard method whose transit the run loop watches to post let_go (run.cpp).
+/// The name of the discard method that throws a tray part away (discard.cpp). The run loop
+/// posts let_go by the armed throw of any move_above (run.cpp), not by this name.
 inline constexpr std::string_view kThrowAwayMethod = "m_throw_away";
 
 /// The operational models, registered in a fresh library.
@@ -96,10 +108,11 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& options =
 /// unexplained (ARIAC qual_b_3 seed 1: 33 points "missing (no reason noted)").
 void note_unfinished_kits(Belief& b);
 /// The notes at the end of kit `k` (build_kit's end, or a delivery at the deadline): slots left
-/// pending ("out of time"), flipped targets placed upright, placed parts no QC sensor saw
+/// pending (`pending_why`), flipped targets placed upright, placed parts no QC sensor saw
 /// (`unchecked_why`: build_kit checks every part it places unless the sensors are out).
 void note_kit_end(Belief& b, const Kit& k,
-                  const std::string& unchecked_why = "not quality-checked (sensor blackout)");
+                  const std::string& unchecked_why = "not quality-checked (sensor blackout)",
+                  const std::string& pending_why = "out of time");
 /// Whether arm 1..2 reaches believed part `part` now (its top, from above).
 [[nodiscard]] bool arm_reaches_part(const Belief& b, int arm, const BeliefPart& part,
                                     const MethodOptions& o = {});

@@ -3,6 +3,8 @@
 /// over the Belief. The methods (src/domain/methods/*.cpp) are registered with these; they are
 /// public so that tests can state a method's condition without running the engine. The method
 /// each serves is named in its comment; docs/domain.md has the task tree.
+#include <array>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,8 +43,10 @@ struct SlotRef {
 [[nodiscard]] std::string arm_owner(int agv);
 /// The claim key of the kit of (order, shipment): its AGV's (arm_owner), "" when unbound.
 [[nodiscard]] std::string slot_owner(const Belief& b, const SlotRef& r);
-/// y lies within o.arm_spacing of the spot where the other arm than `arm` works
-/// (ArmBelief::work_y; never when it works nowhere).
+/// y lies within o.arm_spacing of the spot where the other arm than `arm` works, or beyond it
+/// (ArmBelief::work_y; never when it works nowhere). The arms share one rail line, arm 1 on
+/// the +y side: neither passes the other, so a spot past the other arm's is as blocked as one
+/// next to it.
 [[nodiscard]] bool near_other_spot(const Belief& b, int arm, double y, const MethodOptions& o);
 /// Arm 1..2 is free for `owner`: no kit claims it, or `owner` does.
 [[nodiscard]] bool arm_free_for(const Belief& b, int arm, const std::string& owner);
@@ -60,7 +64,14 @@ struct SlotRef {
 [[nodiscard]] std::vector<std::pair<std::string, int>> deadline_deliveries(
     const Belief& b, const std::vector<std::string>& waiting, const MethodOptions& o);
 
-
+/// A kit paused for a higher-priority order gives up its AGV (it is delivered with what it
+/// has) when the orders not paused have two or more kits still to build, one of which may go on
+/// its AGV, and building theirs one at a time on the other AGV and then the rest of this one
+/// would not fit in the time left before the reserve (each pending slot o.slot_time, and one
+/// more per kit for its delivery): kept, it held the AGV while the priority order built its kits
+/// one after the other and ran out of time (ARIAC 2019 qual_b_3: paused at 191 s on agv2, its
+/// AGV held to the deadline, the priority order's second shipment 3 parts short).
+[[nodiscard]] bool yields_agv_when_paused(const Belief& b, const Kit& k, const MethodOptions& o);
 /// m_on_agv's bindings: the kit's AGV once bound, else the AGVs its destination allows (none
 /// when the kit does not exist).
 [[nodiscard]] std::vector<int> agv_candidates(const Belief& b, const std::string& order,
@@ -103,6 +114,37 @@ struct SlotRef {
 /// m_give_up: the slot is reachable but its attempts are spent, 2 transfers failed, it waited
 /// in vain, or time is out.
 [[nodiscard]] bool must_give_up(const Belief& b, const SlotRef& r, const MethodOptions& o);
+
+// ---- m_reclaim: a part from another kit's tray ----
+
+/// The scorer's weight of the order with root id `root`: 1 for the first order announced, else
+/// o.later_order_weight (ARIAC 2019/2020: a later order has priority and counts 3 times).
+[[nodiscard]] int order_weight(const Belief& b, const std::string& root, const MethodOptions& o);
+/// Kit `k` can still be completed (and score its all-products bonus): no slot lost, and every
+/// pending slot but `except` (-1: none) has a part left (part_left_for) or one the belt prior
+/// expects soon (belt_expects).
+[[nodiscard]] bool kit_can_complete(const Belief& b, const Kit& k, int except,
+                                    const MethodOptions& o);
+/// The placed slot of another kit than `r`'s that part `part` fills: on its tray, quality-checked
+/// good, upright, the kit bound, neither ended, delivered nor cancelled; nullopt when none.
+[[nodiscard]] std::optional<SlotRef> donor_slot(const Belief& b, const SlotRef& r, int part);
+/// Points gained less points lost when slot `to` takes the part of slot `from` (of another
+/// kit), as the scorer weighs them (order_weight): each slot is worth its presence and pose
+/// points (2); a kit that can then complete (kit_can_complete without `to`) gains its bonus (one
+/// point per product), and the giving kit loses its bonus if it could have completed.
+[[nodiscard]] int reclaim_worth(const Belief& b, const SlotRef& to, const SlotRef& from,
+                                const MethodOptions& o);
+/// m_reclaim's bindings (part, from, to): the parts on other kits' trays that slot `r` could take
+/// (donor_slot) with a positive reclaim_worth, each with the arm `from` that picks it and the
+/// arm `to` that places it; from == to (one arm) when the picking arm reaches the slot, first.
+[[nodiscard]] std::vector<std::array<int, 3>> reclaim_bindings(const Belief& b, const SlotRef& r,
+                                                               const MethodOptions& o);
+/// m_reclaim(part, from, to): reclaiming is on (MethodOptions::reclaim); the slot is reachable
+/// with fewer than 2 failed transfers, attempts and time left; no part is left for it
+/// (part_left_for) and the belt prior expects none soon, or the slot waited for one in vain; and
+/// (part, from, to) is one of reclaim_bindings, with a hand-off spot free for a relay.
+[[nodiscard]] bool can_reclaim(const Belief& b, const SlotRef& r, int part, int from, int to,
+                               const MethodOptions& o);
 
 // ---- transfer ----
 

@@ -58,6 +58,8 @@ struct RunResult {
   /// MethodOptions::flip_tries of the run (0: flipped targets placed upright); -1: unknown
   /// (written before the field existed: no flips).
   int flip_tries = -1;
+  /// MethodOptions::reclaim of the run (1 on, 0 off); -1: unknown (results written before it)
+  int reclaim = -1;
   /// Why the run loop stopped before the trial's end: "max_wall" (raekit run --max-wall: the
   /// wall-clock cap), "max_time" (the sim-time cap), "unstable" (the physics); "": it ran to
   /// its end (every order done, or the time limit). Older results have none: "".

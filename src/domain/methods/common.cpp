@@ -475,7 +475,6 @@ std::vector<Stmt> release_steps(IntOf arm_of, std::function<Pose(const Context&)
   std::vector<Stmt> throw_away = throw_held_steps(arm_of);
   throw_away.push_back(assign<Belief>("faulty part thrown away", [=](Belief& b, const Context& c) {
     b.mark_discarded(arm_of(c));
-    b.arm(arm_of(c)).throw_state = ArmBelief::Throw::None;
   }));
   s.push_back(if_(
       [=](const Context& c) {

@@ -146,6 +146,15 @@ using OwnerOf = std::function<std::string(const Context&)>;
 /// let-go event switches the suction off over the area while the arm moves; without one, it is
 /// released at the transit's end).
 [[nodiscard]] std::vector<Stmt> throw_held_steps(IntOf arm_of);
+/// clear_hands(the kit's claim key): the arms this kit holds (and free ones), never the other
+/// kit's.
+[[nodiscard]] Stmt clear_hands_of_kit();
+/// The relay's second half: arm `param(putter)` puts its part down at a free hand-off spot in
+/// bin 3 or 4 and goes home; arm `param(taker)` picks it up there and places it in the slot of
+/// the task's arguments 0-2 (m_relay: the fetching arm puts; m_flip_relay: the helper that
+/// turned the part over; m_reclaim: the arm that took it from the other tray).
+[[nodiscard]] std::vector<Stmt> relay_through_spot(std::size_t putter, std::size_t taker,
+                                                   const Options& o);
 /// `a` then `b`.
 [[nodiscard]] std::vector<Stmt> cat(std::vector<Stmt> a, const std::vector<Stmt>& b);
 

@@ -49,7 +49,6 @@ void register_discard(MethodLibrary& lib, const Options& o) {
                                          sl.checked = false;
                                        }
                                    b.mark_discarded(to_int(c.param(0)));
-                                   b.arm(to_int(c.param(0))).throw_state = ArmBelief::Throw::None;
                                  }),
               }))),
       .finally = release_arms(tray_owner)});
@@ -88,9 +87,7 @@ void register_discard(MethodLibrary& lib, const Options& o) {
       .task = "let_go",
       .body = program(cat(release_grip(arm_arg),
                           {assign<Belief>("thrown away", [](Belief& b, const Context& c) {
-                            ArmBelief& a = b.arm(to_int(c.arg(0)));
                             b.mark_discarded(to_int(c.arg(0)));
-                            a.throw_state = ArmBelief::Throw::None;
                           })}))});
 }
 

@@ -26,16 +26,26 @@ bool discards_or_checks_left(const Belief& b, const Kit& k) {
   return !unwanted_on_tray(b, k).empty() || first_unchecked(k) >= 0;
 }
 
-/// What build_kit's loop still has to do for `k`: discards, checks, pending slots.
+/// A part on `k`'s tray is promised to another kit's slot (m_reclaim) and not yet taken: the
+/// AGV must not leave with it (nor under the arm picking it).
+bool promised_on_tray(const Belief& b, const Kit& k) {
+  if (!k.agv) return false;
+  for (int id : b.on_tray(k.agv))
+    if (b.find(id)->promised) return true;
+  return false;
+}
+
+/// What build_kit's loop still has to do for `k`: discards, checks, pending slots, and a
+/// promised part to see taken.
 bool work_left(const Belief& b, const Kit& k) {
-  return discards_or_checks_left(b, k) || has_pending(k);
+  return discards_or_checks_left(b, k) || has_pending(k) || promised_on_tray(b, k);
 }
 
 /// What a paused kit could still do: as work_left, but a pending slot counts only while a part
 /// is left for it (part_left_for) or the belt prior expects one soon (belt_expects, what
 /// m_fill_wait waits for).
 bool work_left_now(const Belief& b, const Kit& k, const Options& o) {
-  if (discards_or_checks_left(b, k)) return true;
+  if (discards_or_checks_left(b, k) || promised_on_tray(b, k)) return true;
   for (std::size_t i = 0; i < k.slots.size(); ++i) {
     const Slot& sl = k.slots[i];
     if (sl.state != SlotState::Pending) continue;
@@ -90,12 +100,7 @@ void register_kit(MethodLibrary& lib, const Options& o) {
   // or paused.
   const std::vector<Stmt> finish_kit = {
       if_(
-          [](const Context& c) {
-            const Kit& k = task_kit(c);
-            return std::any_of(k.slots.begin(), k.slots.end(), [](const Slot& s) {
-              return s.state == SlotState::Placed;
-            });
-          },
+          [](const Context& c) { return task_kit(c).holds_placed(); },
           {subtask("deliver_kit", {arg(0), arg(1)})},
           {assign<Belief>("nothing to deliver",
                           [](Belief& b, const Context& c) {
@@ -104,10 +109,16 @@ void register_kit(MethodLibrary& lib, const Options& o) {
                                 c.arg(0).as_string(), to_int(c.arg(1))));
                           })}),
       assign<Belief>("kit finished",
-                     [](Belief& b, const Context& c) {
+                     [=](Belief& b, const Context& c) {
                        Kit& k = task_kit(b, c);
                        k.finished = true;
-                       note_kit_end(b, k);
+                       // Paused with work left: it leaves for the priority order's AGV.
+                       if (paused(c) && work_left_now(b, k, o))
+                         note_kit_end(b, k, "not quality-checked (sensor blackout)",
+                                      "out of time (delivered early: its AGV went to the "
+                                      "priority order)");
+                       else
+                         note_kit_end(b, k);
                      }),
   };
   lib.add(MethodTemplate{
@@ -154,15 +165,19 @@ void register_kit(MethodLibrary& lib, const Options& o) {
                         })},
                         // Sensors blacked out with only checks left: wait for them to
                         // come back (until the time reserve: then it is delivered unchecked).
+                        // Nothing to check: a promised part waits to be taken.
                         {if_([](const Context& c) { return belief(c).blackout(); },
-                             {command(cmd::wait(1.0))}, {check_first_unchecked()})})})}),
+                             {command(cmd::wait(1.0))},
+                             {if_([](const Context& c) { return first_unchecked(task_kit(c)) >= 0; },
+                                  {check_first_unchecked()}, {command(cmd::wait(0.5))})})})})}),
           // Paused: leave the kit as it is (its AGV stays bound, its placed parts stay valid),
           // unless nothing can be done in it (work_left_now): then it is delivered, which frees
           // its AGV for the order that paused it. Left, a finished kit held its AGV until it
           // resumed (ARIAC 2019 qual_b_3: the interrupting order got one AGV for 280 s, one kit
           // at a time), and so did a kit whose last slot had no part left to wait for.
           if_([=](const Context& c) {
-                return !paused(c) || !work_left_now(belief(c), task_kit(c), o);
+                return !paused(c) || !work_left_now(belief(c), task_kit(c), o) ||
+                       yields_agv_when_paused(belief(c), task_kit(c), o);
               },
               finish_kit),
       })});
@@ -200,11 +215,12 @@ void register_kit(MethodLibrary& lib, const Options& o) {
 
 namespace raekit::domain {
 
-void note_kit_end(Belief& b, const Kit& k, const std::string& unchecked_why) {
+void note_kit_end(Belief& b, const Kit& k, const std::string& unchecked_why,
+                  const std::string& pending_why) {
   using methods::slot_note;
   for (const Slot& sl : k.slots) {
     if (sl.state == SlotState::Pending)
-      b.notes.push_back(slot_note(k.order, k.shipment, sl, "out of time"));
+      b.notes.push_back(slot_note(k.order, k.shipment, sl, pending_why));
     if (sl.state == SlotState::Placed && sl.product.flipped() && !sl.upside_down)
       b.notes.push_back(slot_note(k.order, k.shipment, sl,
                                   sl.flips > 0 ? "placed upright (flipping failed)"

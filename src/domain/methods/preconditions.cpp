@@ -46,8 +46,14 @@ bool any_fetchable(const Belief& b, const std::string& type, const MethodOptions
 // ---- arms as resources ----
 
 bool near_other_spot(const Belief& b, int arm, double y, const MethodOptions& o) {
+  // A spot past the other arm's: planned across it, every transit failed at the planning cap
+  // (a generated 2019 finals trial: arm2 picked at y = 1.15 on arm1's side while arm1 at agv1
+  // planned to five gaskets at y = -0.2..-0.6; 5 s of planning each, both tries of the slot
+  // failed, "could not transfer a part").
   const auto& other = b.arm(3 - arm).work_y;
-  return other && std::abs(*other - y) < o.arm_spacing;
+  if (!other) return false;
+  const double ahead = arm == 1 ? y - *other : *other - y;  // how far on this arm's side
+  return ahead < o.arm_spacing;
 }
 
 std::string arm_owner(int agv) { return fmt::format("kit@agv{}", agv); }
@@ -108,6 +114,30 @@ std::vector<std::pair<int, int>> kit_round(const Belief& b, const std::string& o
   std::vector<std::pair<int, int>> out;
   for (const auto& [k, a] : picked) out.push_back({k->shipment, a});
   return out;
+}
+
+bool yields_agv_when_paused(const Belief& b, const Kit& k, const MethodOptions& o) {
+  if (b.time_limit <= 0 || !k.agv) return false;
+  auto pending = [](const Kit& x) {
+    return static_cast<int>(std::count_if(x.slots.begin(), x.slots.end(), [](const Slot& s) {
+      return s.state == SlotState::Pending;
+    }));
+  };
+  int kits = 0, slots = 0;
+  bool wants_its_agv = false;
+  for (const Kit& other : b.kits) {
+    if (other.order == k.order || other.cancelled || other.finished || other.delivered ||
+        b.pausing(other.order))
+      continue;
+    ++kits;
+    slots += pending(other) + 1;  // + its delivery
+    const auto allowed = allowed_agvs(other.destination);
+    if (!other.agv && std::find(allowed.begin(), allowed.end(), k.agv) != allowed.end())
+      wants_its_agv = true;
+  }
+  if (kits < 2 || !wants_its_agv) return false;
+  const double left = b.time_limit - o.time_reserve - b.time();
+  return (slots + pending(k)) * o.slot_time > left;
 }
 
 std::vector<int> agv_candidates(const Belief& b, const std::string& order, int shipment) {
@@ -172,9 +202,7 @@ std::vector<std::pair<std::string, int>> deadline_deliveries(
   for (const Kit& k : b.kits) {
     if (k.delivered || k.finished || k.cancelled || !k.agv) continue;
     if (std::find(waiting.begin(), waiting.end(), k.order) == waiting.end()) continue;
-    if (std::any_of(k.slots.begin(), k.slots.end(),
-                    [](const Slot& s) { return s.state == SlotState::Placed; }))
-      out.emplace_back(k.order, k.shipment);
+    if (k.holds_placed()) out.emplace_back(k.order, k.shipment);
   }
   return out;
 }
@@ -197,6 +225,89 @@ bool must_give_up(const Belief& b, const SlotRef& r, const MethodOptions& o) {
   if (slot_out_of_reach(b, r)) return false;
   return sl.attempts >= o.max_attempts || failed_transfers(sl) >= 2 ||
          (sl.waited && !part_left_for(b, r, o)) || out_of_time(b, o);
+}
+
+// ---- m_reclaim ----
+
+int order_weight(const Belief& b, const std::string& root, const MethodOptions& o) {
+  for (const orders::Order& ord : b.orders)
+    if (ord.replaces.empty()) return ord.id == root ? 1 : o.later_order_weight;
+  return 1;
+}
+
+bool kit_can_complete(const Belief& b, const Kit& k, int except, const MethodOptions& o) {
+  for (std::size_t i = 0; i < k.slots.size(); ++i) {
+    const Slot& sl = k.slots[i];
+    if (sl.state == SlotState::Lost) return false;
+    if (sl.state != SlotState::Pending || static_cast<int>(i) == except) continue;
+    if (!part_left_for(b, SlotRef{k.order, k.shipment, static_cast<int>(i)}, o) &&
+        !belt_expects(b, sl.product.type, o))
+      return false;
+  }
+  return true;
+}
+
+std::optional<SlotRef> donor_slot(const Belief& b, const SlotRef& r, int part) {
+  const BeliefPart* p = b.find(part);
+  if (!p || p->where != Where::Tray || p->faulty || p->reserved || p->left ||
+      upside_down(p->pose))
+    return std::nullopt;
+  const Kit& mine = kit_of(b, r.order, r.shipment);
+  for (const Kit& k : b.kits) {
+    if (&k == &mine || !k.agv || k.agv != p->agv || k.finished || k.delivered || k.cancelled)
+      continue;
+    for (std::size_t i = 0; i < k.slots.size(); ++i) {
+      const Slot& sl = k.slots[i];
+      // Checked: a part the QC sensor has not seen may be faulty (ARIAC names them unseen).
+      if (sl.state == SlotState::Placed && sl.part == part && sl.checked)
+        return SlotRef{k.order, k.shipment, static_cast<int>(i)};
+    }
+  }
+  return std::nullopt;
+}
+
+int reclaim_worth(const Belief& b, const SlotRef& to, const SlotRef& from, const MethodOptions& o) {
+  const Kit& taker = kit_of(b, to.order, to.shipment);
+  const Kit& giver = kit_of(b, from.order, from.shipment);
+  auto worth = [&](const Kit& k, bool completes) {
+    return order_weight(b, k.root, o) * (2 + (completes ? static_cast<int>(k.slots.size()) : 0));
+  };
+  return worth(taker, kit_can_complete(b, taker, to.slot, o)) -
+         worth(giver, kit_can_complete(b, giver, -1, o));
+}
+
+std::vector<std::array<int, 3>> reclaim_bindings(const Belief& b, const SlotRef& r,
+                                                 const MethodOptions& o) {
+  std::vector<std::array<int, 3>> one_arm, relays;
+  const std::string& type = slot_of(b, r).product.type;
+  for (const BeliefPart& p : b.parts()) {
+    if (p.type != type) continue;
+    const auto from = donor_slot(b, r, p.id);
+    if (!from || reclaim_worth(b, r, *from, o) <= 0) continue;
+    for (int arm : {1, 2}) {
+      if (!arm_reaches_part(b, arm, p, o)) continue;
+      if (arm_reaches_slot_of(b, r, arm))
+        one_arm.push_back({p.id, arm, arm});
+      else if (arm_reaches_slot_of(b, r, 3 - arm))
+        relays.push_back({p.id, arm, 3 - arm});
+    }
+  }
+  one_arm.insert(one_arm.end(), relays.begin(), relays.end());
+  return one_arm;
+}
+
+bool can_reclaim(const Belief& b, const SlotRef& r, int part, int from, int to,
+                 const MethodOptions& o) {
+  const Slot& sl = slot_of(b, r);
+  if (!o.reclaim || sl.state != SlotState::Pending || slot_out_of_reach(b, r) ||
+      failed_transfers(sl) >= 2 || sl.attempts >= o.max_attempts || out_of_time(b, o) ||
+      part_left_for(b, r, o) || (belt_expects(b, sl.product.type, o) && !sl.waited))
+    return false;
+  if (from != to && !handoff_spot(b, sl.product.type, nullptr)) return false;
+  const std::array<int, 3> want{part, from, to};
+  for (const auto& c : reclaim_bindings(b, r, o))
+    if (c == want) return true;
+  return false;
 }
 
 // ---- transfer ----

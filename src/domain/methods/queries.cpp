@@ -208,6 +208,7 @@ std::vector<int> unwanted_on_tray(const Belief& b, const Kit& kit) {
   for (int id : b.on_tray(kit.agv)) {
     const BeliefPart* p = b.find(id);
     if (p->left) continue;  // a discard of it failed with every arm (m_leave_on_tray)
+    if (p->promised) continue;  // taken for another kit's slot (m_reclaim): its to fetch
     bool fills = false;
     for (const auto& s : kit.slots)
       if (s.state == SlotState::Placed && s.part == id) fills = true;

@@ -84,6 +84,79 @@ void register_slot(MethodLibrary& lib, const Options& o) {
       .applicable = slot_condition(
           [=](const Belief& b, const SlotRef& r) { return can_fill(b, r, true, o); }),
       .body = program({account, command(cmd::wait(1.0)), transfer_loop})});
+  // No part of the type is left anywhere (the bins' and the belt's are spent, or turned out
+  // faulty) and the belt prior expects none: take a checked good part from another undelivered
+  // kit's tray when that gains more points than it costs (reclaim_worth: a priority order's
+  // slot, or a shipment it completes, before one that cannot complete anyway). Found in ARIAC
+  // 2019 sample_not_enough_products: both shipments took disks, the QC sensor then rejected two,
+  // and each ended a disk short, neither with its bonus (16 of 22 on 4 of 5 seeds); and in a
+  // held-out 2019 trial whose priority order needed the parts on the paused order's tray. The
+  // giving slot is lost ("no good part", it had none left either) before the part moves, so
+  // the giving kit never refills it from its own tray; the part is promised (not the giving
+  // kit's to discard) and reserved (no other slot's to fetch) until an arm grips it.
+  lib.add(MethodTemplate{
+      .name = "m_reclaim",
+      .task = "fill_slot",
+      .parameters = {"part", "from", "to"},
+      .params = bindings<Belief>([=](const Task& t, const Belief& b) {
+        std::vector<Values> out;
+        for (const auto& [part, from, to] : reclaim_bindings(b, task_slot(t), o))
+          out.push_back({part, from, to});
+        return out;
+      }),
+      .applicable = applicable<Belief>([=](const Task& t, const Values& p, const Belief& b) {
+        return can_reclaim(b, task_slot(t), to_int(p[0]), to_int(p[1]), to_int(p[2]), o);
+      }),
+      .body = program({
+          account,
+          claim_arms(
+              [](const Context& c) {
+                const int from = to_int(c.param(1)), to = to_int(c.param(2));
+                return from == to ? std::vector<int>{from} : std::vector<int>{from, to};
+              },
+              kit_owner, o),
+          assign<Belief>(
+              "giving slot lost, part promised",
+              [](Belief& b, const Context& c) {
+                const int id = to_int(c.param(0));
+                const SlotRef to = slot_ref(c);
+                const auto from = donor_slot(b, to, id);
+                if (!from) return;  // the part moved meanwhile: the pick below fails
+                Slot& given = slot_of(b, *from);
+                given.state = SlotState::Lost;
+                given.part = 0;
+                given.reason = fmt::format(
+                    "no good part of this type available (its part given to {} shipment {})",
+                    to.order, to.shipment);
+                b.notes.push_back(
+                    slot_note(from->order, from->shipment, given, given.reason));
+                BeliefPart* p = b.find(id);
+                p->ours = false;
+                p->promised = true;
+                p->reserved = true;
+                p->reserved_by = to_int(c.param(1));
+              }),
+          assign<Belief>("attempts += 1",
+                         [](Belief& b, const Context& c) { ++slot_of(b, slot_ref(c)).attempts; }),
+          clear_hands_of_kit(),
+          subtask("pick_from", {param(1), param(0)}),
+          if_([](const Context& c) { return c.param(1) == c.param(2); },
+              {subtask("place_part", {param(2), arg(0), arg(1), arg(2)})},
+              relay_through_spot(1, 2, o)),
+          assign<Belief>("transfers += 1",
+                         [](Belief& b, const Context& c) { ++slot_of(b, slot_ref(c)).transfers; }),
+          subtask("check_part", {arg(0), arg(1), arg(2)}),
+      }),
+      // A part never gripped (the claim's wait or the pick failed) is a stray on the giving
+      // kit's tray again: the slot's next method may fetch it, and that kit's AGV may leave.
+      .finally = [release = release_arms(kit_owner)](acting::State& s, const Context& c) {
+        release(s, c);
+        if (BeliefPart* p = acting::state_as<Belief>(s).find(to_int(c.param(0)));
+            p && p->promised) {
+          p->promised = false;
+          p->reserved = false;
+        }
+      }});
   lib.add(MethodTemplate{
       .name = "m_fill_wait",
       .task = "fill_slot",

@@ -15,14 +15,6 @@ Stmt get_part_for_slot() {
   });
 }
 
-/// clear_hands(the kit's claim key): the arms this kit holds (and free ones), never the other
-/// kit's.
-Stmt clear_hands_of_kit() {
-  return acting::step([](const Context& c) -> Step {
-    return Subtask{Task{"clear_hands", {kit_owner(c)}}, {}};
-  });
-}
-
 /// Arm `param(putter)` puts its part down at a free hand-off spot in bin 3 or 4 (kept in its
 /// ArmBelief::belt_target, scratch for the steps that follow).
 std::vector<Stmt> put_down_at_spot(std::size_t putter, const Options& o) {
@@ -56,9 +48,14 @@ Stmt pick_up_from_spot(std::size_t putter, std::size_t taker) {
   });
 }
 
-/// The relay's second half: arm `param(putter)` puts its part down at a hand-off spot and goes
-/// home; arm `param(taker)` picks it up there and places it in the slot (m_relay: the fetching
-/// arm puts; m_flip_relay: the helper that turned the part over).
+}  // namespace
+
+Stmt clear_hands_of_kit() {
+  return acting::step([](const Context& c) -> Step {
+    return Subtask{Task{"clear_hands", {kit_owner(c)}}, {}};
+  });
+}
+
 std::vector<Stmt> relay_through_spot(std::size_t putter, std::size_t taker, const Options& o) {
   using namespace acting;
   IntOf put = [putter](const Context& c) { return to_int(c.param(putter)); };
@@ -69,6 +66,8 @@ std::vector<Stmt> relay_through_spot(std::size_t putter, std::size_t taker, cons
                  subtask("place_part", {param(taker), arg(0), arg(1), arg(2)}),
              });
 }
+
+namespace {
 
 /// The part a flip hands over: a bin part when arm `param(0)` fetches one (pick_from), else
 /// whatever get_part finds. A part caught on the belt sits off-centre under the cup, by up to the
