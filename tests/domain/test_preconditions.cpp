@@ -35,6 +35,15 @@ orders::Order one_product(const std::string& id, const std::string& type,
 
 const SlotRef kSlot{"o", 0, 0};
 
+/// Order `o` with one more product: a copy of its first, of `type`, named "p<index>".
+orders::Order with_product(orders::Order o, const std::string& type) {
+  orders::Product p = o.products.front();
+  p.name = "p" + std::to_string(o.products.size());
+  p.type = type;
+  o.products.push_back(p);
+  return o;
+}
+
 /// The belt camera saw a gear at y = 3.4 at 10, 22 and 34 s (arrivals 7, 19, 31 s, the next
 /// expected at 43 s); those gears have passed (gone from the belief). The time is then 35 s.
 void gears_passed_on_the_belt(Belief& b) {
@@ -147,11 +156,7 @@ TEST(Preconditions, FillWaitThenGiveUpThenFillAgain) {
 TEST(Preconditions, TheNextSlotIsTheOneWhosePartWouldPassFirst) {
   MethodOptions o;
   Belief b;
-  orders::Order ord = one_product("o", "pulley_part");
-  ord.products.push_back(ord.products[0]);
-  ord.products[1].name = "p1";
-  ord.products[1].type = "gear_part";
-  b.announce(ord);
+  b.announce(with_product(one_product("o", "pulley_part"), "gear_part"));
   b.kits[0].agv = 1;
   b.add_part("pulley_part", in_bin(5), Where::Bin, 5);
   EXPECT_EQ(next_slot_to_fill(b, b.kits[0], o), 0) << "gears nowhere, none expected: the pulley";
@@ -178,11 +183,7 @@ TEST(Preconditions, TheNextSlotIsTheOneWhosePartWouldPassFirst) {
 TEST(Preconditions, TheNextSlotIsOneTheKitsOwnArmFillsAlone) {
   MethodOptions o;
   Belief b;
-  orders::Order ord = one_product("o", "gasket_part", "agv2");
-  ord.products.push_back(ord.products[0]);
-  ord.products[1].name = "p1";
-  ord.products[1].type = "pulley_part";
-  b.announce(ord);
+  b.announce(with_product(one_product("o", "gasket_part", "agv2"), "pulley_part"));
   b.kits[0].agv = 2;
   const int gasket = b.add_part("gasket_part", in_bin(6), Where::Bin, 6);
   const int pulley = b.add_part("pulley_part", in_bin(1), Where::Bin, 1);
@@ -866,9 +867,7 @@ TEST(Reclaim, AShipmentThatCannotCompleteGivesToOneThatThenDoes) {
   // left. Shipment 0 completes with shipment 1's gear (+2 +2 bonus), shipment 1 loses 2.
   Belief b;
   MethodOptions o;
-  orders::Order ord = two_kits("o", "agv1", "agv2");
-  ord.products.push_back(ord.products[0]);
-  ord.products[1].name = "p1";
+  orders::Order ord = with_product(two_kits("o", "agv1", "agv2"), "gear_part");
   ord.products[0].pose.xyz = Eigen::Vector3d(0.1, 0.1, 0);
   ord.products[1].pose.xyz = Eigen::Vector3d(0.1, -0.1, 0);
   b.announce(ord);

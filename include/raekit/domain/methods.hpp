@@ -107,11 +107,13 @@ void register_methods(acting::MethodLibrary& lib, const MethodOptions& options =
 /// kit whose delivery was still under way when the clock ran out left its missing parts
 /// unexplained (ARIAC qual_b_3 seed 1: 33 points "missing (no reason noted)").
 void note_unfinished_kits(Belief& b);
+/// Why build_kit left a placed part unchecked: it checks every part it places unless the
+/// sensors are out.
+inline constexpr const char* kUncheckedInBlackout = "not quality-checked (sensor blackout)";
 /// The notes at the end of kit `k` (build_kit's end, or a delivery at the deadline): slots left
 /// pending (`pending_why`), flipped targets placed upright, placed parts no QC sensor saw
-/// (`unchecked_why`: build_kit checks every part it places unless the sensors are out).
-void note_kit_end(Belief& b, const Kit& k,
-                  const std::string& unchecked_why = "not quality-checked (sensor blackout)",
+/// (`unchecked_why`).
+void note_kit_end(Belief& b, const Kit& k, const std::string& unchecked_why = kUncheckedInBlackout,
                   const std::string& pending_why = "out of time");
 /// Whether arm 1..2 reaches believed part `part` now (its top, from above).
 [[nodiscard]] bool arm_reaches_part(const Belief& b, int arm, const BeliefPart& part,

@@ -114,7 +114,7 @@ void register_kit(MethodLibrary& lib, const Options& o) {
                        k.finished = true;
                        // Paused with work left: it leaves for the priority order's AGV.
                        if (paused(c) && work_left_now(b, k, o))
-                         note_kit_end(b, k, "not quality-checked (sensor blackout)",
+                         note_kit_end(b, k, kUncheckedInBlackout,
                                       "out of time (delivered early: its AGV went to the "
                                       "priority order)");
                        else
