@@ -17,6 +17,7 @@
 #include "raekit/common/error.hpp"
 #include "raekit/domain/engines.hpp"
 #include "raekit/domain/methods.hpp"
+#include "raekit/domain/order_scheduler.hpp"
 #include "raekit/domain/preconditions.hpp"
 #include "raekit/domain/recoveries.hpp"
 #include "raekit/domain/sync.hpp"
@@ -184,208 +185,6 @@ double peak_rss_mb() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
-/// Where an order paused by `by` resumes in the queue: right after `by` (the front when `by`
-/// is not queued: it is running or done).
-std::size_t resume_position(const std::vector<std::string>& queue, const std::string& by) {
-  const auto it = std::find(queue.begin(), queue.end(), by);
-  return it == queue.end() ? 0 : static_cast<std::size_t>(it - queue.begin()) + 1;
-}
-
-/// Whether new order `id` may interrupt the one in progress: one of its shipments has an allowed
-/// AGV that no live kit of another order holds (otherwise it waits its turn, next in line).
-bool can_interrupt(const Belief& b, const std::string& id) {
-  for (const auto& k : b.kits) {
-    if (!k.live_for(id)) continue;
-    for (int a : allowed_agvs(k.destination))
-      if (agv_free(b, a, k)) return true;
-  }
-  return false;
-}
-
-/// The orders' schedule: which order RAE works on. It owns the queue of announced orders, their
-/// priorities (an update takes its original's place; a new order interrupts the one in progress
-/// when it can), the pauses (the interrupted order resumes right after the interrupting one)
-/// and the re-posts of an order that failed with work left. One fulfil_order stack at a time.
-class OrderScheduler {
- public:
-  OrderScheduler(acting::Engine& engine, Belief& belief, JsonlTrace& trace, int order_retries,
-                 const MethodOptions& methods)
-      : engine_(engine),
-        belief_(belief),
-        trace_(trace),
-        order_retries_(order_retries),
-        methods_(methods) {}
-
-  /// One tick: the World's new announcements, the end of the order in progress, the next one,
-  /// the waiting orders' kits at the deadline.
-  void step(const sim::World& world) {
-    announce(world.announcements());
-    interrupt_deferred();
-    collect(world.time_up());
-    dispatch();
-    deliver_waiting_kits_at_deadline();
-  }
-  /// The order being fulfilled ("" = none).
-  [[nodiscard]] const std::string& current() const { return current_; }
-  /// No order in progress or waiting, and every order of `trial` announced.
-  [[nodiscard]] bool done(const orders::Trial& trial) const {
-    return current_.empty() && queue_.empty() && announced_ >= trial.orders.size();
-  }
-
- private:
-  void announce(const std::vector<sim::Announcement>& ann) {
-    for (; announced_ < ann.size(); ++announced_) {
-      const orders::Order& o = ann[announced_].order;
-      belief_.announce(o);
-      trace_.event("announcement", {{"order", o.id}, {"replaces", o.replaces}});
-      if (!o.replaces.empty())
-        replace(o);
-      else if (!current_.empty() && can_interrupt(belief_, o.id))
-        interrupt(o.id);
-      else
-        defer(o.id);
-    }
-  }
-
-  /// A new order that cannot interrupt yet (the order in progress holds every AGV it may go on)
-  /// waits in line, and interrupts as soon as one is free (interrupt_deferred).
-  void defer(const std::string& id) {
-    queue_.push_back(id);
-    if (!current_.empty()) deferred_.insert(id);
-  }
-
-  /// A deferred order interrupts once an AGV it may use is free: with the kits of an order built
-  /// at once on both AGVs, one of them delivered frees its AGV while the other is still built
-  /// (without this the new order, which has the priority, waited for the whole order).
-  void interrupt_deferred() {
-    if (current_.empty() || belief_.pausing(current_)) return;
-    for (auto it = queue_.begin(); it != queue_.end(); ++it) {
-      if (!deferred_.count(*it) || !can_interrupt(belief_, *it)) continue;
-      const std::string id = *it;
-      queue_.erase(it);
-      deferred_.erase(id);
-      interrupt(id);
-      return;
-    }
-  }
-
-  /// The update replaces the original: stop working on it, rework with the new order, in the
-  /// original's place (first, unless it was waiting behind an interruption).
-  void replace(const orders::Order& o) {
-    auto of_root = [&](const std::string& id) {
-      return id == o.replaces || id.rfind(o.replaces + "_update_", 0) == 0;
-    };
-    std::size_t pos = 0;
-    for (std::size_t i = queue_.size(); i-- > 0;) {
-      if (!of_root(queue_[i])) continue;
-      deferred_.erase(queue_[i]);
-      queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(i));
-      pos = i;  // ends at the first (front-most) entry of the replaced order
-    }
-    if (!current_.empty() && of_root(current_)) {
-      engine_.abort(stack_of_[current_], "replaced by " + o.id);
-      belief_.clear_reservations();
-      // The aborted order's claims went with it (its methods' finally updates); one order
-      // runs at a time, so no claim can be another order's.
-      for (int a = 1; a <= 2; ++a) {
-        belief_.arm(a).releasing = false;
-        belief_.arm(a).owner.clear();
-      }
-      pos = 0;
-      if (paused_by_.count(current_)) {  // it was pausing: the update waits in its place
-        pos = resume_position(queue_, paused_by_[current_]);
-        paused_by_.erase(current_);
-      }
-      std::erase(belief_.paused, current_);
-      current_.clear();
-    }
-    queue_.insert(queue_.begin() + static_cast<std::ptrdiff_t>(std::min(pos, queue_.size())),
-                  o.id);
-  }
-
-  /// A new order while another is in progress has priority (ARIAC 2019's order interruption):
-  /// the current one pauses at its next safe point and resumes after it.
-  void interrupt(const std::string& id) {
-    if (!belief_.pausing(current_)) {
-      belief_.paused.push_back(current_);
-      paused_by_[current_] = id;
-      trace_.event("interruption", {{"order", current_}, {"by", id}});
-    }
-    queue_.insert(queue_.begin(), id);
-  }
-
-  /// The order in progress ended: resume it after the order that paused it, re-post it (failed
-  /// with work left, retries left, time left), or give it up.
-  void collect(bool time_up) {
-    if (current_.empty()) return;
-    const auto out = engine_.outcome(stack_of_[current_]);
-    if (!out) return;
-    const bool done = std::find(belief_.completed.begin(), belief_.completed.end(), current_) !=
-                      belief_.completed.end();
-    const auto by = paused_by_.find(current_);
-    if (by != paused_by_.end()) {
-      // Paused (or failed while pausing): resume after the interrupting order.
-      std::erase(belief_.paused, current_);
-      if (!done) {
-        queue_.insert(queue_.begin() +
-                          static_cast<std::ptrdiff_t>(resume_position(queue_, by->second)),
-                      current_);
-        trace_.event("paused", {{"order", current_}, {"by", by->second}});
-      }
-      paused_by_.erase(by);
-    } else if (!out->success && !done) {
-      if (belief_.has_live_kit(current_) && reposts_[current_] < order_retries_ && !time_up) {
-        ++reposts_[current_];
-        queue_.insert(queue_.begin(), current_);
-      } else {
-        belief_.notes.push_back(fmt::format("{}: fulfilment failed: {}", current_, out->reason));
-        belief_.completed.push_back(current_);
-        // Its kits are given up: their AGVs are free for the orders after it (agv_free).
-        for (auto& k : belief_.kits)
-          if (k.order == current_ && !k.cancelled) k.finished = true;
-      }
-    }
-    current_.clear();
-  }
-
-  /// At the time reserve (out_of_time), a kit of a waiting order (paused for a higher-priority
-  /// one) with parts on its tray is delivered with what it has, on a stack of its own: the order
-  /// that paused it may run to the limit, and the paused kit then never left (a generated stress
-  /// trial: an update's kit with 7 of its 8 parts placed waited on agv2 for 400 s behind the
-  /// priority order, and scored nothing). Its build ends there (finished, its notes written).
-  void deliver_waiting_kits_at_deadline() {
-    for (const auto& [order, shipment] : deadline_deliveries(belief_, queue_, methods_)) {
-      Kit& k = kit_of(belief_, order, shipment);
-      k.finished = true;
-      note_kit_end(belief_, k, "not quality-checked (delivered at the deadline)");
-      trace_.event("deadline_delivery", {{"order", order}, {"shipment", shipment}});
-      engine_.post_task(acting::Task{"deliver_kit", {order, shipment}});
-    }
-  }
-
-  /// No order in progress: post the first waiting one.
-  void dispatch() {
-    if (!current_.empty() || queue_.empty()) return;
-    current_ = queue_.front();
-    queue_.erase(queue_.begin());
-    deferred_.erase(current_);  // its turn came
-    stack_of_[current_] = engine_.post_task(acting::Task{"fulfil_order", {current_}});
-  }
-
-  acting::Engine& engine_;
-  Belief& belief_;
-  JsonlTrace& trace_;
-  const int order_retries_;
-  const MethodOptions& methods_;
-  std::size_t announced_ = 0;                        // announcements read
-  std::vector<std::string> queue_;                   // order ids waiting for fulfilment
-  std::map<std::string, acting::StackId> stack_of_;  // order id -> its fulfil stack
-  std::map<std::string, int> reposts_;
-  std::string current_;                              // order being fulfilled
-  std::map<std::string, std::string> paused_by_;     // paused order -> the order interrupting it
-  std::set<std::string> deferred_;                   // new orders waiting for an AGV to interrupt
-};
-
 /// Trace events for what the belief noticed: drops, and the start and end of a blackout.
 class BeliefEvents {
  public:
@@ -548,11 +347,11 @@ namespace {
 
 /// The arm a refinement element works with, from its task or method (the domain's signatures,
 /// docs/domain.md): get_part / pick_from / place_part / recover_part / let_go (arm, ...), and the
-/// methods m_direct(arm) and m_throw_away(arm). 0 when it names none.
+/// methods m_direct(arm), m_throw_away(arm) and m_put_back(arm). 0 when it names none.
 int element_arm(const acting::StackElement& e) {
   static const std::set<std::string> arm_tasks{"get_part", "pick_from", "place_part",
                                                 "recover_part", "let_go"};
-  static const std::set<std::string> arm_methods{"m_direct", "m_throw_away"};
+  static const std::set<std::string> arm_methods{"m_direct", "m_throw_away", "m_put_back"};
   const auto arm_of = [](const acting::Values& v) {
     if (v.empty() || !v[0].is_int()) return 0;
     const auto a = v[0].as_int();
@@ -726,7 +525,7 @@ metrics::RunResult run_order(const RunOptions& opt, const RunHooks& hooks) {
     }
     sync_belief(belief, world, world.time(), world.sensors_blacked_out());
     belief_events.note(belief, trace);
-    scheduler.step(world);
+    scheduler.step(world.announcements(), world.time_up());
     post_let_go_events(belief, engine, platform, trace);
     stocker.post(belief, engine, trace);
     engine.step();

@@ -808,6 +808,68 @@ TEST(MethodsOnFakePlatform, APartThatCannotBeDiscardedIsLeftAndTheKitDelivered) 
   EXPECT_TRUE(noted);
 }
 
+namespace {
+
+/// Order o (a gear, its kit on agv1, a gear in bin 5) with a disk on agv1's tray that it does
+/// not want, and order p (a disk, for agv2) that does; the disk's belief id.
+int unwanted_disk_on_agv1(FakeRun& r) {
+  r.b.announce(order("o", {product("p0", "gear_part", 0.1, 0.0)}));
+  r.b.announce(order("p", {product("p0", "disk_part", 0.1, 0.0)}, {"agv2"}));
+  r.b.kits[0].agv = 1;
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  const Eigen::Vector3d t = L::tray_origin(1) + Eigen::Vector3d(-0.1, 0.1, 0.0);
+  return r.b.add_part("disk_part", at(t.x(), t.y(), t.z()), Where::Tray, 1);
+}
+
+}  // namespace
+
+// A part to discard from a tray that another kit wants, when the bins have none of its type,
+// goes into a bin instead of away (m_put_back): the kit that wants it takes it from there.
+TEST(MethodsOnFakePlatform, AnUnwantedPartAnotherKitWantsIsPutIntoABin) {
+  FakeRun r;
+  const int disk = unwanted_disk_on_agv1(r);
+  r.run("o");
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_FALSE(r.trace.grep("m_put_back(1)").empty());
+  EXPECT_TRUE(r.trace.grep("m_throw_away").empty()) << "not applicable while put back is";
+  const BeliefPart* p = r.b.find(disk);
+  ASSERT_NE(p, nullptr) << "the disk is still believed";
+  EXPECT_EQ(p->where, Where::Bin);
+  EXPECT_GE(p->bin, 3) << "a bin on arm1's side";
+  EXPECT_TRUE(r.b.kits[0].delivered);
+}
+
+// The same part with a disk in a bin already: thrown away (the quicker), as before.
+TEST(MethodsOnFakePlatform, AnUnwantedPartIsThrownAwayWhenTheBinsHoldEnoughOfItsType) {
+  FakeRun r;
+  unwanted_disk_on_agv1(r);
+  r.b.add_part("disk_part", in_bin(2), Where::Bin, 2);
+  r.run("o");
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_TRUE(r.trace.grep("m_put_back").empty());
+  EXPECT_FALSE(r.trace.grep("m_throw_away(1)").empty());
+}
+
+// A priority order's first kit may go only on the AGV a paused kit holds; its second kit's AGV
+// is free: that one is built meanwhile (before: fulfil_order waited for the first kit's AGV).
+TEST(MethodsOnFakePlatform, AKitWhoseAgvIsFreeIsBuiltWhileTheOrdersFirstWaits) {
+  FakeRun r;
+  r.b.announce(order("paused", {product("p0", "gear_part", 0.1, 0.0)}, {"agv2"}));
+  r.b.kits[0].agv = 2;
+  r.b.paused = {"paused"};
+  r.b.announce(order("o", {product("p0", "gear_part", 0.1, 0.0)}, {"agv2", "agv1"}));
+  r.b.add_part("gear_part", in_bin(5), Where::Bin, 5);  // for agv1, by arm1
+  r.b.add_part("gear_part", in_bin(2), Where::Bin, 2);  // for agv2, by arm2
+  r.platform.on_done = [&](const acting::Command& c) {
+    // The paused kit leaves once o's second kit is delivered: agv2 is free again.
+    if (c.name == "wait" && r.b.kits[2].delivered) r.b.kits[0].delivered = true;
+  };
+  r.run("o");
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_TRUE(r.b.kits[2].delivered) << "o's shipment 1 on agv1";
+  EXPECT_TRUE(r.b.kits[1].delivered) << "o's shipment 0 on agv2, once free";
+}
+
 // Issue 19: the kits of an order on both AGVs are built at once, each by the arm on its side,
 // and every arm claim is released at the end.
 TEST(MethodsOnFakePlatform, KitsOnBothAgvsAreBuiltAtOnceByTheirArms) {

@@ -44,6 +44,17 @@ orders::Order with_product(orders::Order o, const std::string& type) {
   return o;
 }
 
+/// A gear placed by us at slot `slot` of kit `k` (bound), quality-checked; its belief id.
+int place_checked_gear(Belief& b, Kit& k, int slot) {
+  const Eigen::Vector3d x = L::tray_origin(k.agv) + k.slots[slot].product.pose.xyz;
+  const int id = b.add_part("gear_part", at(x.x(), x.y(), x.z()), Where::Tray, k.agv);
+  b.find(id)->ours = true;
+  k.slots[slot].state = SlotState::Placed;
+  k.slots[slot].part = id;
+  k.slots[slot].checked = true;
+  return id;
+}
+
 /// The belt camera saw a gear at y = 3.4 at 10, 22 and 34 s (arrivals 7, 19, 31 s, the next
 /// expected at 43 s); those gears have passed (gone from the belief). The time is then 35 s.
 void gears_passed_on_the_belt(Belief& b) {
@@ -78,7 +89,7 @@ TEST(MethodOrder, EachTaskKeepsItsMethodsInOrder) {
       {"place_part", {"m_place", "m_place_again", "m_recover"}},
       {"recover_part", {"m_repick_dropped", "m_fetch_another"}},
       {"check_part", {"m_qc_sense", "m_qc_deferred"}},
-      {"discard", {std::string(kThrowAwayMethod), "m_leave_on_tray"}},
+      {"discard", {"m_put_back", std::string(kThrowAwayMethod), "m_leave_on_tray"}},
       {"let_go", {"m_let_go"}},
       {"clear_hands", {"m_release_here", "m_clear", "m_back_out"}},
       {"stock_part", {"m_stock"}},
@@ -873,15 +884,7 @@ TEST(Reclaim, AShipmentThatCannotCompleteGivesToOneThatThenDoes) {
   b.announce(ord);
   b.kits[0].agv = 1;
   b.kits[1].agv = 2;
-  auto place = [&](Kit& k, int slot) {
-    const Eigen::Vector3d x = L::tray_origin(k.agv) + k.slots[slot].product.pose.xyz;
-    const int id = b.add_part("gear_part", at(x.x(), x.y(), x.z()), Where::Tray, k.agv);
-    b.find(id)->ours = true;
-    k.slots[slot].state = SlotState::Placed;
-    k.slots[slot].part = id;
-    k.slots[slot].checked = true;
-    return id;
-  };
+  auto place = [&](Kit& k, int slot) { return place_checked_gear(b, k, slot); };
   place(b.kits[0], 0);
   const int given = place(b.kits[1], 0);
   b.kits[1].slots[1].state = SlotState::Lost;
@@ -896,6 +899,54 @@ TEST(Reclaim, AShipmentThatCannotCompleteGivesToOneThatThenDoes) {
   place(b.kits[1], 1);
   EXPECT_EQ(reclaim_worth(b, taker, giver, o), (2 + 2) - (2 + 2));
   EXPECT_TRUE(reclaim_bindings(b, taker, o).empty());
+}
+
+TEST(Reclaim, AShipmentTwoPartsShortTakesBothFromOneThatCannotComplete) {
+  // One order, two shipments of three gears each: shipment 0 has one placed and two pending,
+  // shipment 1 two placed (checked) and one lost, no gear left. Taking one gear alone would not
+  // complete shipment 0 (2 - 2 = 0: before, it never took the first); both complete it.
+  Belief b;
+  MethodOptions o;
+  orders::Order ord = with_product(with_product(two_kits("o", "agv1", "agv2"), "gear_part"),
+                                   "gear_part");
+  for (int i = 0; i < 3; ++i) ord.products[i].pose.xyz = Eigen::Vector3d(0.1, 0.1 * (i - 1), 0);
+  b.announce(ord);
+  b.kits[0].agv = 1;
+  b.kits[1].agv = 2;
+  auto place = [&](Kit& k, int slot) { return place_checked_gear(b, k, slot); };
+  place(b.kits[0], 0);
+  const int first = place(b.kits[1], 0), second = place(b.kits[1], 1);
+  b.kits[1].slots[2].state = SlotState::Lost;
+  const SlotRef taker{"o", 0, 1}, giver{"o", 1, 0};
+  EXPECT_FALSE(kit_can_complete(b, b.kits[0], 1, o));
+  EXPECT_TRUE(kit_can_complete_by_reclaim(b, b.kits[0], 1, first, o)) << "the second gear";
+  EXPECT_FALSE(kit_can_complete_by_reclaim(b, b.kits[0], -1, first, o)) << "one gear short";
+  EXPECT_EQ(reclaim_worth(b, taker, giver, o), (2 + 3) - 2);
+  ASSERT_EQ(reclaim_bindings(b, taker, o).size(), 2u) << "either gear, by arm2 and a relay";
+  EXPECT_EQ(reclaim_bindings(b, taker, o)[0][0], first);
+  EXPECT_EQ(reclaim_bindings(b, taker, o)[1][0], second);
+}
+
+TEST(Reclaim, WhilePossibleTheSlotNeitherWaitsNorGivesUpUntilATransferFailed) {
+  // RAE chooses among applicable methods arbitrarily: beside a reclaim that scores more, a wait
+  // for nothing and a give-up are not applicable.
+  Belief b;
+  MethodOptions o;
+  gear_on_first_orders_tray(b);
+  ASSERT_TRUE(reclaim_possible(b, kLater, o));
+  EXPECT_FALSE(should_wait_for_part(b, kLater, o));
+  Slot& sl = b.kits[1].slots[0];
+  sl.waited = true;
+  EXPECT_FALSE(must_give_up(b, kLater, o));
+  sl.attempts = 1;  // a reclaim failed: it may give up now
+  EXPECT_TRUE(must_give_up(b, kLater, o));
+  // No reclaim (off): it waits, then gives up, as before.
+  o.reclaim = false;
+  sl.attempts = 0;
+  sl.waited = false;
+  EXPECT_TRUE(should_wait_for_part(b, kLater, o));
+  sl.waited = true;
+  EXPECT_TRUE(must_give_up(b, kLater, o));
 }
 
 TEST(Reclaim, APromisedPartIsNotTheGivingKitsToDiscardAndNoLongerOnceGripped) {
@@ -945,4 +996,58 @@ TEST(PausedKit, GivesUpItsAgvWhenThePriorityOrdersKitsOneAtATimeWouldNotFit) {
   Belief open_ended = b;
   open_ended.time_limit = -1.0;
   EXPECT_FALSE(yields_agv_when_paused(open_ended, open_ended.kits[0], o)) << "no time limit";
+}
+
+TEST(PausedKit, GivesUpItsAgvAtOnceToAKitThatMayGoOnNoFreeOne) {
+  // The priority order's kit may go only where the paused kit is: the paused order resumes only
+  // after that order, so holding the AGV ends at the deadline however much time is left.
+  MethodOptions o;
+  Belief b;
+  b.time_limit = 500.0;
+  b.announce(one_product("o", "gear_part", "agv2"));
+  b.announce(one_product("p", "gear_part", "agv2"));
+  Kit& paused_kit = b.kits[0];
+  paused_kit.agv = 2;
+  paused_kit.slots[0].state = SlotState::Placed;
+  b.paused = {"o"};
+  b.set_time(10.0);
+  EXPECT_TRUE(yields_agv_when_paused(b, paused_kit, o));
+  // A kit that may go on either AGV, the other free: it goes there, nothing to give up.
+  Belief any = b;
+  any.kits[1].destination = "any";
+  EXPECT_FALSE(yields_agv_when_paused(any, any.kits[0], o));
+  // ... unless another paused kit holds the other one.
+  Belief both = any;
+  both.announce(one_product("q", "gear_part", "agv1"));
+  both.kits[2].agv = 1;
+  both.paused = {"o", "q"};
+  EXPECT_TRUE(yields_agv_when_paused(both, both.kits[0], o));
+}
+
+TEST(PutBack, APartToDiscardIsWorthKeepingWhenTheLiveKitsWantMoreOfItsTypeThanTheBinsHold) {
+  MethodOptions o;
+  Belief b;
+  b.time_limit = 500.0;
+  b.announce(one_product("o", "gear_part", "agv1"));
+  const int gear = b.add_part("gear_part", at(L::kAgvX, L::kAgvY[1], L::kTrayZ), Where::Tray, 2);
+  EXPECT_TRUE(worth_putting_back(b, gear, o)) << "o's slot wants a gear, the bins have none";
+  Belief stocked = b;
+  stocked.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  EXPECT_FALSE(worth_putting_back(stocked, gear, o)) << "the bin's gear is for o's slot";
+  Belief faulty = b;
+  faulty.find(gear)->faulty = true;
+  EXPECT_FALSE(worth_putting_back(faulty, gear, o));
+  Belief other_type = b;
+  other_type.kits[0].slots[0].product.type = "pulley_part";
+  EXPECT_FALSE(worth_putting_back(other_type, gear, o)) << "no kit wants a gear";
+  Belief done = b;
+  done.kits[0].finished = true;
+  EXPECT_FALSE(worth_putting_back(done, gear, o)) << "o's kit is finished";
+  Belief late = b;
+  late.set_time(480.0);
+  EXPECT_FALSE(worth_putting_back(late, gear, o)) << "out of time: thrown away, the quicker";
+  // The arm over agv2 puts it back into a bin on its side; arm 1 does not reach agv2's tray.
+  EXPECT_TRUE(can_put_back(b, 2, gear, o, 2));
+  EXPECT_FALSE(can_put_back(b, 1, gear, o, 2));
+  EXPECT_FALSE(can_put_back(stocked, 2, gear, o, 2));
 }

@@ -145,21 +145,23 @@ TEST(DomainAriacSlow, QualB2FullScore) {
   EXPECT_EQ(r.score, 24) << describe(r);
 }
 
-// Too few good parts for both shipments: the best achievable is 22/36 (shipment 0 complete,
-// then what is left). The two kits, built at once, each take disks while four of the six look
-// good; the QC then finds two faulty, and shipment 0's last disk slot has no disk left. It takes
-// one from shipment 1's tray (m_reclaim: shipment 1 is short of rods and disks and cannot
-// complete, so the disk gains shipment 0's bonus and costs shipment 1 two points), and the run
-// reaches the achievable score. Without the reclaim (--no-reclaim) shipment 0 ends a disk short,
-// 16: its lost lines say which products had no good part.
-TEST(DomainAriacSlow, SampleNotEnoughMovesADiskToTheShipmentItCompletes) {
+// Too few good parts for both shipments: the best achievable is 22/36 (one shipment complete,
+// then what is left). The two kits, built at once, each take rods and disks while four of the
+// six disks look good; the QC then finds two faulty, and neither kit can complete from the bins.
+// Shipment 1 takes two rods and a disk from shipment 0's tray, one m_reclaim at a time: with
+// them it completes (kit_can_complete_by_reclaim counts the parts the other tray can give), so
+// the first part already gains its bonus. The run reaches the achievable score, and the 14
+// points short of the maximum are all for parts that do not exist. Without the reclaim
+// (--no-reclaim) each shipment ends short, 16: its lost lines say which products had no good
+// part.
+TEST(DomainAriacSlow, SampleNotEnoughMovesPartsToTheShipmentTheyComplete) {
   const auto r = run(ariac("ariac2019_sample_not_enough_products.yaml"));
   expect_runs_to_the_end(r);
   EXPECT_EQ(r.max_score, 36);
   EXPECT_EQ(r.achievable_score, 22);  // what exists
   EXPECT_EQ(r.score, 22) << describe(r);
-  EXPECT_TRUE(r.lost_by_cause.empty()) << describe(r);
-  EXPECT_TRUE(lost_mentions(r, "(its part given to order_0 shipment 0)")) << describe(r);
+  EXPECT_EQ(r.lost_by_cause, (std::map<std::string, int>{{"no good part", 14}})) << describe(r);
+  EXPECT_TRUE(lost_mentions(r, "(its part given to order_0 shipment 1)")) << describe(r);
 
   RunOptions o;
   o.order = ariac("ariac2019_sample_not_enough_products.yaml");

@@ -70,7 +70,9 @@ struct SlotRef {
 /// would not fit in the time left before the reserve (each pending slot o.slot_time, and one
 /// more per kit for its delivery): kept, it held the AGV while the priority order built its kits
 /// one after the other and ran out of time (ARIAC 2019 qual_b_3: paused at 191 s on agv2, its
-/// AGV held to the deadline, the priority order's second shipment 3 parts short).
+/// AGV held to the deadline, the priority order's second shipment 3 parts short). It always
+/// gives it up when a kit of those orders may go on its AGV and on no free one: that kit waits
+/// for it, and the paused order resumes only after that kit's order.
 [[nodiscard]] bool yields_agv_when_paused(const Belief& b, const Kit& k, const MethodOptions& o);
 /// m_on_agv's bindings: the kit's AGV once bound, else the AGVs its destination allows (none
 /// when the kit does not exist).
@@ -108,11 +110,15 @@ struct SlotRef {
 /// their way to a slot, than demand_of_earlier_kits.
 [[nodiscard]] bool part_left_for(const Belief& b, const SlotRef& r, const MethodOptions& o);
 [[nodiscard]] bool can_fill(const Belief& b, const SlotRef& r, bool again, const MethodOptions& o);
-/// m_fill_wait: as m_fill, but no arm can fetch a part of the type now and the slot has not
-/// waited yet.
+/// m_fill_wait: as m_fill, but no arm can fetch a part of the type now, the slot has not
+/// waited yet, and no other kit's part can be taken instead (reclaim_possible: then the belt
+/// prior expects none, so there is nothing to wait for).
 [[nodiscard]] bool should_wait_for_part(const Belief& b, const SlotRef& r, const MethodOptions& o);
 /// m_give_up: the slot is reachable but its attempts are spent, 2 transfers failed, it waited
-/// in vain, or time is out.
+/// in vain, or time is out. Having waited, not while another kit's part can be taken
+/// (reclaim_possible) and no transfer of the slot failed yet: RAE chooses among applicable
+/// methods arbitrarily, and gave up beside a reclaim that scored more (ARIAC
+/// sample_not_enough_products seed 5: 16 of 22).
 [[nodiscard]] bool must_give_up(const Belief& b, const SlotRef& r, const MethodOptions& o);
 
 // ---- m_reclaim: a part from another kit's tray ----
@@ -128,10 +134,16 @@ struct SlotRef {
 /// The placed slot of another kit than `r`'s that part `part` fills: on its tray, quality-checked
 /// good, upright, the kit bound, neither ended, delivered nor cancelled; nullopt when none.
 [[nodiscard]] std::optional<SlotRef> donor_slot(const Belief& b, const SlotRef& r, int part);
+/// As kit_can_complete, where a pending slot with no part left may also take a part of another
+/// kit's tray (donor_slot), each part once and never `given` (the one being taken for `except`):
+/// a kit short of two parts completes by two reclaims.
+[[nodiscard]] bool kit_can_complete_by_reclaim(const Belief& b, const Kit& k, int except,
+                                               int given, const MethodOptions& o);
 /// Points gained less points lost when slot `to` takes the part of slot `from` (of another
 /// kit), as the scorer weighs them (order_weight): each slot is worth its presence and pose
-/// points (2); a kit that can then complete (kit_can_complete without `to`) gains its bonus (one
-/// point per product), and the giving kit loses its bonus if it could have completed.
+/// points (2); a kit that can then complete (kit_can_complete_by_reclaim without `to`) gains its
+/// bonus (one point per product), and the giving kit loses its bonus if it could have
+/// completed (kit_can_complete).
 [[nodiscard]] int reclaim_worth(const Belief& b, const SlotRef& to, const SlotRef& from,
                                 const MethodOptions& o);
 /// m_reclaim's bindings (part, from, to): the parts on other kits' trays that slot `r` could take
@@ -145,6 +157,8 @@ struct SlotRef {
 /// (part, from, to) is one of reclaim_bindings, with a hand-off spot free for a relay.
 [[nodiscard]] bool can_reclaim(const Belief& b, const SlotRef& r, int part, int from, int to,
                                const MethodOptions& o);
+/// Some binding of reclaim_bindings passes can_reclaim: slot `r` may take another kit's part.
+[[nodiscard]] bool reclaim_possible(const Belief& b, const SlotRef& r, const MethodOptions& o);
 
 // ---- transfer ----
 
@@ -241,6 +255,15 @@ struct SlotRef {
 /// while no free arm reaches the part (the method's claim waits for it).
 [[nodiscard]] bool can_throw_away(const Belief& b, int arm, int part, const MethodOptions& o,
                                   int agv = 0);
+/// m_put_back(arm): a tray part to discard that is better kept: not believed faulty, of a type
+/// the live kits' pending slots want more of than the bins hold (good parts there and in
+/// hands), and there is time left (out_of_time).
+[[nodiscard]] bool worth_putting_back(const Belief& b, int part, const MethodOptions& o);
+/// m_put_back(arm): worth_putting_back, the arm may take it (can_throw_away) and a bin spot on
+/// its side is free for it (stock_spot). While any arm can, m_throw_away does not apply (RAE
+/// chooses among applicable methods arbitrarily).
+[[nodiscard]] bool can_put_back(const Belief& b, int arm, int part, const MethodOptions& o,
+                                int agv);
 /// m_leave_on_tray: every arm that reaches the part has tried to discard it (a planner must not
 /// choose it first), or the part is no longer believed.
 [[nodiscard]] bool can_leave_on_tray(const Belief& b, int part, const MethodOptions& o);

@@ -392,6 +392,33 @@ std::vector<Stmt> pick_steps(IntOf arm_of, IntOf part_of, bool belt, const Optio
   return s;
 }
 
+std::vector<Stmt> stock_held_steps(IntOf arm_of, const Options& o) {
+  using namespace acting;
+  std::vector<Stmt> s;
+  // The spot, chosen with the part in hand (the bins as the cameras see them now); the belt
+  // intercept's scratch field holds it for the release, as the relay's hand-off does.
+  s.push_back(assign<Belief>("stock spot", [=](Belief& b, const Context& c) {
+    const int arm = arm_of(c);
+    Eigen::Vector3d spot;
+    b.arm(arm).belt_target =
+        stock_spot(b, arm, held_type(b, arm), &spot) ? spot : Eigen::Vector3d::Zero();
+  }));
+  s.push_back(if_([=](const Context& c) { return belief(c).arm(arm_of(c)).belt_target.isZero(); },
+                  {fail("no free spot in a bin")}));
+  return cat(std::move(s), release_steps(
+                               arm_of,
+                               [=](const Context& c) {
+                                 // The part keeps its yaw (the wrist does not turn): the held
+                                 // part's yaw as last seen, else the cup's at the grip.
+                                 const ArmBelief& a = belief(c).arm(arm_of(c));
+                                 Pose p;
+                                 p.xyz = a.belt_target;
+                                 p.rpy = Eigen::Vector3d(0, 0, a.offset_seen ? a.held_yaw : a.grip_yaw);
+                                 return p;
+                               },
+                               o));
+}
+
 std::vector<Stmt> throw_held_steps(IntOf arm_of) {
   using namespace acting;
   return {

@@ -142,6 +142,10 @@ using OwnerOf = std::function<std::string(const Context&)>;
 [[nodiscard]] std::vector<Stmt> release_steps(IntOf arm_of,
                                               std::function<Pose(const Context&)> target_of,
                                               const Options& o, bool throw_if_faulty = false);
+/// The held part of `arm_of(c)` put down at a free spot in a bin (stock_spot, chosen with the
+/// part in hand), keeping its yaw; fails "no free spot in a bin" when there is none (m_stock,
+/// m_put_back).
+[[nodiscard]] std::vector<Stmt> stock_held_steps(IntOf arm_of, const Options& o);
 /// The held part of `arm_of(c)` carried across the discard area (the throw armed: run.cpp's
 /// let-go event switches the suction off over the area while the arm moves; without one, it is
 /// released at the transit's end).

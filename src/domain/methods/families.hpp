@@ -25,7 +25,7 @@ void register_pick(acting::MethodLibrary& lib, const MethodOptions& o);
 void register_place(acting::MethodLibrary& lib, const MethodOptions& o);
 /// check_part: m_qc_sense, m_qc_deferred (qc.cpp).
 void register_qc(acting::MethodLibrary& lib, const MethodOptions& o);
-/// discard: m_throw_away, m_leave_on_tray; let_go: m_let_go (discard.cpp).
+/// discard: m_put_back, m_throw_away, m_leave_on_tray; let_go: m_let_go (discard.cpp).
 void register_discard(acting::MethodLibrary& lib, const MethodOptions& o);
 /// clear_hands: m_release_here, m_clear, m_back_out (hands.cpp).
 void register_hands(acting::MethodLibrary& lib, const MethodOptions& o);

@@ -26,25 +26,19 @@ void register_order(MethodLibrary& lib, const Options& o) {
                 return !paused(c) && belief(c).has_live_kit(c.arg(0).as_string());
               },
               {
-                  // Wait for an allowed AGV (the other may be away delivering).
+                  // Wait until a kit can go on an allowed AGV (kit_round: another order's
+                  // kit may hold it). Any kit, not the first: a priority order's first kit
+                  // bound for the AGV a paused kit held waited there while its second kit's
+                  // AGV was free (a generated finals trial, to the deadline).
                   while_(
                       [](const Context& c) {
-                        if (paused(c)) return false;
-                        const Belief& b = belief(c);
-                        for (const auto& k : b.kits) {
-                          if (!k.live_for(c.arg(0).as_string())) continue;
-                          if (k.agv) return !agv_free(b, k.agv, k);
-                          for (int a : allowed_agvs(k.destination))
-                            if (agv_free(b, a, k)) return false;
-                          return true;
-                        }
-                        return false;
+                        return !paused(c) && kits_in_round(c) == 0;
                       },
                       {command(cmd::wait(1.0))}),
                   // Kits on both AGVs: each arm builds the one on its side, at once (a stack
                   // per kit; docs/rae.md, concurrent subtasks). Their AGVs are bound first, so
                   // that the two stacks' build_kit choices cannot both take one AGV. Otherwise
-                  // the first live kit.
+                  // the first kit of the round.
                   if_([](const Context& c) { return !paused(c); },
                       {if_([=](const Context& c) { return o.kits_at_once && kits_in_round(c) >= 2; },
                            {assign<Belief>("kit.agv := its AGV in the round",
@@ -60,10 +54,11 @@ void register_order(MethodLibrary& lib, const Options& o) {
                               return out;
                             })},
                            {step([](const Context& c) -> Step {
-                             for (const auto& k : belief(c).kits)
-                               if (k.live_for(c.arg(0).as_string()))
-                                 return Subtask{Task{"build_kit", {k.order, k.shipment}}, {}};
-                             return Done{};
+                             const auto round = kit_round(belief(c), c.arg(0).as_string());
+                             if (round.empty()) return Done{};
+                             return Subtask{
+                                 Task{"build_kit", {c.arg(0).as_string(), round.front().first}},
+                                 {}};
                            })})}),
               }),
           // Paused for a higher-priority order: end here; run.cpp resumes the order later.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -124,7 +125,7 @@ bool yields_agv_when_paused(const Belief& b, const Kit& k, const MethodOptions& 
     }));
   };
   int kits = 0, slots = 0;
-  bool wants_its_agv = false;
+  bool wants_its_agv = false, blocked = false;
   for (const Kit& other : b.kits) {
     if (other.order == k.order || other.cancelled || other.finished || other.delivered ||
         b.pausing(other.order))
@@ -132,9 +133,17 @@ bool yields_agv_when_paused(const Belief& b, const Kit& k, const MethodOptions& 
     ++kits;
     slots += pending(other) + 1;  // + its delivery
     const auto allowed = allowed_agvs(other.destination);
-    if (!other.agv && std::find(allowed.begin(), allowed.end(), k.agv) != allowed.end())
+    if (!other.agv && std::find(allowed.begin(), allowed.end(), k.agv) != allowed.end()) {
       wants_its_agv = true;
+      // Every AGV it may go on is held: the paused order resumes only after it, so waiting
+      // ends at the deadline (a generated finals trial: the priority order's kit for agv2
+      // waited 180 s behind the paused kit there, and was never built).
+      if (std::none_of(allowed.begin(), allowed.end(),
+                       [&](int a) { return agv_free(b, a, other); }))
+        blocked = true;
+    }
   }
+  if (blocked) return true;
   if (kits < 2 || !wants_its_agv) return false;
   const double left = b.time_limit - o.time_reserve - b.time();
   return (slots + pending(k)) * o.slot_time > left;
@@ -217,14 +226,18 @@ bool can_fill(const Belief& b, const SlotRef& r, bool again, const MethodOptions
 bool should_wait_for_part(const Belief& b, const SlotRef& r, const MethodOptions& o) {
   const Slot& sl = slot_of(b, r);
   return !slot_out_of_reach(b, r) && !sl.waited && failed_transfers(sl) < 2 &&
-         sl.attempts < o.max_attempts && !part_left_for(b, r, o) && !out_of_time(b, o);
+         sl.attempts < o.max_attempts && !part_left_for(b, r, o) && !out_of_time(b, o) &&
+         !reclaim_possible(b, r, o);
 }
 
 bool must_give_up(const Belief& b, const SlotRef& r, const MethodOptions& o) {
   const Slot& sl = slot_of(b, r);
   if (slot_out_of_reach(b, r)) return false;
-  return sl.attempts >= o.max_attempts || failed_transfers(sl) >= 2 ||
-         (sl.waited && !part_left_for(b, r, o)) || out_of_time(b, o);
+  if (sl.attempts >= o.max_attempts || failed_transfers(sl) >= 2 || out_of_time(b, o))
+    return true;
+  if (!sl.waited || part_left_for(b, r, o)) return false;
+  // A part another kit gives scores more: tried first (after a failed transfer, either).
+  return failed_transfers(sl) > 0 || !reclaim_possible(b, r, o);
 }
 
 // ---- m_reclaim ----
@@ -266,13 +279,35 @@ std::optional<SlotRef> donor_slot(const Belief& b, const SlotRef& r, int part) {
   return std::nullopt;
 }
 
+bool kit_can_complete_by_reclaim(const Belief& b, const Kit& k, int except, int given,
+                                 const MethodOptions& o) {
+  std::set<int> used{given};
+  for (std::size_t i = 0; i < k.slots.size(); ++i) {
+    const Slot& sl = k.slots[i];
+    if (sl.state == SlotState::Lost) return false;
+    if (sl.state != SlotState::Pending || static_cast<int>(i) == except) continue;
+    const SlotRef r{k.order, k.shipment, static_cast<int>(i)};
+    if (part_left_for(b, r, o) || belt_expects(b, sl.product.type, o)) continue;
+    int donor = 0;
+    for (const BeliefPart& p : b.parts())
+      if (p.type == sl.product.type && !used.count(p.id) && donor_slot(b, r, p.id)) {
+        donor = p.id;
+        break;
+      }
+    if (!donor) return false;
+    used.insert(donor);
+  }
+  return true;
+}
+
 int reclaim_worth(const Belief& b, const SlotRef& to, const SlotRef& from, const MethodOptions& o) {
   const Kit& taker = kit_of(b, to.order, to.shipment);
   const Kit& giver = kit_of(b, from.order, from.shipment);
   auto worth = [&](const Kit& k, bool completes) {
     return order_weight(b, k.root, o) * (2 + (completes ? static_cast<int>(k.slots.size()) : 0));
   };
-  return worth(taker, kit_can_complete(b, taker, to.slot, o)) -
+  const int given = slot_of(b, from).part;
+  return worth(taker, kit_can_complete_by_reclaim(b, taker, to.slot, given, o)) -
          worth(giver, kit_can_complete(b, giver, -1, o));
 }
 
@@ -307,6 +342,12 @@ bool can_reclaim(const Belief& b, const SlotRef& r, int part, int from, int to,
   const std::array<int, 3> want{part, from, to};
   for (const auto& c : reclaim_bindings(b, r, o))
     if (c == want) return true;
+  return false;
+}
+
+bool reclaim_possible(const Belief& b, const SlotRef& r, const MethodOptions& o) {
+  for (const auto& c : reclaim_bindings(b, r, o))
+    if (can_reclaim(b, r, c[0], c[1], c[2], o)) return true;
   return false;
 }
 
@@ -555,6 +596,27 @@ bool can_throw_away(const Belief& b, int arm, int part, const MethodOptions& o, 
   // was the other kit's for a relay).
   const int other = arm == 1 ? 2 : 1;
   return agv != 0 && !(free(other) && arm_reaches_part(b, other, *p, o));
+}
+
+bool worth_putting_back(const Belief& b, int part, const MethodOptions& o) {
+  const BeliefPart* p = b.find(part);
+  if (!p || p->faulty || p->where != Where::Tray || out_of_time(b, o)) return false;
+  int want = 0;
+  for (const Kit& k : b.kits) {
+    if (k.cancelled || k.finished || k.delivered) continue;
+    for (const Slot& sl : k.slots)
+      if (sl.state == SlotState::Pending && sl.product.type == p->type) ++want;
+  }
+  for (const auto& q : b.parts())
+    if (q.type == p->type && !q.faulty && !q.left && (q.where == Where::Bin || q.where == Where::Held))
+      --want;
+  return want > 0;
+}
+
+bool can_put_back(const Belief& b, int arm, int part, const MethodOptions& o, int agv) {
+  const BeliefPart* p = b.find(part);
+  return p && worth_putting_back(b, part, o) && can_throw_away(b, arm, part, o, agv) &&
+         stock_spot(b, arm, p->type, nullptr);
 }
 
 bool can_leave_on_tray(const Belief& b, int part, const MethodOptions& o) {

@@ -31,30 +31,7 @@ void register_stock(MethodLibrary& lib, const Options& o) {
   body = cat(std::move(body),
              pick_steps(arm0, part1, true, o, /*recover=*/false,
                         [](const Context& c) { return stock_min_y(to_int(c.arg(0))); }));
-  // The spot, chosen with the part in hand (the bins as the cameras see them now); the belt
-  // intercept's scratch field holds it for the release, as the relay's hand-off does.
-  body.push_back(assign<Belief>("stock spot", [](Belief& b, const Context& c) {
-    const int arm = to_int(c.arg(0));
-    Eigen::Vector3d spot;
-    b.arm(arm).belt_target =
-        stock_spot(b, arm, held_type(b, arm), &spot) ? spot : Eigen::Vector3d::Zero();
-  }));
-  body.push_back(if_(
-      [](const Context& c) { return belief(c).arm(to_int(c.arg(0))).belt_target.isZero(); },
-      {fail("no free spot in a bin")}));
-  body = cat(std::move(body),
-             release_steps(
-                 arm0,
-                 [](const Context& c) {
-                   // The part keeps its yaw (the wrist does not turn): the held part's yaw as
-                   // last seen, else the cup's at the grip.
-                   const ArmBelief& a = belief(c).arm(to_int(c.arg(0)));
-                   Pose p;
-                   p.xyz = a.belt_target;
-                   p.rpy = Eigen::Vector3d(0, 0, a.offset_seen ? a.held_yaw : a.grip_yaw);
-                   return p;
-                 },
-                 o));
+  body = cat(std::move(body), stock_held_steps(arm0, o));
   lib.add(MethodTemplate{
       .name = "m_stock",
       .task = "stock_part",
