@@ -248,16 +248,37 @@ int order_weight(const Belief& b, const std::string& root, const MethodOptions& 
   return 1;
 }
 
-bool kit_can_complete(const Belief& b, const Kit& k, int except, const MethodOptions& o) {
+namespace {
+
+/// kit_can_complete, and with `given` (not null) kit_can_complete_by_reclaim: a pending slot
+/// with nothing left for it may take another tray's part, each once, never *given.
+bool completes(const Belief& b, const Kit& k, int except, const int* given,
+               const MethodOptions& o) {
+  std::set<int> used;
+  if (given) used.insert(*given);
   for (std::size_t i = 0; i < k.slots.size(); ++i) {
     const Slot& sl = k.slots[i];
     if (sl.state == SlotState::Lost) return false;
     if (sl.state != SlotState::Pending || static_cast<int>(i) == except) continue;
-    if (!part_left_for(b, SlotRef{k.order, k.shipment, static_cast<int>(i)}, o) &&
-        !belt_expects(b, sl.product.type, o))
-      return false;
+    const SlotRef r{k.order, k.shipment, static_cast<int>(i)};
+    if (part_left_for(b, r, o) || belt_expects(b, sl.product.type, o)) continue;
+    if (!given) return false;
+    int donor = 0;
+    for (const BeliefPart& p : b.parts())
+      if (p.type == sl.product.type && !used.count(p.id) && donor_slot(b, r, p.id)) {
+        donor = p.id;
+        break;
+      }
+    if (!donor) return false;
+    used.insert(donor);
   }
   return true;
+}
+
+}  // namespace
+
+bool kit_can_complete(const Belief& b, const Kit& k, int except, const MethodOptions& o) {
+  return completes(b, k, except, nullptr, o);
 }
 
 std::optional<SlotRef> donor_slot(const Belief& b, const SlotRef& r, int part) {
@@ -281,23 +302,7 @@ std::optional<SlotRef> donor_slot(const Belief& b, const SlotRef& r, int part) {
 
 bool kit_can_complete_by_reclaim(const Belief& b, const Kit& k, int except, int given,
                                  const MethodOptions& o) {
-  std::set<int> used{given};
-  for (std::size_t i = 0; i < k.slots.size(); ++i) {
-    const Slot& sl = k.slots[i];
-    if (sl.state == SlotState::Lost) return false;
-    if (sl.state != SlotState::Pending || static_cast<int>(i) == except) continue;
-    const SlotRef r{k.order, k.shipment, static_cast<int>(i)};
-    if (part_left_for(b, r, o) || belt_expects(b, sl.product.type, o)) continue;
-    int donor = 0;
-    for (const BeliefPart& p : b.parts())
-      if (p.type == sl.product.type && !used.count(p.id) && donor_slot(b, r, p.id)) {
-        donor = p.id;
-        break;
-      }
-    if (!donor) return false;
-    used.insert(donor);
-  }
-  return true;
+  return completes(b, k, except, &given, o);
 }
 
 int reclaim_worth(const Belief& b, const SlotRef& to, const SlotRef& from, const MethodOptions& o) {
@@ -331,14 +336,22 @@ std::vector<std::array<int, 3>> reclaim_bindings(const Belief& b, const SlotRef&
   return one_arm;
 }
 
+namespace {
+
+/// can_reclaim's conditions on the slot alone (not on the binding).
+bool slot_may_reclaim(const Belief& b, const SlotRef& r, const MethodOptions& o) {
+  const Slot& sl = slot_of(b, r);
+  return o.reclaim && sl.state == SlotState::Pending && !slot_out_of_reach(b, r) &&
+         failed_transfers(sl) < 2 && sl.attempts < o.max_attempts && !out_of_time(b, o) &&
+         !part_left_for(b, r, o) && !(belt_expects(b, sl.product.type, o) && !sl.waited);
+}
+
+}  // namespace
+
 bool can_reclaim(const Belief& b, const SlotRef& r, int part, int from, int to,
                  const MethodOptions& o) {
-  const Slot& sl = slot_of(b, r);
-  if (!o.reclaim || sl.state != SlotState::Pending || slot_out_of_reach(b, r) ||
-      failed_transfers(sl) >= 2 || sl.attempts >= o.max_attempts || out_of_time(b, o) ||
-      part_left_for(b, r, o) || (belt_expects(b, sl.product.type, o) && !sl.waited))
-    return false;
-  if (from != to && !handoff_spot(b, sl.product.type, nullptr)) return false;
+  if (!slot_may_reclaim(b, r, o)) return false;
+  if (from != to && !handoff_spot(b, slot_of(b, r).product.type, nullptr)) return false;
   const std::array<int, 3> want{part, from, to};
   for (const auto& c : reclaim_bindings(b, r, o))
     if (c == want) return true;
@@ -346,9 +359,12 @@ bool can_reclaim(const Belief& b, const SlotRef& r, int part, int from, int to,
 }
 
 bool reclaim_possible(const Belief& b, const SlotRef& r, const MethodOptions& o) {
-  for (const auto& c : reclaim_bindings(b, r, o))
-    if (can_reclaim(b, r, c[0], c[1], c[2], o)) return true;
-  return false;
+  // can_reclaim for any binding, with the slot's checks and the bindings computed once.
+  if (!slot_may_reclaim(b, r, o)) return false;
+  const auto bindings = reclaim_bindings(b, r, o);
+  if (std::any_of(bindings.begin(), bindings.end(), [](const auto& c) { return c[1] == c[2]; }))
+    return true;
+  return !bindings.empty() && handoff_spot(b, slot_of(b, r).product.type, nullptr);
 }
 
 // ---- transfer ----
