@@ -41,7 +41,11 @@ class FakeCellPlatform : public acting::Platform {
     if (++r.polls < 2) return {acting::CommandState::running, "", 0.5};
     acting::CommandStatus s{acting::CommandState::done, "", 1.0, {}};
     const auto& c = r.command;
-    if (fail_[c.name] > 0) {
+    const std::string refused = refuse ? refuse(c) : std::string();
+    if (!refused.empty()) {
+      s.state = acting::CommandState::failed;
+      s.reason = refused;
+    } else if (fail_[c.name] > 0) {
       --fail_[c.name];
       s.state = acting::CommandState::failed;
       s.reason = reason_.count(c.name) ? reason_[c.name] : c.name + ": scripted failure";
@@ -95,6 +99,9 @@ class FakeCellPlatform : public acting::Platform {
   int deliveries = 0;
   /// Called after each command that finished done (e.g. to inject sensor reports).
   std::function<void(const acting::Command&)> on_done;
+  /// A command for which this returns a reason fails with it (e.g. a goal the platform's IK
+  /// cannot reach).
+  std::function<std::string(const acting::Command&)> refuse;
 
  private:
   std::map<std::string, std::string> reason_;

@@ -839,6 +839,54 @@ TEST(MethodsOnFakePlatform, AnUnwantedPartAnotherKitWantsIsPutIntoABin) {
   EXPECT_TRUE(r.b.kits[0].delivered);
 }
 
+// A bin spot the arm cannot reach above with the part (the platform's IK finds every solution in
+// collision) is remembered and another chosen: the part still goes into a bin, not away
+// (gen_ariac2019-finals_23: a disk the priority order needed was thrown away so).
+TEST(MethodsOnFakePlatform, AnUnreachableBinSpotIsSkippedAndThePartPutBackElsewhere) {
+  FakeRun r;
+  const int disk = unwanted_disk_on_agv1(r);
+  std::optional<Eigen::Vector2d> refused;
+  r.platform.refuse = [&](const acting::Command& c) -> std::string {
+    if (c.name != "move_above" || r.b.arm(1).held != disk || refused) return "";
+    const Eigen::Vector2d xy(c.args[1].as_double(), c.args[2].as_double());
+    if (std::abs(xy.x() - L::kBinX) > L::kBinSize / 2 || c.args[3].as_double() > 1.0)
+      return "";  // not above a bin spot
+    refused = xy;
+    return "unreachable: all 52 IK solutions in collision";
+  };
+  r.run("o");
+  EXPECT_TRUE(r.success) << r.reason;
+  ASSERT_TRUE(refused.has_value()) << "the put-back aimed at a bin spot first";
+  EXPECT_FALSE(r.trace.grep("another target (the last unreachable)").empty());
+  EXPECT_TRUE(r.trace.grep("m_throw_away").empty());
+  const BeliefPart* p = r.b.find(disk);
+  ASSERT_NE(p, nullptr);
+  EXPECT_EQ(p->where, Where::Bin);
+  EXPECT_GE((p->pose.xyz.head<2>() - *refused).norm(), 0.06) << "not at or by the refused spot";
+  ASSERT_EQ(r.b.arm(1).unreachable_spots.size(), 1u);
+  EXPECT_LT((r.b.arm(1).unreachable_spots[0].head<2>() - *refused).norm(), 1e-9);
+}
+
+// Every spot refused: the put-back fails after kRetargets more tries (and the part goes away).
+TEST(MethodsOnFakePlatform, APutBackTriesAFewSpotsOnly) {
+  FakeRun r;
+  const int disk = unwanted_disk_on_agv1(r);
+  int refusals = 0;
+  r.platform.refuse = [&](const acting::Command& c) -> std::string {
+    if (c.name != "move_above" || r.b.arm(1).held != disk) return "";
+    // Above a bin spot (the discard area's transit passes higher).
+    if (std::abs(c.args[1].as_double() - L::kBinX) > L::kBinSize / 2 || c.args[3].as_double() > 1.0)
+      return "";
+    ++refusals;
+    return "unreachable: all 52 IK solutions in collision";
+  };
+  r.run("o");
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_EQ(refusals, 1 + 3) << "the first spot and kRetargets (3) others";
+  EXPECT_FALSE(r.trace.grep("m_throw_away(1)").empty());
+  EXPECT_EQ(r.b.find(disk), nullptr) << "thrown away";
+}
+
 // The same part with a disk in a bin already: thrown away (the quicker), as before.
 TEST(MethodsOnFakePlatform, AnUnwantedPartIsThrownAwayWhenTheBinsHoldEnoughOfItsType) {
   FakeRun r;

@@ -91,6 +91,11 @@ struct ArmBelief {
   bool held_flipped = false;
   /// Our own planned target point: the belt intercept, or the relay's hand-off spot.
   Eigen::Vector3d belt_target = Eigen::Vector3d::Zero();
+  /// Bin spots this arm could not reach above with a part in hand (every IK solution in
+  /// collision): stock_spot skips them and their neighbours. Targets chosen again since the last
+  /// release began (release_steps' retarget), -1 when there was none left.
+  std::vector<Eigen::Vector3d> unreachable_spots;
+  int retargets = 0;
   /// A discard throws the held part while the arm moves (docs/domain.md): Armed during the
   /// transit over the discard area, Fired once the let-go (suction off) was posted.
   enum class Throw { None, Armed, Fired };

@@ -292,7 +292,8 @@ inline constexpr const char* kStockOwner = "stock";
 [[nodiscard]] int stock_need(const Belief& b, const std::string& type, const MethodOptions& o);
 /// A spot in a bin that arm 1..2 reaches where a part of `type` fits: no believed part within
 /// the two footprints plus 2 cm, the bin's walls 2 cm clear; of the bins on the arm's side
-/// (with the middle two), the one nearest the cup first. False when there is none.
+/// (with the middle two), the one nearest the cup first; none within 6 cm of a spot the arm
+/// could not reach above before (ArmBelief::unreachable_spots). False when there is none.
 [[nodiscard]] bool stock_spot(const Belief& b, int arm, const std::string& type,
                               Eigen::Vector3d* spot);
 /// The lowest belt y at which arm 1..2 catches a part to store (its rail's end: at the far end

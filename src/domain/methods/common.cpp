@@ -195,7 +195,7 @@ bool started_in_collision(const Context& c) {
 
 }  // namespace
 
-Stmt motion(IntOf arm_of, std::function<Command(const Context&)> make) {
+Stmt try_motion(IntOf arm_of, std::function<Command(const Context&)> make) {
   using namespace acting;
   constexpr double kBackOut = 0.12;  // m straight up out of a start in collision
   constexpr int kMaxWaits = 20;
@@ -221,11 +221,28 @@ Stmt motion(IntOf arm_of, std::function<Command(const Context&)> make) {
       if_([=](const Context& c) { return belief(c).arm(arm_of(c)).conflict_waits > 0; },
           {assign<Belief>("conflict waits := 0",
                           [=](Belief& b, const Context& c) { b.arm(arm_of(c)).conflict_waits = 0; })}),
-      if_([](const Context& c) { return c.last && c.last->state == CommandState::failed; },
-          {acting::step([](const Context& c) -> Step {
-            return Fail{"motion failed" + (c.last->reason.empty() ? "" : ": " + c.last->reason)};
-          })}),
   });
+}
+
+namespace {
+
+Stmt fail_if_motion_failed() {
+  using namespace acting;
+  return if_([](const Context& c) { return c.last && c.last->state == CommandState::failed; },
+             {acting::step([](const Context& c) -> Step {
+               return Fail{"motion failed" + (c.last->reason.empty() ? "" : ": " + c.last->reason)};
+             })});
+}
+
+}  // namespace
+
+Stmt motion(IntOf arm_of, std::function<Command(const Context&)> make) {
+  return acting::seq({try_motion(std::move(arm_of), std::move(make)), fail_if_motion_failed()});
+}
+
+bool goal_unreachable(const Context& c) {
+  return c.last && c.last->state == acting::CommandState::failed &&
+         c.last->reason.find("unreachable") != std::string::npos;
 }
 
 Stmt retreat_lift(IntOf arm_of, const Options& o) {
@@ -397,14 +414,22 @@ std::vector<Stmt> stock_held_steps(IntOf arm_of, const Options& o) {
   std::vector<Stmt> s;
   // The spot, chosen with the part in hand (the bins as the cameras see them now); the belt
   // intercept's scratch field holds it for the release, as the relay's hand-off does.
-  s.push_back(assign<Belief>("stock spot", [=](Belief& b, const Context& c) {
+  auto choose = [=](Belief& b, const Context& c) {
     const int arm = arm_of(c);
     Eigen::Vector3d spot;
     b.arm(arm).belt_target =
         stock_spot(b, arm, held_type(b, arm), &spot) ? spot : Eigen::Vector3d::Zero();
-  }));
+    return !b.arm(arm).belt_target.isZero();
+  };
+  s.push_back(assign<Belief>("stock spot", [=](Belief& b, const Context& c) { choose(b, c); }));
   s.push_back(if_([=](const Context& c) { return belief(c).arm(arm_of(c)).belt_target.isZero(); },
                   {fail("no free spot in a bin")}));
+  // A spot the arm cannot reach above is remembered (stock_spot skips it from then on).
+  Retarget another = [=](Belief& b, const Context& c) {
+    ArmBelief& a = b.arm(arm_of(c));
+    a.unreachable_spots.push_back(a.belt_target);
+    return choose(b, c);
+  };
   return cat(std::move(s), release_steps(
                                arm_of,
                                [=](const Context& c) {
@@ -416,7 +441,7 @@ std::vector<Stmt> stock_held_steps(IntOf arm_of, const Options& o) {
                                  p.rpy = Eigen::Vector3d(0, 0, a.offset_seen ? a.held_yaw : a.grip_yaw);
                                  return p;
                                },
-                               o));
+                               o, false, another));
 }
 
 std::vector<Stmt> throw_held_steps(IntOf arm_of) {
@@ -445,11 +470,8 @@ std::vector<Stmt> throw_held_steps(IntOf arm_of) {
 }
 
 std::vector<Stmt> release_steps(IntOf arm_of, std::function<Pose(const Context&)> target_of,
-                                const Options& o, bool throw_if_faulty) {
+                                const Options& o, bool throw_if_faulty, Retarget retarget) {
   using namespace acting;
-  std::vector<Stmt> s;
-  s.push_back(claim_spot(arm_of, [=](const Context& c) { return target_of(c).xyz.y(); }, o));
-  s.push_back(clear_other_arm(arm_of, [=](const Context& c) { return target_of(c).xyz.y(); }));
   auto above_target = [=](const Context& c) {
     const Pose t = cup_for(belief(c).arm(arm_of(c)), target_of(c));
     return cmd::move_above(
@@ -458,7 +480,38 @@ std::vector<Stmt> release_steps(IntOf arm_of, std::function<Pose(const Context&)
                         t.xyz.z() + top_of(held_type(belief(c), arm_of(c))) + o.place_above),
         wrap_angle(t.rpy.z()));
   };
-  s.push_back(motion(arm_of, above_target));
+  auto go_above = [=] {
+    return std::vector<Stmt>{
+        claim_spot(arm_of, [=](const Context& c) { return target_of(c).xyz.y(); }, o),
+        clear_other_arm(arm_of, [=](const Context& c) { return target_of(c).xyz.y(); }),
+        try_motion(arm_of, above_target)};
+  };
+  std::vector<Stmt> s;
+  if (retarget) {
+    s.push_back(assign<Belief>("retargets := 0",
+                               [=](Belief& b, const Context& c) { b.arm(arm_of(c)).retargets = 0; }));
+  }
+  s = cat(std::move(s), go_above());
+  if (retarget) {
+    // A target chosen from the belief can still be one no IK solution reaches free of the cell
+    // (a bin spot by the rail, with the held part's yaw: gen_ariac2019-finals_23, a disk thrown
+    // away for it): another, not the method's failure.
+    std::vector<Stmt> again{
+        assign<Belief>("another target (the last unreachable)",
+                       [=](Belief& b, const Context& c) {
+                         ArmBelief& a = b.arm(arm_of(c));
+                         const int n = a.retargets + 1;
+                         a.retargets = retarget(b, c) ? n : -1;
+                       }),
+        if_([=](const Context& c) { return belief(c).arm(arm_of(c)).retargets < 0; },
+            {fail("no other target")})};
+    s.push_back(while_(
+        [=](const Context& c) {
+          return goal_unreachable(c) && belief(c).arm(arm_of(c)).retargets < kRetargets;
+        },
+        cat(std::move(again), go_above())));
+  }
+  s.push_back(fail_if_motion_failed());
   // A part taken over from the other arm's cup sits where the hand-over computed it
   // (Belief::mark_handed_over), which is as good as the giver's grasp was known; the cameras over
   // the tray see it on the way and correct that: aim again when it moved the cup's target by

@@ -100,6 +100,11 @@ using OwnerOf = std::function<std::string(const Context&)>;
 /// transfer. A plan refused for a start in collision goes straight up 0.12 m (retreat) and tries
 /// once more. Any other failure (or the last try's) fails the method as a command would.
 [[nodiscard]] Stmt motion(IntOf arm_of, std::function<Command(const Context&)> make);
+/// motion() that does not fail the method: the last try's failure is left in Context::last.
+[[nodiscard]] Stmt try_motion(IntOf arm_of, std::function<Command(const Context&)> make);
+/// The previous command failed because its goal cannot be reached (no IK solution, or every one
+/// in collision).
+[[nodiscard]] bool goal_unreachable(const Context& c);
 
 // ---- shared conditions and steps ----
 
@@ -138,10 +143,15 @@ using OwnerOf = std::function<std::string(const Context&)>;
 /// Release the held part of `arm_of(c)` at `target_of(c)` (the world origin of the part, with
 /// its yaw), then retreat. With `throw_if_faulty`, a held part believed faulty once the arm is
 /// above the target (a quality sensor saw it under the cup) is thrown away instead
-/// (throw_held_steps) and nothing is released at the target.
+/// (throw_held_steps) and nothing is released at the target. With `retarget`, a target the arm
+/// cannot reach above (goal_unreachable) is replaced by what retarget chooses, up to
+/// kRetargets times; retarget returns false when there is no other (the method fails).
+using Retarget = std::function<bool(Belief&, const Context&)>;
+inline constexpr int kRetargets = 3;
 [[nodiscard]] std::vector<Stmt> release_steps(IntOf arm_of,
                                               std::function<Pose(const Context&)> target_of,
-                                              const Options& o, bool throw_if_faulty = false);
+                                              const Options& o, bool throw_if_faulty = false,
+                                              Retarget retarget = {});
 /// The held part of `arm_of(c)` put down at a free spot in a bin (stock_spot, chosen with the
 /// part in hand), keeping its yaw; fails "no free spot in a bin" when there is none (m_stock,
 /// m_put_back).

@@ -708,6 +708,11 @@ int stock_need(const Belief& b, const std::string& type, const MethodOptions& o)
   return need;
 }
 
+namespace {
+/// m: a spot the arm could not reach above rules out its grid neighbours (5 cm) too.
+constexpr double kUnreachableRadius = 0.06;
+}  // namespace
+
 bool stock_spot(const Belief& b, int arm, const std::string& type, Eigen::Vector3d* spot) {
   // The bins on the arm's side of the cell (the far ones only at a stretch, and a long way),
   // nearest the cup first: the shortest carry.
@@ -729,6 +734,8 @@ bool stock_spot(const Belief& b, int arm, const std::string& type, Eigen::Vector
         for (double dy : {dy0, -dy0}) {
           const Eigen::Vector3d p(L::kBinX + dx, L::kBinY[bin - 1] + dy, L::kBinFloorZ);
           bool free = true;
+          for (const Eigen::Vector3d& u : b.arm(arm).unreachable_spots)
+            if ((u - p).head<2>().norm() < kUnreachableRadius) free = false;
           for (const auto& q : b.parts()) {
             if (q.where == Where::Held || q.where == Where::Belt) continue;
             if ((b.predicted(q) - p).head<2>().norm() < r + footprint(q.type) + margin)
