@@ -3,10 +3,12 @@
 # required, the gaskets are in bin 6 (arm1 only) and bin 3 (both arms), so transfer(gasket) is
 # m_direct(2) from bin 3 or m_relay(1, 2) from bin 6 through a hand-off in bin 3/4 (two grasps,
 # more than twice the time). The disks are in bin 2 (arm2). The time limit lets the direct route
-# finish and not the relay: an arbitrary choice of the relay loses the shipment. (80 s since the
-# grasp got quicker, PlatformOptions::grasp_scale: at 90 s the relay made it too.)
+# finish and not the relay: an arbitrary choice of the relay loses the shipment. (74 s since the
+# empty transits run at the UR10's limits: the direct route's kit is done at 25 s and the relay's
+# first slot at 32 s, and filling stops 45 s before the limit, MethodOptions::time_reserve; at
+# 80 s the relay made it too. 80 s since the grasp got quicker, 90 s before.)
 
-time_limit: 80
+time_limit: 74
 
 options:
   insert_models_over_bins: true

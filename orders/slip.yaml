@@ -1,5 +1,5 @@
-# raekit challenge: grip slips. Each grip lets go with probability 0.8 some 0.5-2.5 s after it
-# took hold (raekit.grip_slip_prob, World): mostly while lifting, so the part falls back into its
+# raekit challenge: grip slips. Each grip lets go with probability 0.8 once the cup has carried
+# the part 3-40 cm after it took hold (raekit.grip_slip_prob, World): mostly while lifting, so the part falls back into its
 # bin (or on the floor), sometimes on the way to the tray. The dropped-part recovery
 # (recover_part: m_repick_dropped where the cameras now see the part, or m_fetch_another; after a
 # drop on the way, place_part's m_recover) must still fill the three slots. With 0.8 the World's

@@ -199,7 +199,7 @@ void World::init_state(const orders::Trial& trial) {
     A.suction = false;
     A.blocked = false;
     A.held = -1;
-    A.slip_at.reset();
+    A.slip_after.reset();
     A.lost_since.reset();
     A.kinematic = false;
   }
@@ -257,7 +257,7 @@ ArmState World::arm_state(int arm) const {
 
 void World::set_suction(int arm, bool on) {
   Arm& A = arms_.at(arm);
-  if (on && !A.suction) A.slip_at.reset();
+  if (on && !A.suction) A.slip_after.reset();
   if (!on) A.blocked = false;
   A.suction = on;
 }
@@ -356,9 +356,14 @@ double World::suction_ctrl(int part) const {
 void World::update_suction(int arm) {
   mjData* d = d_.get();
   Arm& A = arms_[arm];
-  if (A.slip_at && A.held >= 0 && d->time >= *A.slip_at) {
-    A.blocked = true;  // the vacuum lets go mid-transport
-    A.slip_at.reset();
+  if (A.slip_after && A.held >= 0) {
+    const mjtNum* x = d->xpos + 3 * A.cup_body;
+    A.travel += std::hypot(x[0] - A.travel_from[0], x[1] - A.travel_from[1], x[2] - A.travel_from[2]);
+    A.travel_from = {x[0], x[1], x[2]};
+    if (A.travel >= *A.slip_after) {
+      A.blocked = true;  // the vacuum lets go mid-transport
+      A.slip_after.reset();
+    }
   }
   if (!A.suction || A.blocked) {
     d->ctrl[A.suction_act] = 0;
@@ -404,9 +409,17 @@ void World::update_suction(int arm) {
     return;
   }
   d->ctrl[A.suction_act] = suction_ctrl(found);
-  if (A.held != found && !A.slip_at && grip_slip_prob_ > 0) {
+  if (A.held != found && !A.slip_after && grip_slip_prob_ > 0) {
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    if (u(rng_) < grip_slip_prob_) A.slip_at = d->time + 0.5 + 2.0 * u(rng_);
+    // 3-40 cm: mostly while lifting (the part falls back into its bin), sometimes early in
+    // the transit (onto the floor or another bin), as the 0.5-2.5 s after the grip were at
+    // the arm's former speeds.
+    if (u(rng_) < grip_slip_prob_) {
+      A.slip_after = 0.03 + 0.37 * u(rng_);
+      A.travel = 0.0;
+      const mjtNum* x = d->xpos + 3 * A.cup_body;
+      A.travel_from = {x[0], x[1], x[2]};
+    }
   }
   A.held = found;
 }
@@ -866,13 +879,12 @@ void World::update_quiet() {
 bool World::quiet_period() const {
   for (const Agv& G : agvs_)
     if (G.phase != AgvPhase::AtStation) return false;
-  const double t1 = d_->time + opts_.control_period;
   std::array<bool, 2> moving{false, false};
   for (int a = 0; a < 2; ++a) {
     const Arm& A = arms_[a];
-    // The grip is physics' to decide: engaging, letting go, a slip due, a part losing contact.
+    // The grip is physics' to decide: engaging, letting go, a slip drawn, a part losing contact.
     if (A.suction && !A.blocked && A.held < 0) return false;
-    if (A.held >= 0 && (!A.suction || A.blocked || A.lost_since || (A.slip_at && *A.slip_at <= t1)))
+    if (A.held >= 0 && (!A.suction || A.blocked || A.lost_since || A.slip_after))
       return false;
     if (A.kinematic) {
       moving[a] = true;  // its reference may jump it by the tracking error: checked as moving

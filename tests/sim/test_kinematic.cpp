@@ -144,9 +144,24 @@ TEST(KinematicWorld, AnArmNearARestingPartIsPhysics) {
 
 TEST(KinematicWorld, ASlipDueInATransitIsPhysicsAndThePartFalls) {
   Kin k;
-  auto w = k.world(true, 1.0);  // every grip slips, 0.5-2.5 s after it engages
+  auto w = k.world(true, 1.0);  // every grip slips, 3-40 cm of cup travel after it engages
   ASSERT_TRUE(w->gripping(0));
   transit(*w, goal(), 3.0, 1.0);
   EXPECT_FALSE(w->gripping(0));
   EXPECT_LT(w->part_pose(k.held_name()).xyz.z(), w->tcp_pose(0).xyz.z() - 0.2) << "it fell";
+}
+
+// A slip comes by distance, not time: a cup that holds its part still keeps it however long
+// (before, every slip came 0.5-2.5 s after the grip), and lets go once it has carried it, within
+// 40 cm of travel.
+TEST(KinematicWorld, ASlipComesWithTheCupsTravelNotWithTime) {
+  Kin k;
+  auto w = k.world(false, 1.0);  // every grip slips
+  ASSERT_TRUE(w->gripping(0));
+  (void)w->run_for(5.0);
+  EXPECT_TRUE(w->gripping(0)) << "held still for 5 s";
+  const Eigen::Vector3d from = w->tcp_pose(0).xyz;
+  transit(*w, goal(), 3.0, 1.0);
+  EXPECT_FALSE(w->gripping(0));
+  EXPECT_GT((w->tcp_pose(0).xyz - from).norm(), 0.4) << "the transit is longer than the slip";
 }

@@ -33,11 +33,11 @@ struct PlatformOptions {
   /// query that exhausts either fails with "planning cap hit" and is counted in
   /// planner_cap_hits().
   motion::PlannerOptions planner = default_planner();
-  /// Planned transits (move_above, move_home, rail) with an empty cup. Half the UR10's limits:
-  /// at the UR10's own (x 1.0) a transfer took 17 s instead of 19.6 s, but over the development
-  /// suite links brushed parts on the trays when leaving them ("unexpected contact": tracking
-  /// error max 11 mm against 5.6 mm) and the agent lost more than it gained (docs/commands.md).
-  motion::TrajectoryLimits transit_limits = motion::TrajectoryLimits::defaults().scaled(0.5);
+  /// Planned transits (move_above, move_home, rail) with an empty cup: the UR10's limits. With
+  /// grasp_scale 0.8, a bin transfer's median fell from 18.7 s to 15.6 s (17 ARIAC 2019 trials,
+  /// seed 1; docs/commands.md). Half of them before: at x 1.0 links once brushed parts on the
+  /// trays when leaving them (tracking error max 11 mm against 5.6 mm), an agent since mended.
+  motion::TrajectoryLimits transit_limits = motion::TrajectoryLimits::defaults();
   /// Planned transits while the cup grips a part (measured at the start of the command), which
   /// includes the transit of a discard, whose part is let go on the way and flies on with the
   /// cup's velocity: at the UR10's limits held parts were lost in transit and thrown parts
@@ -46,14 +46,17 @@ struct PlatformOptions {
   /// The reference of the Cartesian moves below (was also the transit limits).
   motion::TrajectoryLimits limits = motion::TrajectoryLimits::defaults().scaled(0.5);
   /// descend_to (the place: down to the release height) uses limits.scaled(cartesian_scale):
-  /// slow, so the part is put down where it was aimed.
+  /// slow, so the part is put down where it was aimed. At 0.6 a gear was put down 3 cm off its
+  /// target (ARIAC sample.yaml); at 0.5 (the place 2.9 -> 1.7 s) gears landed off their targets
+  /// on generated trials and were lost (docs/commands.md).
   double cartesian_scale = 0.3;
   /// approach and retreat (the grasp: down to the first contact, and straight up after a grasp
   /// or a release) use limits.scaled(grasp_scale). A part on the moving belt slides under a
   /// waiting cup and is dragged by the belt until it is lifted clear: at 0.3 the belt towed the
   /// arm into a tracking error, or the part slid off-centre and fell in transit, with every
-  /// pulley (0.6 kg) gripped there.
-  double grasp_scale = 0.6;
+  /// pulley (0.6 kg) gripped there. 0.8 since the faster transits (0.6 before: the lift took
+  /// 2.0 s, now 1.5 s).
+  double grasp_scale = 0.8;
   motion::CartesianOptions cartesian;
   /// Tracking monitor: fail when the TCP error exceeds tcp_error (m) or a joint error exceeds
   /// joint_error (rad) for longer than error_duration (s).

@@ -212,7 +212,12 @@ class World {
     bool suction = false;
     bool blocked = false;  ///< slipped or dropped: no grip until suction is commanded again
     int held = -1;         ///< part index
-    std::optional<double> slip_at;
+    /// A slip drawn at the grip (raekit.grip_slip_prob): the vacuum lets go once the cup has
+    /// travelled this far (m) with the part. By distance, not time: where a part falls then does
+    /// not depend on how fast the arm moves.
+    std::optional<double> slip_after;
+    double travel = 0.0;                 ///< m the cup moved since the grip that drew slip_after
+    std::array<double, 3> travel_from{};  ///< the cup's position at the last update
     std::optional<double> lost_since;  ///< held part out of contact since
     bool kinematic = false;  ///< set_arm_kinematic
   };
