@@ -898,6 +898,39 @@ TEST(MethodsOnFakePlatform, AnUnwantedPartIsThrownAwayWhenTheBinsHoldEnoughOfIts
   EXPECT_FALSE(r.trace.grep("m_throw_away(1)").empty());
 }
 
+// A paused kit that leaves (nothing left to do) first puts the part the priority order needs and
+// cannot get otherwise into a bin; its slot is lost, noted, and the kit delivered without it.
+TEST(MethodsOnFakePlatform, ALeavingPausedKitPutsThePartThePriorityOrderNeedsIntoABin) {
+  FakeRun r;
+  r.b.announce(order("o", {product("p0", "gear_part", 0.1, 0.0), product("p1", "disk_part", -0.1, 0.0)},
+                     {"agv1"}));
+  r.b.announce(order("p", {product("p0", "gear_part", 0.1, 0.0)}, {"agv2"}));
+  r.b.kits[0].agv = 1;
+  const Eigen::Vector3d t = L::tray_origin(1) + Eigen::Vector3d(0.1, 0.0, 0.0);
+  const int gear = r.b.add_part("gear_part", at(t.x(), t.y(), t.z()), Where::Tray, 1);
+  r.b.find(gear)->ours = true;
+  Slot& sl = r.b.kits[0].slots[0];
+  sl.state = SlotState::Placed;
+  sl.part = gear;
+  sl.checked = true;
+  r.b.add_part("disk_part", in_bin(5), Where::Bin, 5);
+  // p is announced while o's disk is on its way: o pauses after that slot, with nothing left.
+  r.platform.on_done = [&](const acting::Command&) { r.b.paused = {"o"}; };
+  r.run("o");
+  EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_FALSE(r.trace.grep("m_put_back(1)").empty());
+  const BeliefPart* p = r.b.find(gear);
+  ASSERT_NE(p, nullptr);
+  EXPECT_EQ(p->where, Where::Bin);
+  EXPECT_EQ(r.b.kits[0].slots[0].state, SlotState::Lost);
+  EXPECT_NE(r.b.kits[0].slots[0].reason.find("put into a bin for p shipment 0"),
+            std::string::npos)
+      << r.b.kits[0].slots[0].reason;
+  EXPECT_EQ(r.b.kits[0].slots[1].state, SlotState::Placed) << "the disk stays";
+  EXPECT_TRUE(r.b.kits[0].delivered) << "then it leaves with the disk";
+  EXPECT_EQ(r.b.kits[1].slots[0].state, SlotState::Pending) << "p's own build comes later";
+}
+
 // A priority order's first kit may go only on the AGV a paused kit holds; its second kit's AGV
 // is free: that one is built meanwhile (before: fulfil_order waited for the first kit's AGV).
 TEST(MethodsOnFakePlatform, AKitWhoseAgvIsFreeIsBuiltWhileTheOrdersFirstWaits) {

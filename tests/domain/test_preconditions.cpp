@@ -1024,6 +1024,53 @@ TEST(PausedKit, GivesUpItsAgvAtOnceToAKitThatMayGoOnNoFreeOne) {
   EXPECT_TRUE(yields_agv_when_paused(both, both.kits[0], o));
 }
 
+// A paused kit about to leave gives the priority order the part it cannot get otherwise: into a
+// bin first (the reclaim needs the donor tray, which leaves).
+TEST(PausedKit, UnloadsAPartThePriorityOrderNeedsAndCannotGetOtherwise) {
+  Belief b;
+  MethodOptions o;
+  const int gear = gear_on_first_orders_tray(b);
+  b.paused = {"o"};
+  SlotRef taker;
+  EXPECT_EQ(part_to_unload(b, b.kits[0], o, &taker), gear);
+  EXPECT_EQ(taker.order, "p");
+  EXPECT_EQ(taker.slot, 0);
+  EXPECT_EQ(part_to_unload(b, b.kits[1], o), 0) << "p's tray holds nothing to give";
+  // Not when a gear is left for p (in a bin), nor unchecked, nor when p wants none, nor out of
+  // time, nor with the reclaim off.
+  Belief left = b;
+  left.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  EXPECT_EQ(part_to_unload(left, left.kits[0], o), 0) << "p fetches the bin's gear";
+  Belief unchecked = b;
+  unchecked.kits[0].slots[0].checked = false;
+  EXPECT_EQ(part_to_unload(unchecked, unchecked.kits[0], o), 0) << "it may be faulty";
+  Belief p_done = b;
+  p_done.kits[1].slots[0].state = SlotState::Placed;
+  EXPECT_EQ(part_to_unload(p_done, p_done.kits[0], o), 0) << "p wants no gear";
+  Belief late = b;
+  late.time_limit = 100.0;
+  late.set_time(60.0);
+  EXPECT_EQ(part_to_unload(late, late.kits[0], o), 0) << "out of time";
+  MethodOptions off = o;
+  off.reclaim = false;
+  EXPECT_EQ(part_to_unload(b, b.kits[0], off), 0) << "--no-reclaim";
+}
+
+// Not only paused: a complete kit about to leave gives what the other order is short of, counted
+// over its slots (one gear in a bin, two wanted: one short), not slot by slot.
+TEST(PausedKit, ACompleteKitGivesWhatTheOtherOrdersSlotsAreShortOf) {
+  Belief b;
+  MethodOptions o;
+  const int gear = gear_on_first_orders_tray(b);
+  Kit& p = b.kits[1];
+  p.slots.push_back(p.slots[0]);  // p wants two gears
+  b.add_part("gear_part", in_bin(5), Where::Bin, 5);
+  ASSERT_TRUE(part_left_for(b, kLater, o)) << "each slot alone sees the bin's gear";
+  EXPECT_EQ(part_to_unload(b, b.kits[0], o), gear) << "o is not paused: it leaves complete";
+  b.add_part("gear_part", in_bin(4), Where::Bin, 4);
+  EXPECT_EQ(part_to_unload(b, b.kits[0], o), 0) << "two gears for two slots";
+}
+
 TEST(PutBack, APartToDiscardIsWorthKeepingWhenTheLiveKitsWantMoreOfItsTypeThanTheBinsHold) {
   MethodOptions o;
   Belief b;

@@ -167,6 +167,8 @@ struct Kit {
   bool delivered = false;
   bool finished = false;    ///< build_kit ended (delivered, or given up)
   bool cancelled = false;   ///< replaced by an update
+  /// The part being put into a bin for another order before this kit leaves (part_to_unload).
+  int unloading = 0;
 
   /// Some slot is filled (Placed): the kit has something to deliver.
   [[nodiscard]] bool holds_placed() const {

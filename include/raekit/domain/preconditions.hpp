@@ -74,6 +74,18 @@ struct SlotRef {
 /// gives it up when a kit of those orders may go on its AGV and on no free one: that kit waits
 /// for it, and the paused order resumes only after that kit's order.
 [[nodiscard]] bool yields_agv_when_paused(const Belief& b, const Kit& k, const MethodOptions& o);
+/// A part on the tray of kit `k` (about to leave: complete, or paused and delivered with what it
+/// has) that the pending slots of the other orders (not paused) want more of than there are
+/// parts for them (to fetch, or on their way) while the belt expects none, worth more in one
+/// of those slots than here (reclaim_worth, from k's slot: a priority order counts three
+/// times), which an arm can put into a bin (can_put_back); 0 if none. The reclaim without the
+/// donor tray, which leaves: the part goes into a bin first and the slot that wants it takes
+/// it from there (generated finals trials: a complete kit left with the only two good gears
+/// and the priority order's two shipments lacked one each, 42 points; another left with a
+/// piston rod the priority order announced meanwhile lacked, 24). `taker` (not null) receives
+/// the slot that wants it.
+[[nodiscard]] int part_to_unload(const Belief& b, const Kit& k, const MethodOptions& o,
+                                 SlotRef* taker = nullptr);
 /// m_on_agv's bindings: the kit's AGV once bound, else the AGVs its destination allows (none
 /// when the kit does not exist).
 [[nodiscard]] std::vector<int> agv_candidates(const Belief& b, const std::string& order,

@@ -121,6 +121,11 @@ void register_kit(MethodLibrary& lib, const Options& o) {
                          note_kit_end(b, k);
                      }),
   };
+  // The kit ends here (not when paused with work it can do now and its AGV to keep).
+  auto leaving = [=](const Context& c) {
+    return !paused(c) || !work_left_now(belief(c), task_kit(c), o) ||
+           yields_agv_when_paused(belief(c), task_kit(c), o);
+  };
   lib.add(MethodTemplate{
       .name = "m_on_agv",
       .task = "build_kit",
@@ -175,11 +180,36 @@ void register_kit(MethodLibrary& lib, const Options& o) {
           // its AGV for the order that paused it. Left, a finished kit held its AGV until it
           // resumed (ARIAC 2019 qual_b_3: the interrupting order got one AGV for 280 s, one kit
           // at a time), and so did a kit whose last slot had no part left to wait for.
-          if_([=](const Context& c) {
-                return !paused(c) || !work_left_now(belief(c), task_kit(c), o) ||
-                       yields_agv_when_paused(belief(c), task_kit(c), o);
+          // Leaving (done, or paused with nothing to do now or yielding its AGV): first the
+          // parts on its tray that the other orders need and cannot get otherwise go into a bin
+          // (part_to_unload; their slots here are lost), then it leaves with the rest.
+          while_(
+              [=](const Context& c) {
+                return leaving(c) && part_to_unload(belief(c), task_kit(c), o) != 0;
               },
-              finish_kit),
+              {assign<Belief>("a part put into a bin for another order",
+                              [=](Belief& b, const Context& c) {
+                                Kit& k = task_kit(b, c);
+                                SlotRef taker;
+                                k.unloading = part_to_unload(b, k, o, &taker);
+                                for (Slot& sl : k.slots) {
+                                  if (sl.state != SlotState::Placed || sl.part != k.unloading)
+                                    continue;
+                                  sl.state = SlotState::Lost;
+                                  sl.part = 0;
+                                  sl.reason = fmt::format(
+                                      "no good part of this type available (its part put into a "
+                                      "bin for {} shipment {})",
+                                      taker.order, taker.shipment);
+                                  b.notes.push_back(slot_note(k.order, k.shipment, sl, sl.reason));
+                                }
+                                if (BeliefPart* p = b.find(k.unloading)) p->ours = false;
+                              }),
+               step([](const Context& c) -> Step {
+                 const Kit& k = task_kit(c);
+                 return Subtask{Task{"discard", {k.agv, k.unloading}}, {}};
+               })}),
+          if_(leaving, finish_kit),
       })});
 
   lib.add(MethodTemplate{

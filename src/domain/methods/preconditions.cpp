@@ -188,20 +188,27 @@ int demand_of_earlier_kits(const Belief& b, const SlotRef& r) {
   return n;
 }
 
-bool part_left_for(const Belief& b, const SlotRef& r, const MethodOptions& o) {
-  const std::string& type = slot_of(b, r).product.type;
-  // Parts to fetch (any_fetchable's, counted once), and parts on their way to a slot (reserved
-  // or held: an earlier kit's transfer, its slot still pending).
+namespace {
+
+/// The good parts of `type` for pending slots: (to fetch, any_fetchable's, each once; on their
+/// way to a slot, reserved or held: an earlier kit's transfer, its slot still pending).
+std::pair<int, int> supply_of(const Belief& b, const std::string& type, const MethodOptions& o) {
   std::vector<int> ids = fetchable(b, 1, type, o);
   for (int id : fetchable(b, 2, type, o))
     if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
-  if (ids.empty()) return false;
-  const int demand = demand_of_earlier_kits(b, r);
-  if (demand == 0) return true;
-  int available = static_cast<int>(ids.size());
+  int going = 0;
   for (const auto& p : b.parts())
-    if (p.type == type && !p.faulty && (p.reserved || p.where == Where::Held)) ++available;
-  return available > demand;
+    if (p.type == type && !p.faulty && (p.reserved || p.where == Where::Held)) ++going;
+  return {static_cast<int>(ids.size()), going};
+}
+
+}  // namespace
+
+bool part_left_for(const Belief& b, const SlotRef& r, const MethodOptions& o) {
+  const auto [fetch, going] = supply_of(b, slot_of(b, r).product.type, o);
+  if (fetch == 0) return false;
+  const int demand = demand_of_earlier_kits(b, r);
+  return demand == 0 || fetch + going > demand;
 }
 
 std::vector<std::pair<std::string, int>> deadline_deliveries(
@@ -627,6 +634,43 @@ bool worth_putting_back(const Belief& b, int part, const MethodOptions& o) {
     if (q.type == p->type && !q.faulty && !q.left && (q.where == Where::Bin || q.where == Where::Held))
       --want;
   return want > 0;
+}
+
+int part_to_unload(const Belief& b, const Kit& k, const MethodOptions& o, SlotRef* taker) {
+  if (!o.reclaim || !k.agv || k.finished || k.delivered || out_of_time(b, o)) return 0;
+  auto takes = [&](const Kit& t) {
+    return t.order != k.order && !t.cancelled && !t.finished && !t.delivered &&
+           !b.pausing(t.order);
+  };
+  for (const Slot& sl : k.slots) {
+    if (sl.state != SlotState::Placed) continue;
+    const std::string& type = sl.product.type;
+    // The other orders' pending slots of the type against the parts there are for them: the
+    // parts to fetch (either arm, each once) and those on their way (reserved or held). A slot
+    // counts each part once, not as part_left_for does (a part for each slot on its own).
+    int want = 0;
+    for (const Kit& t : b.kits)
+      if (takes(t))
+        for (const Slot& x : t.slots) want += x.state == SlotState::Pending && x.product.type == type;
+    if (want == 0 || belt_expects(b, type, o)) continue;
+    const auto [fetch, going] = supply_of(b, type, o);
+    if (fetch + going >= want) continue;
+    for (const Kit& t : b.kits) {
+      if (!takes(t)) continue;
+      for (std::size_t i = 0; i < t.slots.size(); ++i) {
+        if (t.slots[i].state != SlotState::Pending || t.slots[i].product.type != type) continue;
+        const SlotRef r{t.order, t.shipment, static_cast<int>(i)};
+        const auto from = donor_slot(b, r, sl.part);
+        if (!from || reclaim_worth(b, r, *from, o) <= 0) continue;
+        for (int arm : {1, 2}) {
+          if (!can_put_back(b, arm, sl.part, o, k.agv)) continue;
+          if (taker) *taker = r;
+          return sl.part;
+        }
+      }
+    }
+  }
+  return 0;
 }
 
 bool can_put_back(const Belief& b, int arm, int part, const MethodOptions& o, int agv) {
